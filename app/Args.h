@@ -1,0 +1,45 @@
+#pragma once
+
+#include <map>
+#include <optional>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "ocean/Projection.h"
+
+namespace oceanrl::cli {
+
+// A command-line mistake; main prints the message and exits with code 2.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// `--name value` options and `--flag` switches after a subcommand. Every option must be
+// declared, so a typo is reported instead of silently ignored.
+class Args {
+ public:
+  // valueOptions take a value (`--episodes 10`, `--episodes=10`); switches take none.
+  Args(int argc, char** argv, int first, const std::set<std::string>& valueOptions,
+       const std::set<std::string>& switches);
+
+  bool has(const std::string& name) const;
+  std::optional<std::string> value(const std::string& name) const;
+  std::string require(const std::string& name) const;
+  double number(const std::string& name, double fallback) const;
+  int integer(const std::string& name, int fallback) const;
+  std::optional<LonLat> lonLat(const std::string& name) const;
+  const std::vector<std::string>& positional() const { return positional_; }
+
+ private:
+  std::map<std::string, std::string> values_;
+  std::set<std::string> switchesSeen_;
+  std::vector<std::string> positional_;
+};
+
+// "LON,LAT" -> LonLat; throws UsageError naming `what` on anything else.
+LonLat parseLonLat(const std::string& text, const std::string& what);
+
+}  // namespace oceanrl::cli

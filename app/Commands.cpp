@@ -1,0 +1,53 @@
+#include "Commands.h"
+
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+namespace oceanrl::cli {
+namespace {
+
+struct Command {
+  const char* name;
+  int (*run)(int, char**);
+  const char* summary;
+};
+
+const Command kCommands[] = {
+    {"info", runInfo, "describe a NetCDF current file, or the current at a point"},
+    {"train", runTrain, "train a SARSA(lambda) agent headless and write a run folder"},
+    {"bench", runBench, "measure training speed in environment steps per second"},
+};
+
+void printUsage(std::FILE* out) {
+  std::fprintf(out,
+               "oceanrl " OCEANRL_VERSION
+               ": learn to navigate an AUV on real ocean currents\n\n"
+               "usage: oceanrl                 open the desktop app\n"
+               "       oceanrl COMMAND [OPTIONS]\n\ncommands:\n");
+  for (const Command& c : kCommands) std::fprintf(out, "  %-10s %s\n", c.name, c.summary);
+  std::fprintf(out, "\n`oceanrl COMMAND --help` lists a command's options.\n");
+}
+
+}  // namespace
+
+int dispatch(int argc, char** argv) {
+  if (argc < 2) return runDesktop(argc, argv);
+  const std::string name = argv[1];
+  if (name == "--help" || name == "-h" || name == "help") {
+    printUsage(stdout);
+    return 0;
+  }
+  if (name == "--version") {
+    std::printf("oceanrl %s\n", OCEANRL_VERSION);
+    return 0;
+  }
+  for (const Command& c : kCommands)
+    if (name == c.name) return c.run(argc, argv);
+  if (name.rfind("-", 0) == 0) return runDesktop(argc, argv);  // Qt options such as -platform
+  std::fprintf(stderr, "oceanrl: unknown command '%s'\n\n", name.c_str());
+  printUsage(stderr);
+  return 2;
+}
+
+}  // namespace oceanrl::cli

@@ -1,0 +1,9 @@
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "Commands.h"
+
+int main(int argc, char** argv) {
+  return oceanrl::cli::dispatch(argc, argv);
+}

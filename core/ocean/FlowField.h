@@ -1,0 +1,126 @@
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "ocean/Projection.h"
+
+namespace oceanrl {
+
+// Where a FlowField came from, in words a user recognises (shown by `oceanrl info`, the
+// app's status bar and every run's config.json).
+struct FieldOrigin {
+  std::string path;          // file as given by the user
+  std::string family;        // "ROMS native (C-grid)", "regular grid", ...
+  std::string uVariable;     // e.g. "water_u", "u_sur", "u"
+  std::string vVariable;
+  std::string verticalLabel;  // "surface", "5 m", ...
+  double depthMetres = 0.0;   // 0 for the surface
+  bool surface = true;
+};
+
+// The one currents type the rest of the program sees: east/north velocity in m/s on a
+// regular grid of a local tangent plane (metres, x east, y north), a water mask and the
+// model times. Node (i, j) sits at (x0 + i*dx, y0 + j*dy). Storage is row-major
+// [t][j][i] with u and v interleaved, so one bilinear lookup touches two cache lines.
+//
+// Water means "the model gives a current here at every time of the slice"; land, fill
+// values, NaN gaps and points below the seabed are all not water. Land nodes hold 0 m/s.
+//
+// Immutable after construction by a reader; safe to share between threads read-only.
+class FlowField {
+ public:
+  FlowField() = default;
+  FlowField(int nx, int ny, int nt, double x0, double y0, double dx, double dy,
+            LocalProjection projection);
+
+  int nx() const { return nx_; }
+  int ny() const { return ny_; }
+  int nt() const { return nt_; }
+  double x0() const { return x0_; }
+  double y0() const { return y0_; }
+  double dx() const { return dx_; }
+  double dy() const { return dy_; }
+  double xMin() const { return x0_; }
+  double yMin() const { return y0_; }
+  double xMax() const { return x0_ + (nx_ - 1) * dx_; }
+  double yMax() const { return y0_ + (ny_ - 1) * dy_; }
+  const LocalProjection& projection() const { return projection_; }
+
+  // Model times, seconds since 1970-01-01T00:00:00Z, strictly increasing, size nt().
+  const std::vector<double>& times() const { return times_; }
+  void setTimes(std::vector<double> t) { times_ = std::move(t); }
+
+  const FieldOrigin& origin() const { return origin_; }
+  void setOrigin(FieldOrigin o) { origin_ = std::move(o); }
+
+  // Raw access for readers and renderers.
+  float& u(int t, int j, int i) { return uv_[index(t, j, i)]; }
+  float& v(int t, int j, int i) { return uv_[index(t, j, i) + 1]; }
+  float u(int t, int j, int i) const { return uv_[index(t, j, i)]; }
+  float v(int t, int j, int i) const { return uv_[index(t, j, i) + 1]; }
+  bool waterNode(int j, int i) const { return water_[static_cast<size_t>(j) * nx_ + i] != 0; }
+  void setWaterNode(int j, int i, bool w) { water_[static_cast<size_t>(j) * nx_ + i] = w; }
+  const float* uvData() const { return uv_.data(); }
+  const std::uint8_t* waterData() const { return water_.data(); }
+
+  // Inside the rectangle spanned by the nodes.
+  bool inside(double x, double y) const {
+    return x >= xMin() && x <= xMax() && y >= yMin() && y <= yMax();
+  }
+  // Water at (x, y): inside the region and the nearest node is water. Land is drawn and
+  // treated as whole cells centred on the nodes.
+  bool isWater(double x, double y) const {
+    if (!inside(x, y)) return false;
+    const int i = static_cast<int>(std::lround((x - x0_) * invDx_));
+    const int j = static_cast<int>(std::lround((y - y0_) * invDy_));
+    return water_[static_cast<size_t>(j) * nx_ + i] != 0;
+  }
+
+  // Bilinear east/north current at (x, y) for model time index t; outside the region the
+  // nearest edge value is used (callers treat outside as an obstacle anyway).
+  Vec2 velocity(double x, double y, int t) const {
+    double fx = (x - x0_) * invDx_;
+    double fy = (y - y0_) * invDy_;
+    fx = fx < 0.0 ? 0.0 : (fx > nx_ - 1 ? nx_ - 1 : fx);
+    fy = fy < 0.0 ? 0.0 : (fy > ny_ - 1 ? ny_ - 1 : fy);
+    int i = static_cast<int>(fx);
+    int j = static_cast<int>(fy);
+    if (i > nx_ - 2) i = nx_ - 2;
+    if (j > ny_ - 2) j = ny_ - 2;
+    const double tx = fx - i;
+    const double ty = fy - j;
+    const float* p = uv_.data() + index(t, j, i);
+    const float* q = p + 2 * static_cast<size_t>(nx_);
+    const double w00 = (1 - tx) * (1 - ty), w10 = tx * (1 - ty);
+    const double w01 = (1 - tx) * ty, w11 = tx * ty;
+    return {w00 * p[0] + w10 * p[2] + w01 * q[0] + w11 * q[2],
+            w00 * p[1] + w10 * p[3] + w01 * q[1] + w11 * q[3]};
+  }
+
+  // Current at a continuous time in seconds since the first model time, linear between
+  // model times; before the first and after the last time the end values are held.
+  Vec2 velocityAtElapsed(double x, double y, double elapsed) const;
+
+  // Largest current speed over water nodes and all times (m/s); 0 if no water.
+  double maxSpeed() const;
+  // Fraction of nodes that are not water.
+  double landFraction() const;
+
+ private:
+  size_t index(int t, int j, int i) const {
+    return 2 * ((static_cast<size_t>(t) * ny_ + j) * nx_ + i);
+  }
+
+  int nx_ = 0, ny_ = 0, nt_ = 0;
+  double x0_ = 0, y0_ = 0, dx_ = 1, dy_ = 1, invDx_ = 1, invDy_ = 1;
+  LocalProjection projection_;
+  std::vector<float> uv_;
+  std::vector<std::uint8_t> water_;
+  std::vector<double> times_;
+  FieldOrigin origin_;
+};
+
+}  // namespace oceanrl

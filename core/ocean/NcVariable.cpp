@@ -1,0 +1,213 @@
+#include "ocean/NcVariable.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "ocean/OceanReader.h"
+
+namespace oceanrl {
+namespace {
+
+[[noreturn]] void rethrow(const std::string& path, const std::string& variable,
+                          const std::exception& e) {
+  throw DataError(path + ": cannot read variable '" + variable + "': " + e.what() +
+                  " (file truncated or damaged?)");
+}
+
+std::vector<size_t> fullCount(const netCDF::NcVar& var) { return dimensionSizes(var); }
+
+}  // namespace
+
+std::unique_ptr<netCDF::NcFile> openNetcdf(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw DataError(path + ": file not found");
+  if (fs::is_directory(path, ec)) throw DataError(path + ": is a directory, not a NetCDF file");
+  // Recognise the format by its magic bytes first: netCDF-C's own message for a text file
+  // ("NetCDF: Unknown file format") is less helpful than naming what was expected.
+  {
+    std::ifstream in(path, std::ios::binary);
+    char magic[8] = {};
+    in.read(magic, sizeof magic);
+    const bool classic = in.gcount() >= 4 && magic[0] == 'C' && magic[1] == 'D' &&
+                         magic[2] == 'F' && (magic[3] == 1 || magic[3] == 2 || magic[3] == 5);
+    const bool hdf5 = in.gcount() >= 8 && std::string(magic + 1, 3) == "HDF";
+    if (!classic && !hdf5)
+      throw DataError(path +
+                      ": not a NetCDF file (no netCDF-3 'CDF' or netCDF-4/HDF5 signature at the "
+                      "start)");
+  }
+  try {
+    return std::make_unique<netCDF::NcFile>(path, netCDF::NcFile::read);
+  } catch (const std::exception& e) {
+    throw DataError(path + ": cannot open as NetCDF (" + e.what() +
+                    "); the file may be truncated or damaged");
+  }
+}
+
+std::optional<netCDF::NcVar> variableNamed(const netCDF::NcFile& file, const std::string& name) {
+  try {
+    netCDF::NcVar var = file.getVar(name);
+    if (var.isNull()) return std::nullopt;
+    return var;
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+bool hasDimension(const netCDF::NcFile& file, const std::string& name) {
+  try {
+    return !file.getDim(name).isNull();
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+std::optional<netCDF::NcVar> findVariable(const netCDF::NcFile& file,
+                                          const std::vector<std::string>& names,
+                                          const std::vector<std::string>& standardNames) {
+  for (const auto& name : names)
+    if (auto var = variableNamed(file, name)) return var;
+  if (standardNames.empty()) return std::nullopt;
+  try {
+    for (const auto& [name, var] : file.getVars()) {
+      const std::string sn = textAttribute(var, "standard_name");
+      for (const auto& wanted : standardNames)
+        if (sn == wanted) return var;
+    }
+  } catch (const std::exception&) {
+  }
+  return std::nullopt;
+}
+
+std::string textAttribute(const netCDF::NcVar& var, const std::string& name) {
+  try {
+    const auto atts = var.getAtts();
+    const auto it = atts.find(name);
+    if (it == atts.end()) return {};
+    if (it->second.getType() != netCDF::ncChar && it->second.getType() != netCDF::ncString)
+      return {};
+    std::string value;
+    it->second.getValues(value);
+    while (!value.empty() && value.back() == '\0') value.pop_back();
+    return value;
+  } catch (const std::exception&) {
+    return {};
+  }
+}
+
+std::optional<double> numberAttribute(const netCDF::NcVar& var, const std::string& name) {
+  try {
+    const auto atts = var.getAtts();
+    const auto it = atts.find(name);
+    if (it == atts.end()) return std::nullopt;
+    const auto type = it->second.getType();
+    if (type == netCDF::ncChar || type == netCDF::ncString || it->second.getAttLength() < 1)
+      return std::nullopt;
+    std::vector<double> values(it->second.getAttLength());
+    it->second.getValues(values.data());
+    return values.front();
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+std::vector<std::string> dimensionNames(const netCDF::NcVar& var) {
+  std::vector<std::string> out;
+  for (const auto& dim : var.getDims()) out.push_back(dim.getName());
+  return out;
+}
+
+std::vector<size_t> dimensionSizes(const netCDF::NcVar& var) {
+  std::vector<size_t> out;
+  for (const auto& dim : var.getDims()) out.push_back(dim.getSize());
+  return out;
+}
+
+bool isIntegerType(const netCDF::NcVar& var) {
+  const auto t = var.getType();
+  return t == netCDF::ncByte || t == netCDF::ncUbyte || t == netCDF::ncShort ||
+         t == netCDF::ncUshort || t == netCDF::ncInt || t == netCDF::ncUint ||
+         t == netCDF::ncInt64 || t == netCDF::ncUint64;
+}
+
+Packing packingOf(const netCDF::NcVar& var) {
+  Packing p;
+  p.scale = numberAttribute(var, "scale_factor").value_or(1.0);
+  p.offset = numberAttribute(var, "add_offset").value_or(0.0);
+  p.packed = isIntegerType(var) && (p.scale != 1.0 || p.offset != 0.0);
+  p.rawTypeName = var.getType().getName();
+  for (const char* att : {"_FillValue", "missing_value"}) {
+    try {
+      const auto atts = var.getAtts();
+      const auto it = atts.find(att);
+      if (it == atts.end()) continue;
+      const auto type = it->second.getType();
+      if (type == netCDF::ncChar || type == netCDF::ncString) continue;
+      std::vector<double> values(it->second.getAttLength());
+      it->second.getValues(values.data());
+      p.missingRaw.insert(p.missingRaw.end(), values.begin(), values.end());
+    } catch (const std::exception&) {
+    }
+  }
+  return p;
+}
+
+std::vector<double> readUnpacked(const netCDF::NcVar& var, const std::string& path,
+                                 const std::vector<size_t>& startIn,
+                                 const std::vector<size_t>& countIn) {
+  const std::string name = var.getName();
+  try {
+    std::vector<size_t> start = startIn, count = countIn;
+    if (count.empty()) {
+      count = fullCount(var);
+      start.assign(count.size(), 0);
+    }
+    size_t total = 1;
+    for (size_t c : count) total *= c;
+    std::vector<double> values(total);
+    if (total == 0) return values;
+    if (count.empty())
+      var.getVar(values.data());  // scalar
+    else
+      var.getVar(start, count, values.data());
+    const Packing p = packingOf(var);
+    for (double& x : values) {
+      bool missing = std::isnan(x);
+      for (double m : p.missingRaw)
+        if (x == m || (std::isnan(m) && std::isnan(x))) missing = true;
+      x = missing ? std::nan("") : x * p.scale + p.offset;
+    }
+    return values;
+  } catch (const DataError&) {
+    throw;
+  } catch (const std::exception& e) {
+    rethrow(path, name, e);
+  }
+}
+
+std::vector<long long> readInt64(const netCDF::NcVar& var, const std::string& path) {
+  try {
+    size_t total = 1;
+    for (size_t c : dimensionSizes(var)) total *= c;
+    std::vector<long long> values(total);
+    if (total > 0) var.getVar(values.data());
+    return values;
+  } catch (const std::exception& e) {
+    rethrow(path, var.getName(), e);
+  }
+}
+
+std::optional<double> readScalar(const netCDF::NcVar& var, const std::string& path) {
+  std::vector<size_t> start, count;
+  for (size_t i = 0; i < dimensionSizes(var).size(); ++i) {
+    start.push_back(0);
+    count.push_back(1);
+  }
+  std::vector<double> v = readUnpacked(var, path, start, count);
+  if (v.empty() || std::isnan(v.front())) return std::nullopt;
+  return v.front();
+}
+
+}  // namespace oceanrl

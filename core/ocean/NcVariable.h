@@ -1,0 +1,53 @@
+#pragma once
+
+#include <netcdf>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace oceanrl {
+
+// Thin, exception-translating helpers over netCDF-C++4. Every failure becomes DataError
+// naming the file and variable, so callers never see netCDF exceptions.
+
+// Opens `path` read-only; DataError for a missing, non-NetCDF or damaged file.
+std::unique_ptr<netCDF::NcFile> openNetcdf(const std::string& path);
+
+// The variable with the first matching name, else the first whose standard_name matches.
+std::optional<netCDF::NcVar> findVariable(const netCDF::NcFile& file,
+                                          const std::vector<std::string>& names,
+                                          const std::vector<std::string>& standardNames = {});
+std::optional<netCDF::NcVar> variableNamed(const netCDF::NcFile& file, const std::string& name);
+bool hasDimension(const netCDF::NcFile& file, const std::string& name);
+
+std::string textAttribute(const netCDF::NcVar& var, const std::string& name);
+std::optional<double> numberAttribute(const netCDF::NcVar& var, const std::string& name);
+std::vector<std::string> dimensionNames(const netCDF::NcVar& var);
+std::vector<size_t> dimensionSizes(const netCDF::NcVar& var);
+
+// How a variable is packed and which raw values mean "no data".
+struct Packing {
+  double scale = 1.0, offset = 0.0;
+  std::vector<double> missingRaw;  // _FillValue and missing_value, as raw (packed) values
+  bool packed = false;             // integer type with scale_factor/add_offset
+  std::string rawTypeName;
+};
+Packing packingOf(const netCDF::NcVar& var);
+
+// Reads the hyperslab (all of it when start/count are empty) and unpacks it: raw values equal
+// to _FillValue or missing_value, or NaN, become NaN; the rest become raw*scale + offset.
+// The comparison is on the raw value, so a fill that the packed type cannot hold (1e37 on
+// int16) simply never matches. `path` is only used in error messages.
+std::vector<double> readUnpacked(const netCDF::NcVar& var, const std::string& path,
+                                 const std::vector<size_t>& start = {},
+                                 const std::vector<size_t>& count = {});
+
+// Whole variable as int64 (for integer time axes: no detour through double).
+std::vector<long long> readInt64(const netCDF::NcVar& var, const std::string& path);
+
+// One scalar (or first element), unpacked; nullopt if missing/fill.
+std::optional<double> readScalar(const netCDF::NcVar& var, const std::string& path);
+
+bool isIntegerType(const netCDF::NcVar& var);
+
+}  // namespace oceanrl

@@ -1,0 +1,72 @@
+#pragma once
+
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+namespace oceanrl {
+
+// Tile coding as in Sutton's tiles3: n tilings over d dimensions, each dimension scaled
+// so one unit is one tile width; tiling t is displaced by t*(1, 3, 5, ...)/n of a tile
+// width (asymmetric offsets), so exactly n features are active for any state. Instead of
+// tiles3's hash table the tiles are indexed directly, which is collision-free and fast
+// for the few thousand tiles a region needs. The displacement is taken modulo one tile
+// width (as tiles3's tileswrap does), which gives the same tilings with smaller indices.
+//
+// Threading: immutable after construction; activeFeatures() is const and re-entrant.
+class TileCoder {
+ public:
+  struct Dimension {
+    double lo = 0.0;
+    double hi = 1.0;
+    int tiles = 8;      // tiles across [lo, hi]
+    bool wrap = false;  // periodic (heading): tile tiles-1 neighbours tile 0
+  };
+
+  TileCoder() = default;
+  TileCoder(int tilings, std::vector<Dimension> dims);
+
+  int numTilings() const { return tilings_; }
+  int numDimensions() const { return static_cast<int>(dims_.size()); }
+  const std::vector<Dimension>& dimensions() const { return dims_; }
+  // Features per action: tilings * tiles per tiling.
+  int numFeatures() const { return tilings_ * tilesPerTiling_; }
+
+  // Writes the numTilings() active feature indices for `state` (numDimensions() values).
+  // Values outside [lo, hi] are clamped to the edge tiles (non-wrapping dimensions).
+  void activeFeatures(const double* state, int* out) const {
+    const int nd = static_cast<int>(dims_.size());
+    int q[kMaxDims];
+    for (int k = 0; k < nd; ++k) {
+      double s = (state[k] - dims_[k].lo) * scale_[k];  // in units of 1/n tile
+      if (dims_[k].wrap) {
+        s = std::fmod(s, period_[k]);
+        if (s < 0) s += period_[k];
+      } else {
+        s = s < 0.0 ? 0.0 : (s > maxQ_[k] ? maxQ_[k] : s);
+      }
+      q[k] = static_cast<int>(s);
+    }
+    for (int t = 0; t < tilings_; ++t) {
+      int index = t * tilesPerTiling_;
+      for (int k = 0; k < nd; ++k) {
+        int c = (q[k] + offset_[t * kMaxDims + k]) / tilings_;
+        if (dims_[k].wrap && c >= dims_[k].tiles) c -= dims_[k].tiles;
+        index += c * stride_[k];
+      }
+      out[t] = index;
+    }
+  }
+
+  static constexpr int kMaxDims = 6;
+
+ private:
+  int tilings_ = 0;
+  int tilesPerTiling_ = 0;
+  std::vector<Dimension> dims_;
+  std::vector<double> scale_, maxQ_, period_;
+  std::vector<int> stride_;
+  std::vector<int> offset_;  // [t * kMaxDims + k] = t * (2k + 1) mod n, in 1/n tile units
+};
+
+}  // namespace oceanrl

@@ -1,0 +1,131 @@
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "ocean/FlowField.h"
+#include "rl/Rng.h"
+#include "rl/SarsaLambda.h"
+#include "rl/TileCoder.h"
+#include "sim/Environment.h"
+#include "sim/Settings.h"
+
+namespace oceanrl {
+
+struct EpisodeStats {
+  int episode = 0;  // 1-based
+  int steps = 0;
+  double ret = 0.0;  // undiscounted sum of rewards
+  bool reachedGoal = false;
+  Vec2 endXY;
+  LonLat end;
+};
+
+// One point of a path: the state after `step` steps.
+struct PathPoint {
+  int step = 0;
+  double elapsed = 0.0;  // seconds since the start of the mission
+  double x = 0.0, y = 0.0;
+  LonLat position;
+  double heading = 0.0;  // radians, counter-clockwise from east
+  int action = -1;       // the action that led here (-1 at the start)
+  double speedThroughWater = 0.0;  // m/s commanded by that action
+};
+
+struct RolloutResult {
+  std::vector<PathPoint> path;
+  int steps = 0;
+  double ret = 0.0;
+  bool reachedGoal = false;
+  double travelTime = 0.0;  // seconds
+};
+
+// Runs SARSA(lambda) episodes on one Environment: the training loop of the program, shared
+// by the command line, the app's worker thread and the sweeps.
+//
+// Threading: a Trainer lives on one thread. The only cross-thread entry is the cancel flag
+// passed to run(), read once per episode. Views get copies (EpisodeStats, paths), never
+// pointers into the learner.
+class Trainer {
+ public:
+  Trainer(std::shared_ptr<const FlowField> field, const RunSettings& settings);
+
+  const RunSettings& settings() const { return settings_; }
+  const Environment& environment() const { return env_; }
+  const TileCoder& tileCoder() const { return coder_; }
+  const SarsaLambda& learner() const { return learner_; }
+  SarsaLambda& learner() { return learner_; }
+  int episodesDone() const { return episodes_; }
+  std::int64_t totalSteps() const { return totalSteps_; }
+
+  // One epsilon-greedy learning episode from the start. With `path`, the visited points
+  // are written there (cleared first; its capacity is reserved once).
+  EpisodeStats runEpisode(std::vector<PathPoint>* path = nullptr);
+
+  // Runs until settings().learner.episodes episodes are done in total or `cancel` is set.
+  void run(const std::function<void(const EpisodeStats&)>& onEpisode = {},
+           const std::atomic<bool>* cancel = nullptr);
+
+  // The greedy policy from the start: no exploration, no learning, ties go to the lowest
+  // action index so the path is a pure function of the weights.
+  RolloutResult greedyRollout() const;
+
+  // Policy overlays at a state (heading and elapsed time matter only if they are tiled).
+  int greedyAction(const AgentState& s) const;
+  double stateValue(const AgentState& s) const;  // max over actions
+
+  void features(const AgentState& s, int* out) const {
+    double v[TileCoder::kMaxDims];
+    int k = 0;
+    v[k++] = s.x;
+    v[k++] = s.y;
+    if (tileHeading_) v[k++] = s.heading;
+    if (tileTime_) v[k++] = s.elapsed;
+    coder_.activeFeatures(v, out);
+  }
+
+  static constexpr int kMaxTilings = 64;
+
+ private:
+  int chooseAction(const double* q) {
+    if (rng_.uniform() < epsilon_) return rng_.below(kNumActions);
+    int best = 0, ties = 1;
+    for (int a = 1; a < kNumActions; ++a) {
+      if (q[a] > q[best]) {
+        best = a;
+        ties = 1;
+      } else if (q[a] == q[best] && rng_.below(++ties) == 0) {
+        best = a;
+      }
+    }
+    return best;
+  }
+  static int argmaxFirst(const double* q) {
+    int best = 0;
+    for (int a = 1; a < kNumActions; ++a)
+      if (q[a] > q[best]) best = a;
+    return best;
+  }
+  PathPoint pointOf(const Environment& env, int step, int action) const;
+
+  RunSettings settings_;
+  Environment env_;
+  TileCoder coder_;
+  SarsaLambda learner_;
+  Rng rng_;
+  double epsilon_;
+  int maxSteps_;
+  bool tileHeading_ = false;
+  bool tileTime_ = false;
+  int episodes_ = 0;
+  std::int64_t totalSteps_ = 0;
+};
+
+// The tile coder a run uses: (x, y) over the field's region, plus heading (incremental
+// heading mode or tileHeading) and elapsed time (tileTime) when asked for.
+TileCoder makeTileCoder(const FlowField& field, const RunSettings& settings);
+
+}  // namespace oceanrl

@@ -1,0 +1,172 @@
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "ocean/FlowField.h"
+#include "sim/Settings.h"
+
+namespace oceanrl {
+
+// A mission or vehicle setting that cannot work (start on land, goal outside the region,
+// ...). The message names the setting and what was expected.
+class SettingsError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Mission in the field's metric plane.
+struct MissionXY {
+  Vec2 start;
+  Vec2 goal;
+  double goalRadius = 0.0;  // metres
+  double distance = 0.0;    // start-goal, metres
+};
+
+// Resolves lon/lat to metres and checks that start and goal are in open water inside the
+// region and that the goal radius is positive. Throws SettingsError.
+MissionXY resolveMission(const FlowField& field, const MissionSettings& mission);
+
+struct AgentState {
+  double x = 0.0, y = 0.0;  // metres, local plane
+  double heading = 0.0;     // radians, counter-clockwise from east
+  double elapsed = 0.0;     // seconds since the episode started
+};
+
+struct StepOutcome {
+  double reward = 0.0;
+  bool terminal = false;     // goal reached, or blocked under ObstacleRule::EndEpisode
+  bool reachedGoal = false;
+  bool blocked = false;      // the step would have entered land or left the region
+};
+
+// The paper's seven actions (v, dphi) in their order.
+inline constexpr int kNumActions = 7;
+
+// The world of paper Eq. 1-2 and 7: a unicycle AUV in a current field. Hot path: step()
+// is inline, allocation-free and non-virtual.
+//
+// Threading: one Environment per thread; the FlowField it points to is shared read-only.
+class Environment {
+ public:
+  Environment(std::shared_ptr<const FlowField> field, const RunSettings& settings);
+
+  void reset();
+  const AgentState& state() const { return state_; }
+  void setState(const AgentState& s) { state_ = s; }
+  const MissionXY& mission() const { return mission_; }
+  const FlowField& field() const { return *field_; }
+  const VehicleSettings& vehicle() const { return vehicle_; }
+  double actionSpeed(int a) const { return speed_[a]; }
+  double actionTurn(int a) const { return turn_[a]; }
+  double distanceToGoal() const {
+    return std::hypot(mission_.goal.x - state_.x, mission_.goal.y - state_.y);
+  }
+
+  // Current at (x, y) at elapsed time t of the episode (fixed hour or time-varying).
+  Vec2 current(double x, double y, double elapsed) const {
+    if (!timeVarying_) return field_->velocity(x, y, timeIndex_);
+    double t = startOffset_ + elapsed;
+    if (loop_ && span_ > 0.0) t = std::fmod(t, span_);
+    return field_->velocityAtElapsed(x, y, t);
+  }
+
+  StepOutcome step(int action) {
+    const double v = speed_[action];
+    const double h = vehicle_.dt / vehicle_.rk4Substeps;
+    double x = state_.x, y = state_.y, t = state_.elapsed;
+    double phi = state_.heading;
+    bool blocked = false;
+    if (goalRelative_) {
+      // Commanded heading = goal bearing (Eq. 2) + dphi, held for the step; rotation by
+      // precomputed cos/sin keeps trigonometry out of the loop.
+      const double ex = mission_.goal.x - x, ey = mission_.goal.y - y;
+      const double inv = 1.0 / std::max(std::hypot(ex, ey), 1e-9);
+      const double bx = ex * inv, by = ey * inv;
+      const double hx = bx * cosTurn_[action] - by * sinTurn_[action];
+      const double hy = bx * sinTurn_[action] + by * cosTurn_[action];
+      const double tx = v * hx, ty = v * hy;
+      for (int s = 0; s < vehicle_.rk4Substeps && !blocked; ++s) {
+        const Vec2 k1 = current(x, y, t);
+        const Vec2 k2 = current(x + 0.5 * h * (tx + k1.x), y + 0.5 * h * (ty + k1.y), t + 0.5 * h);
+        const Vec2 k3 = current(x + 0.5 * h * (tx + k2.x), y + 0.5 * h * (ty + k2.y), t + 0.5 * h);
+        const Vec2 k4 = current(x + h * (tx + k3.x), y + h * (ty + k3.y), t + h);
+        const double nx = x + h * (tx + (k1.x + 2.0 * k2.x + 2.0 * k3.x + k4.x) / 6.0);
+        const double ny = y + h * (ty + (k1.y + 2.0 * k2.y + 2.0 * k3.y + k4.y) / 6.0);
+        blocked = !field_->isWater(0.5 * (x + nx), 0.5 * (y + ny)) || !field_->isWater(nx, ny);
+        x = nx;
+        y = ny;
+        t += h;
+      }
+      phi = std::atan2(hy, hx);
+    } else {
+      // Incremental heading: the turn dphi is spread over the step (omega = dphi / dt) and
+      // integrated with the position.
+      const double omega = turn_[action] / vehicle_.dt;
+      for (int s = 0; s < vehicle_.rk4Substeps && !blocked; ++s) {
+        const double c0 = std::cos(phi), s0 = std::sin(phi);
+        const double cm = std::cos(phi + 0.5 * h * omega), sm = std::sin(phi + 0.5 * h * omega);
+        const double c1 = std::cos(phi + h * omega), s1 = std::sin(phi + h * omega);
+        const Vec2 k1 = current(x, y, t);
+        const Vec2 k2 = current(x + 0.5 * h * (v * c0 + k1.x), y + 0.5 * h * (v * s0 + k1.y),
+                                t + 0.5 * h);
+        const Vec2 k3 = current(x + 0.5 * h * (v * cm + k2.x), y + 0.5 * h * (v * sm + k2.y),
+                                t + 0.5 * h);
+        const Vec2 k4 = current(x + h * (v * cm + k3.x), y + h * (v * sm + k3.y), t + h);
+        const double nx = x + h * (v * (c0 + 4.0 * cm + c1) + k1.x + 2.0 * k2.x + 2.0 * k3.x + k4.x) / 6.0;
+        const double ny = y + h * (v * (s0 + 4.0 * sm + s1) + k1.y + 2.0 * k2.y + 2.0 * k3.y + k4.y) / 6.0;
+        blocked = !field_->isWater(0.5 * (x + nx), 0.5 * (y + ny)) || !field_->isWater(nx, ny);
+        x = nx;
+        y = ny;
+        t += h;
+        phi += h * omega;
+      }
+      phi = std::remainder(phi, 2.0 * kPi);
+    }
+
+    StepOutcome out;
+    state_.elapsed += vehicle_.dt;
+    state_.heading = phi;
+    if (blocked) {
+      out.blocked = true;
+      out.reward = kStepReward;
+      out.terminal = obstacleEnds_;
+      return out;
+    }
+    state_.x = x;
+    state_.y = y;
+    const double gx = mission_.goal.x - x, gy = mission_.goal.y - y;
+    if (gx * gx + gy * gy <= goalRadius2_) {
+      out.reward = kGoalReward;
+      out.terminal = true;
+      out.reachedGoal = true;
+    } else {
+      out.reward = kStepReward;
+    }
+    return out;
+  }
+
+  static constexpr double kGoalReward = 100.0;
+  static constexpr double kStepReward = -0.1;
+
+ private:
+  std::shared_ptr<const FlowField> field_;
+  VehicleSettings vehicle_;
+  MissionXY mission_;
+  AgentState state_;
+  double goalRadius2_ = 0.0;
+  std::array<double, kNumActions> speed_{}, turn_{}, cosTurn_{}, sinTurn_{};
+  bool goalRelative_ = true;
+  bool obstacleEnds_ = false;
+  bool timeVarying_ = false;
+  bool loop_ = false;
+  int timeIndex_ = 0;
+  double startOffset_ = 0.0;  // seconds from the field's first time to the start hour
+  double span_ = 0.0;         // seconds from the first to the last model time
+};
+
+}  // namespace oceanrl

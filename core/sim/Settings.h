@@ -1,0 +1,84 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "ocean/Projection.h"
+
+namespace oceanrl {
+
+// Every setting of a run, with its default, in one place. Defaults reproduce Padrao et al.
+// (8 tilings of 8x8, 2000 episodes, epsilon 0.15, alpha 0.7, lambda 0.9) on the bundled
+// Southern California Bight field with an EcoMapper-class AUV.
+
+enum class HeadingMode { GoalRelative, Incremental };
+enum class ObstacleRule { Stay, EndEpisode };
+enum class PastLastTime { Hold, Loop };
+
+struct DataSettings {
+  std::string path = "data/caroms_scb_san_pedro_bay_surface_20220101.nc";
+  bool surface = true;
+  double depthMetres = 0.0;  // used when !surface, positive down
+  int timeIndex = 0;         // the model hour used when !timeVarying, and the start hour
+  bool timeVarying = false;  // currents linear in time between model steps
+  PastLastTime pastLastTime = PastLastTime::Hold;
+};
+
+struct MissionSettings {
+  // West of Santa Catalina Island to the San Pedro Channel east of it: the straight line
+  // crosses the island, so the vehicle has to route north or south of it.
+  LonLat start{-118.70, 33.38};
+  LonLat goal{-118.17, 33.36};
+  double goalRadiusMetres = 0.0;     // > 0 overrides the fraction
+  double goalRadiusFraction = 0.10;  // of the start-goal distance (paper Eq. 7, c)
+};
+
+struct VehicleSettings {
+  double vmax = 1.0;        // m/s; EcoMapper cruises at about 2 knots
+  double dt = 300.0;        // s per decision step (5 minutes, 300 m at full speed)
+  double turnDegrees = 30.0;  // dphi of the turning actions
+  int rk4Substeps = 1;      // RK4 sub-steps per decision step
+  HeadingMode headingMode = HeadingMode::GoalRelative;
+};
+
+struct EnvironmentSettings {
+  int maxSteps = 3000;  // episode step limit (250 h of vehicle time at dt = 300 s)
+  ObstacleRule obstacleRule = ObstacleRule::Stay;  // a step into land or out of the region
+};
+
+struct LearnerSettings {
+  int episodes = 2000;
+  double epsilon = 0.15;
+  double alpha = 0.7;   // shared across tilings: each weight moves alpha / tilings
+  double lambda = 0.9;
+  double gamma = 1.0;   // episodic task, undiscounted: the return counts steps
+  std::uint64_t seed = 1;
+  int tilings = 8;
+  int tiles = 8;               // tiles per dimension
+  bool tileHeading = false;    // add heading as a dimension (always on in incremental mode)
+  bool tileTime = false;       // add elapsed time as a dimension (time-varying runs)
+  int timeTiles = 8;
+};
+
+struct RunSettings {
+  DataSettings data;
+  MissionSettings mission;
+  VehicleSettings vehicle;
+  EnvironmentSettings environment;
+  LearnerSettings learner;
+
+  // Every problem with the values, one message each naming the setting and its valid
+  // range; empty when the settings are usable.
+  std::vector<std::string> validate() const;
+};
+
+const char* toString(HeadingMode m);
+const char* toString(ObstacleRule r);
+const char* toString(PastLastTime p);
+// Parse the names above; return false for an unknown name.
+bool parseHeadingMode(const std::string& s, HeadingMode* out);
+bool parseObstacleRule(const std::string& s, ObstacleRule* out);
+bool parsePastLastTime(const std::string& s, PastLastTime* out);
+
+}  // namespace oceanrl

@@ -1,0 +1,33 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Core tests link only the engine: no Qt at all.
+file(GLOB OCEANRL_CORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
+add_executable(oceanrl_core_tests ${OCEANRL_CORE_TEST_SOURCES})
+target_link_libraries(oceanrl_core_tests PRIVATE oceanrl_core GTest::gtest GTest::gtest_main)
+target_compile_definitions(oceanrl_core_tests PRIVATE
+  OCEANRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(oceanrl_core_tests DISCOVERY_TIMEOUT 60)
+
+# Command-line tests run the real executable as a user would.
+file(GLOB OCEANRL_CLI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+if(OCEANRL_CLI_TEST_SOURCES)
+  add_executable(oceanrl_cli_tests ${OCEANRL_CLI_TEST_SOURCES})
+  target_link_libraries(oceanrl_cli_tests PRIVATE oceanrl_core GTest::gtest GTest::gtest_main)
+  target_compile_definitions(oceanrl_cli_tests PRIVATE
+    OCEANRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" OCEANRL_EXE="$<TARGET_FILE:oceanrl>")
+  add_dependencies(oceanrl_cli_tests oceanrl)
+  gtest_discover_tests(oceanrl_cli_tests DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+endif()
+
+# UI tests run offscreen.
+file(GLOB OCEANRL_UI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ui/*.cpp)
+if(OCEANRL_UI_TEST_SOURCES)
+  add_executable(oceanrl_ui_tests ${OCEANRL_UI_TEST_SOURCES})
+  target_link_libraries(oceanrl_ui_tests PRIVATE oceanrl_ui Qt6::Test GTest::gtest)
+  target_compile_definitions(oceanrl_ui_tests PRIVATE
+    OCEANRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(oceanrl_ui_tests DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+endif()
