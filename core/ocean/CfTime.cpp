@@ -57,15 +57,33 @@ struct Scanner {
 
 std::int64_t nanosecondsForUnit(const std::string& unit) {
   static const std::pair<const char*, std::int64_t> kUnits[] = {
-      {"nanoseconds", 1},        {"nanosecond", 1},         {"ns", 1},
-      {"microseconds", 1000},    {"microsecond", 1000},     {"us", 1000},
-      {"milliseconds", 1000000}, {"millisecond", 1000000},  {"msec", 1000000},
-      {"ms", 1000000},           {"seconds", 1000000000LL}, {"second", 1000000000LL},
-      {"secs", 1000000000LL},    {"sec", 1000000000LL},     {"s", 1000000000LL},
-      {"minutes", 60000000000LL}, {"minute", 60000000000LL}, {"mins", 60000000000LL},
-      {"min", 60000000000LL},    {"hours", 3600000000000LL}, {"hour", 3600000000000LL},
-      {"hrs", 3600000000000LL},  {"hr", 3600000000000LL},   {"h", 3600000000000LL},
-      {"days", 86400000000000LL}, {"day", 86400000000000LL}, {"d", 86400000000000LL},
+      {"nanoseconds", 1},
+      {"nanosecond", 1},
+      {"ns", 1},
+      {"microseconds", 1000},
+      {"microsecond", 1000},
+      {"us", 1000},
+      {"milliseconds", 1000000},
+      {"millisecond", 1000000},
+      {"msec", 1000000},
+      {"ms", 1000000},
+      {"seconds", 1000000000LL},
+      {"second", 1000000000LL},
+      {"secs", 1000000000LL},
+      {"sec", 1000000000LL},
+      {"s", 1000000000LL},
+      {"minutes", 60000000000LL},
+      {"minute", 60000000000LL},
+      {"mins", 60000000000LL},
+      {"min", 60000000000LL},
+      {"hours", 3600000000000LL},
+      {"hour", 3600000000000LL},
+      {"hrs", 3600000000000LL},
+      {"hr", 3600000000000LL},
+      {"h", 3600000000000LL},
+      {"days", 86400000000000LL},
+      {"day", 86400000000000LL},
+      {"d", 86400000000000LL},
   };
   for (const auto& [name, ns] : kUnits)
     if (unit == name) return ns;
@@ -161,8 +179,8 @@ CfTimeUnits parseCfTimeUnits(const std::string& unitsText, const std::string& ca
   Scanner s{std::string_view(units).substr(since + 7)};
   s.skipSpaces();
   bool negativeYear = s.literal('-');
-  if (!s.integer(out.year, 5) || !s.literal('-') || !s.integer(out.month, 2) ||
-      !s.literal('-') || !s.integer(out.day, 2))
+  if (!s.integer(out.year, 5) || !s.literal('-') || !s.integer(out.month, 2) || !s.literal('-') ||
+      !s.integer(out.day, 2))
     badUnits(unitsText, variableName, "reference date is not YYYY-MM-DD");
   if (negativeYear) out.year = -out.year;
   if (out.month < 1 || out.month > 12 || out.day < 1 || out.day > 31)
@@ -262,7 +280,7 @@ std::string isoUtc(double unixSeconds) {
   const std::int64_t d = doy - (153 * mp + 2) / 5 + 1;
   const std::int64_t m = mp < 10 ? mp + 3 : mp - 9;
   y += m <= 2;
-  char buffer[48];
+  char buffer[96];
   std::snprintf(buffer, sizeof buffer, "%04lld-%02lld-%02lldT%02lld:%02lld:%02lldZ",
                 static_cast<long long>(y), static_cast<long long>(m), static_cast<long long>(d),
                 static_cast<long long>(sod / 3600), static_cast<long long>(sod / 60 % 60),

@@ -16,7 +16,7 @@ struct CfTimeUnits {
   CfCalendar calendar = CfCalendar::kGregorian;
   // Reference date as written, in the file's calendar.
   int year = 1970, month = 1, day = 1;
-  double secondOfDay = 0.0;      // hh:mm:ss(.fff)
+  double secondOfDay = 0.0;       // hh:mm:ss(.fff)
   double utcOffsetSeconds = 0.0;  // "+hh:mm" suffix; subtract to get UTC
 };
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <memory>
 #include <netcdf>
 #include <optional>
 #include <string>

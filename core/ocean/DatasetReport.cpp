@@ -1,0 +1,101 @@
+#include "ocean/DatasetReport.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "ocean/CfTime.h"
+
+namespace oceanrl {
+namespace {
+
+std::string fmt(const char* format, double a) {
+  char text[64];
+  std::snprintf(text, sizeof text, format, a);
+  return text;
+}
+
+std::string lonText(double lon) { return fmt("%.3f", std::fabs(lon)) + (lon < 0 ? "W" : "E"); }
+std::string latText(double lat) { return fmt("%.3f", std::fabs(lat)) + (lat < 0 ? "S" : "N"); }
+
+std::string durationText(double seconds) {
+  if (std::fabs(seconds - std::round(seconds / 86400) * 86400) < 1 && seconds >= 86400)
+    return fmt("%g day(s)", std::round(seconds / 86400));
+  if (seconds >= 3600) return fmt("%.4g h", seconds / 3600.0);
+  return fmt("%.4g s", seconds);
+}
+
+}  // namespace
+
+std::string describeDataset(const DatasetInfo& info, const FlowField& field) {
+  std::ostringstream out;
+  out << "File:        " << info.path << "\n";
+  out << "Data family: " << info.family << "\n";
+  out << "Velocities:  " << info.uVariable << " / " << info.vVariable << " (" << info.velocityFrame
+      << ")\n";
+  out << "Native grid: " << info.nativeNx << " x " << info.nativeNy << " points\n";
+  out << "Region:      lon " << lonText(info.lonMin) << " .. " << lonText(info.lonMax) << ", lat "
+      << latText(info.latMin) << " .. " << latText(info.latMax) << "\n";
+  out << "Field grid:  " << field.nx() << " x " << field.ny() << " nodes, "
+      << fmt("%.0f", field.dx()) << " x " << fmt("%.0f", field.dy()) << " m ("
+      << fmt("%.1f", (field.xMax() - field.xMin()) / 1000) << " x "
+      << fmt("%.1f", (field.yMax() - field.yMin()) / 1000) << " km)\n";
+  out << "Vertical:    " << info.verticalKind;
+  if (!info.levels.empty()) {
+    out << ", " << info.levels.size() << (info.verticalKind == "s-levels" ? " s-levels" : " levels")
+        << ":";
+    const size_t shown = std::min<size_t>(info.levels.size(), 12);
+    for (size_t k = 0; k < shown; ++k) out << " " << fmt("%g", info.levels[k]);
+    if (shown < info.levels.size()) out << " ...";
+    if (info.verticalKind != "s-levels") out << " m";
+  }
+  out << "\n";
+  out << "Depth:       " << (info.depthInterpolation ? "--depth M available" : "surface only")
+      << (info.depthNote.empty() ? "" : " (" + info.depthNote + ")") << "\n";
+  out << "Times:       " << info.times.size();
+  if (!info.times.empty()) {
+    out << ", first " << isoUtc(info.times.front()) << ", last " << isoUtc(info.times.back());
+    if (info.times.size() > 1)
+      out << ", step "
+          << durationText((info.times.back() - info.times.front()) /
+                          static_cast<double>(info.times.size() - 1));
+  }
+  out << "\n";
+  if (!info.timeUnits.empty())
+    out << "Time units:  \"" << info.timeUnits << "\", calendar " << info.calendar << "\n";
+  out << "Land/no data: " << fmt("%.1f", 100.0 * field.landFraction()) << "% of nodes\n";
+  double lo = -1, hi = 0;
+  for (int t = 0; t < field.nt(); ++t)
+    for (int j = 0; j < field.ny(); ++j)
+      for (int i = 0; i < field.nx(); ++i)
+        if (field.waterNode(j, i)) {
+          const double s = std::hypot(field.u(t, j, i), field.v(t, j, i));
+          lo = lo < 0 ? s : std::min(lo, s);
+          hi = std::max(hi, s);
+        }
+  out << "Speed:       ";
+  if (lo < 0)
+    out << "no water nodes\n";
+  else
+    out << fmt("%.3f", lo) << " .. " << fmt("%.3f", hi) << " m/s (" << field.origin().verticalLabel
+        << ")\n";
+  if (!info.notes.empty()) {
+    out << "Notes:\n";
+    for (const auto& note : info.notes) out << "  - " << note << "\n";
+  }
+  return out.str();
+}
+
+std::string describePoint(const FlowField& field, LonLat where) {
+  const std::string at = lonText(where.lon) + " " + latText(where.lat);
+  const Vec2 p = field.projection().toXY(where);
+  if (!field.inside(p.x, p.y)) return "outside the region: " + at;
+  if (!field.isWater(p.x, p.y)) return "land / no data at " + at;
+  const Vec2 c = field.velocity(p.x, p.y, 0);
+  return "u = " + fmt("%.3f", c.x) + " m/s east, v = " + fmt("%.3f", c.y) + " m/s north, speed " +
+         fmt("%.3f", std::hypot(c.x, c.y)) + " m/s at " + at +
+         (field.times().empty() ? "" : " (" + isoUtc(field.times().front()) + ")");
+}
+
+}  // namespace oceanrl

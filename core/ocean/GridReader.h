@@ -1,0 +1,35 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "ocean/OceanReader.h"
+
+namespace oceanrl {
+
+// Regular-grid family: 1-D or 2-D lon/lat, optional depth axis (positive down), optional time.
+// Covers CF-style products (GLORYS, HYCOM/RTOFS, regridded CA ROMS, HF radar, SFBOFS
+// regulargrid) and post-processed z-level files on projected grids (Arctic-20km), whose
+// x/y velocities are rotated to east/north with the grid angle taken from lon/lat.
+class GridReader : public OceanReader {
+ public:
+  // Throws DataError when the file has no recognisable velocities or coordinates.
+  explicit GridReader(const std::string& path);
+  DatasetInfo info() const override { return info_; }
+  FlowField read(const SliceRequest& request) const override;
+
+ private:
+  std::string path_;
+  DatasetInfo info_;
+  std::string uName_, vName_, lonName_, latName_, maskName_;
+  bool gridRelative_ = false;  // velocities along the grid's x/y axes, not east/north
+  bool lonLat2d_ = false;
+  int nx_ = 0, ny_ = 0, nt_ = 1, nz_ = 0;
+  // Position of each role in the velocity variable's dimensions (-1 = absent).
+  int timeAxis_ = -1, depthAxis_ = -1;
+  size_t rank_ = 0;
+  std::vector<double> depths_;   // positive down, ascending
+  std::vector<int> depthOrder_;  // file level index for each entry of depths_
+};
+
+}  // namespace oceanrl

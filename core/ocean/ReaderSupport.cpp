@@ -1,0 +1,97 @@
+#include "ocean/ReaderSupport.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "ocean/CfTime.h"
+#include "ocean/NcVariable.h"
+
+namespace oceanrl::detail {
+
+std::vector<double> readTimeAxis(const netCDF::NcVar& timeVar, const std::string& path,
+                                 std::string& units, std::string& calendar) {
+  const std::string name = timeVar.getName();
+  units = textAttribute(timeVar, "units");
+  calendar = textAttribute(timeVar, "calendar");
+  CfTimeUnits parsed;
+  try {
+    parsed = parseCfTimeUnits(units, calendar, name);
+  } catch (const DataError& e) {
+    throw DataError(path + ": " + e.what());
+  }
+  std::vector<double> out;
+  // valid_min/valid_max are deliberately ignored: GLORYS declares valid_max equal to its
+  // first time, which would hide every later time.
+  if (timeVar.getType() == netCDF::ncInt64 || timeVar.getType() == netCDF::ncInt ||
+      timeVar.getType() == netCDF::ncShort) {
+    for (long long v : readInt64(timeVar, path))
+      out.push_back(cfToUnixSeconds(parsed, static_cast<std::int64_t>(v)));
+  } else {
+    for (double v : readUnpacked(timeVar, path)) {
+      if (!std::isfinite(v))
+        throw DataError(path + ": time variable '" + name + "' holds a missing value");
+      out.push_back(cfToUnixSeconds(parsed, v));
+    }
+  }
+  return out;
+}
+
+std::vector<int> selectTimes(const SliceRequest& request, int timeCount, const std::string& path) {
+  std::vector<int> out;
+  if (request.timeIndex) {
+    if (*request.timeIndex < 0 || *request.timeIndex >= timeCount)
+      throw DataError(path + ": time index " + std::to_string(*request.timeIndex) +
+                      " out of range (the file has " + std::to_string(timeCount) + " times)");
+    out.push_back(*request.timeIndex);
+  } else {
+    for (int t = 0; t < timeCount; ++t) out.push_back(t);
+  }
+  return out;
+}
+
+void checkIncreasing(const std::vector<double>& times, const std::string& path) {
+  for (size_t k = 1; k < times.size(); ++k)
+    if (!(times[k] > times[k - 1]))
+      throw DataError(path + ": model times are not strictly increasing (time " +
+                      std::to_string(k) + ")");
+}
+
+std::string verticalLabel(const SliceRequest& request) {
+  if (request.surface) return "surface";
+  char text[32];
+  std::snprintf(text, sizeof text, "%g m", request.depthMetres);
+  return text;
+}
+
+FieldOrigin makeOrigin(const DatasetInfo& info, const SliceRequest& request) {
+  FieldOrigin o;
+  o.path = info.path;
+  o.family = info.family;
+  o.uVariable = info.uVariable;
+  o.vVariable = info.vVariable;
+  o.surface = request.surface;
+  o.depthMetres = request.surface ? 0.0 : request.depthMetres;
+  o.verticalLabel = verticalLabel(request);
+  return o;
+}
+
+double interpolateInDepth(const double* depths, const double* values, int n, double target) {
+  if (n <= 0) return std::nan("");
+  if (target <= depths[0]) return values[0];
+  for (int k = 0; k + 1 < n; ++k) {
+    if (target > depths[k + 1]) continue;
+    if (target == depths[k + 1]) return values[k + 1];
+    if (!std::isfinite(values[k]) || !std::isfinite(values[k + 1])) return std::nan("");
+    const double w = (target - depths[k]) / (depths[k + 1] - depths[k]);
+    return values[k] + w * (values[k + 1] - values[k]);
+  }
+  return std::nan("");
+}
+
+std::string formatDegrees(double angleRadians) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.0f deg", angleRadians * 180.0 / kPi);
+  return text;
+}
+
+}  // namespace oceanrl::detail

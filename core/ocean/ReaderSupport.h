@@ -1,0 +1,41 @@
+#pragma once
+
+// Pieces shared by the grid and ROMS readers (not part of the public interface).
+
+#include <netcdf>
+#include <string>
+#include <vector>
+
+#include "ocean/FlowField.h"
+#include "ocean/OceanReader.h"
+
+namespace oceanrl::detail {
+
+// Decoded time axis of `timeVar` (int64 read as int64). Fills units/calendar.
+std::vector<double> readTimeAxis(const netCDF::NcVar& timeVar, const std::string& path,
+                                 std::string& units, std::string& calendar);
+
+// Time indices a request asks for; DataError when out of range.
+std::vector<int> selectTimes(const SliceRequest& request, int timeCount, const std::string& path);
+
+// Throws DataError unless times are strictly increasing (FlowField's contract).
+void checkIncreasing(const std::vector<double>& times, const std::string& path);
+
+// "surface" or "5 m".
+std::string verticalLabel(const SliceRequest& request);
+
+FieldOrigin makeOrigin(const DatasetInfo& info, const SliceRequest& request);
+
+// Value at depth `target` (m, positive down) from values at increasing depths. Shallower than
+// the first level: the first level's value. Deeper than the last level, or next to a level
+// without data: NaN ("below the deepest valid value").
+double interpolateInDepth(const double* depths, const double* values, int levelCount,
+                          double target);
+
+// Currents faster than this are treated as undeclared fill (HYCOM-style 1e30, netCDF default
+// fill 9.97e36): no real ocean current comes near it.
+inline constexpr double kImplausibleSpeed = 100.0;
+
+std::string formatDegrees(double angleRadians);
+
+}  // namespace oceanrl::detail

@@ -1,0 +1,42 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "ocean/OceanReader.h"
+
+namespace oceanrl {
+
+// Native ROMS output on the Arakawa C-grid (history, averages and "2ds" surface files).
+// u/v are averaged from their faces to rho points, masked, rotated from grid-relative to
+// east/north and, for --depth, interpolated between s-levels whose depths come from the
+// ROMS vertical transform. Positions are taken only from lon_rho/lat_rho.
+class RomsReader : public OceanReader {
+ public:
+  explicit RomsReader(const std::string& path);
+  DatasetInfo info() const override { return info_; }
+  FlowField read(const SliceRequest& request) const override;
+
+ private:
+  // East/north at rho points for one s-level (or the surface field) of one time.
+  void facesToRho(const std::vector<double>& uFaces, const std::vector<double>& vFaces,
+                  std::vector<double>& east, std::vector<double>& north) const;
+
+  std::string path_;
+  DatasetInfo info_;
+  std::string uName_, vName_, zetaName_;
+  int nx_ = 0, ny_ = 0;     // rho points
+  int xiU_ = 0, etaV_ = 0;  // u columns, v rows (cut-outs keep xi_u == xi_rho)
+  int nt_ = 1, ns_ = 0;     // ns_ == 0: surface-only variables (u_sur)
+  int timeAxis_ = -1;
+  int surfaceLevel_ = 0;
+  std::vector<double> lon_, lat_, maskRho_, maskU_, maskV_, angle_;
+  // Vertical transform (empty Cs_r when depth interpolation is unavailable).
+  std::vector<double> sRho_, csR_, h_;
+  double hc_ = 0.0;
+  int vtransform_ = 1;
+  bool fullColumn_ = false;  // the file holds every s-level down to the bottom
+  std::string depthMissing_;
+};
+
+}  // namespace oceanrl
