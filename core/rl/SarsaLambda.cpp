@@ -5,7 +5,7 @@
 namespace oceanrl {
 
 SarsaLambda::SarsaLambda(int numFeatures, int numActions, int activePerState, double alpha,
-                         double gamma, double lambda)
+                         double gamma, double lambda, double initialValue)
     : numActions_(numActions),
       active_(activePerState),
       stepPerWeight_(alpha / activePerState),
@@ -15,6 +15,7 @@ SarsaLambda::SarsaLambda(int numFeatures, int numActions, int activePerState, do
   if (numFeatures < 1 || numActions < 1 || activePerState < 1)
     throw std::invalid_argument("SarsaLambda needs features, actions and active features");
   live_.reserve(cells_.size());
+  for (Cell& c : cells_) c.base = initialValue / activePerState;
 }
 
 void SarsaLambda::renormalise() {

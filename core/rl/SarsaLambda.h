@@ -21,8 +21,9 @@ namespace oceanrl {
 // Threading: not thread-safe; owned by one Trainer on one thread.
 class SarsaLambda {
  public:
+  // Every q starts at initialValue (each weight at initialValue / activePerState).
   SarsaLambda(int numFeatures, int numActions, int activePerState, double alpha, double gamma,
-              double lambda);
+              double lambda, double initialValue = 0.0);
 
   int numActions() const { return numActions_; }
   int numWeights() const { return static_cast<int>(cells_.size()); }

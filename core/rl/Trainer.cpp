@@ -23,7 +23,7 @@ Trainer::Trainer(std::shared_ptr<const FlowField> field, const RunSettings& sett
       env_(field, settings),
       coder_(makeTileCoder(*field, settings)),
       learner_(coder_.numFeatures(), kNumActions, settings.learner.tilings, settings.learner.alpha,
-               settings.learner.gamma, settings.learner.lambda),
+               settings.learner.gamma, settings.learner.lambda, settings.learner.initialValue),
       rng_(settings.learner.seed),
       epsilon_(settings.learner.epsilon),
       maxSteps_(settings.environment.maxSteps) {

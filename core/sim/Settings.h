@@ -59,6 +59,9 @@ struct LearnerSettings {
   bool tileHeading = false;    // add heading as a dimension (always on in incremental mode)
   bool tileTime = false;       // add elapsed time as a dimension (time-varying runs)
   int timeTiles = 8;
+  // Initial q for every state and action. 0 as in the paper; the goal reward (100) makes
+  // it optimistic, which explores every action systematically and converges faster.
+  double initialValue = 0.0;
 };
 
 struct RunSettings {

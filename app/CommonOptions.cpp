@@ -1,0 +1,170 @@
+#include "CommonOptions.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <unistd.h>
+
+#include "ocean/OceanReader.h"
+#include "sim/Environment.h"
+
+namespace oceanrl::cli {
+namespace fs = std::filesystem;
+
+const std::set<std::string>& runValueOptions() {
+  static const std::set<std::string> k{
+      "data",   "depth",  "time-index",   "past-last-time", "start",     "goal",
+      "goal-radius", "goal-radius-fraction", "vmax", "dt", "turn", "substeps",
+      "heading-mode", "max-steps", "obstacle", "episodes", "epsilon", "alpha", "lambda",
+      "gamma",  "seed", "initial-value",   "tilings", "tiles", "time-tiles", "config"};
+  return k;
+}
+
+const std::set<std::string>& runSwitches() {
+  static const std::set<std::string> k{"surface", "time-varying", "tile-heading", "tile-time"};
+  return k;
+}
+
+void applyDataOptions(const Args& a, RunSettings* s) {
+  if (auto v = a.value("data")) s->data.path = *v;
+  if (a.has("surface") && a.has("depth")) throw UsageError("give either --surface or --depth, not both");
+  if (a.has("surface")) s->data.surface = true;
+  if (a.has("depth")) {
+    s->data.surface = false;
+    s->data.depthMetres = a.number("depth", 0.0);
+    if (s->data.depthMetres == 0.0) s->data.surface = true;
+  }
+  if (a.has("time-index") && a.has("time-varying"))
+    throw UsageError("give either --time-index or --time-varying; with --time-varying, "
+                     "--time-index is the start hour only through --config");
+  s->data.timeIndex = a.integer("time-index", s->data.timeIndex);
+  if (a.has("time-varying")) s->data.timeVarying = true;
+  if (auto v = a.value("past-last-time"))
+    if (!parsePastLastTime(*v, &s->data.pastLastTime))
+      throw UsageError("--past-last-time must be hold or loop, got '" + *v + "'");
+}
+
+void applyRunOptions(const Args& a, RunSettings* s) {
+  if (auto p = a.lonLat("start")) s->mission.start = *p;
+  if (auto p = a.lonLat("goal")) s->mission.goal = *p;
+  s->mission.goalRadiusMetres = a.number("goal-radius", s->mission.goalRadiusMetres);
+  s->mission.goalRadiusFraction = a.number("goal-radius-fraction", s->mission.goalRadiusFraction);
+  s->vehicle.vmax = a.number("vmax", s->vehicle.vmax);
+  s->vehicle.dt = a.number("dt", s->vehicle.dt);
+  s->vehicle.turnDegrees = a.number("turn", s->vehicle.turnDegrees);
+  s->vehicle.rk4Substeps = a.integer("substeps", s->vehicle.rk4Substeps);
+  if (auto v = a.value("heading-mode"))
+    if (!parseHeadingMode(*v, &s->vehicle.headingMode))
+      throw UsageError("--heading-mode must be goal-relative or incremental, got '" + *v + "'");
+  s->environment.maxSteps = a.integer("max-steps", s->environment.maxSteps);
+  if (auto v = a.value("obstacle"))
+    if (!parseObstacleRule(*v, &s->environment.obstacleRule))
+      throw UsageError("--obstacle must be stay or end, got '" + *v + "'");
+  s->learner.episodes = a.integer("episodes", s->learner.episodes);
+  s->learner.epsilon = a.number("epsilon", s->learner.epsilon);
+  s->learner.alpha = a.number("alpha", s->learner.alpha);
+  s->learner.lambda = a.number("lambda", s->learner.lambda);
+  s->learner.gamma = a.number("gamma", s->learner.gamma);
+  if (a.has("seed")) {
+    const double seed = a.number("seed", 0);
+    if (seed < 0 || seed != static_cast<double>(static_cast<std::uint64_t>(seed)))
+      throw UsageError("--seed expects a non-negative whole number");
+    s->learner.seed = static_cast<std::uint64_t>(seed);
+  }
+  s->learner.tilings = a.integer("tilings", s->learner.tilings);
+  s->learner.tiles = a.integer("tiles", s->learner.tiles);
+  s->learner.timeTiles = a.integer("time-tiles", s->learner.timeTiles);
+  s->learner.initialValue = a.number("initial-value", s->learner.initialValue);
+  if (a.has("tile-heading")) s->learner.tileHeading = true;
+  if (a.has("tile-time")) s->learner.tileTime = true;
+}
+
+std::string runOptionsHelp() {
+  const RunSettings d;
+  char buf[4096];
+  std::snprintf(
+      buf, sizeof buf,
+      "data:\n"
+      "  --data FILE.nc          current field (default: bundled Southern California Bight)\n"
+      "  --surface | --depth M   layer (default surface; M metres, positive down)\n"
+      "  --time-index N          model time to use (default 0)\n"
+      "  --time-varying          currents change with time, linear between model steps\n"
+      "  --past-last-time R      hold | loop after the last model time (default hold)\n"
+      "mission:\n"
+      "  --start LON,LAT         (default %.2f,%.2f)\n"
+      "  --goal LON,LAT          (default %.2f,%.2f)\n"
+      "  --goal-radius M         goal circle radius in metres (default: 10%% of the distance)\n"
+      "vehicle:\n"
+      "  --vmax V                speed through water, m/s (default %g)\n"
+      "  --dt S                  seconds per step (default %g)\n"
+      "  --turn DEG              heading change of a turning action (default %g)\n"
+      "  --substeps K            RK4 sub-steps per step (default %d)\n"
+      "  --heading-mode M        goal-relative | incremental (default goal-relative)\n"
+      "  --max-steps N           episode step limit (default %d)\n"
+      "  --obstacle R            stay | end: a step into land or out of the region (default stay)\n"
+      "learner:\n"
+      "  --episodes N            (default %d)\n"
+      "  --epsilon E             exploration rate in [0,1] (default %g)\n"
+      "  --alpha A               step size > 0, shared across tilings (default %g)\n"
+      "  --lambda L              trace decay in [0,1] (default %g)\n"
+      "  --gamma G               discount in [0,1] (default %g)\n"
+      "  --seed S                (default %llu)\n"
+      "  --tilings N --tiles M   tile coding: N tilings of MxM (default %d of %dx%d)\n"
+      "  --initial-value Q       initial action value (default 0; 100 is optimistic)\n"
+      "  --tile-heading          add heading as a tile-coding dimension\n"
+      "  --tile-time --time-tiles K   add elapsed time as a dimension (K tiles)\n"
+      "  --config FILE.json      settings from a run's config.json (flags override it)\n",
+      d.mission.start.lon, d.mission.start.lat, d.mission.goal.lon, d.mission.goal.lat,
+      d.vehicle.vmax, d.vehicle.dt, d.vehicle.turnDegrees, d.vehicle.rk4Substeps,
+      d.environment.maxSteps, d.learner.episodes, d.learner.epsilon, d.learner.alpha,
+      d.learner.lambda, d.learner.gamma, static_cast<unsigned long long>(d.learner.seed),
+      d.learner.tilings, d.learner.tiles, d.learner.tiles);
+  return buf;
+}
+
+std::string resolveDataPath(const std::string& path) {
+  std::error_code ec;
+  if (fs::exists(path, ec)) return path;
+  const fs::path name = fs::path(path).filename();
+  std::vector<fs::path> candidates;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path dir = exe.parent_path();
+    candidates = {dir / "data" / name, dir.parent_path() / "data" / name,
+                  dir.parent_path().parent_path() / "data" / name,
+                  dir.parent_path() / "share" / "oceanrl" / "data" / name};
+  }
+#ifdef OCEANRL_SOURCE_DIR
+  candidates.push_back(fs::path(OCEANRL_SOURCE_DIR) / "data" / name);
+#endif
+  for (const fs::path& c : candidates)
+    if (fs::exists(c, ec)) return c.string();
+  return path;  // the reader reports the missing file by the name the user gave
+}
+
+std::shared_ptr<const FlowField> loadField(const RunSettings& s) {
+  SliceRequest request;
+  request.surface = s.data.surface;
+  request.depthMetres = s.data.depthMetres;
+  request.timeIndex = std::nullopt;
+  return std::make_shared<const FlowField>(loadFlowField(resolveDataPath(s.data.path), request));
+}
+
+int reportFailure(const char* command) {
+  try {
+    throw;
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "oceanrl %s: %s\n(see `oceanrl %s --help`)\n", command, e.what(), command);
+    return 2;
+  } catch (const DataError& e) {
+    std::fprintf(stderr, "oceanrl %s: %s\n", command, e.what());
+    return 1;
+  } catch (const SettingsError& e) {
+    std::fprintf(stderr, "oceanrl %s: %s\n", command, e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "oceanrl %s: %s\n", command, e.what());
+    return 1;
+  }
+}
+
+}  // namespace oceanrl::cli

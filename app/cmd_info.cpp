@@ -1,0 +1,55 @@
+// `oceanrl info`: what a NetCDF file holds as the reader understood it.
+#include <cstdio>
+
+#include "Commands.h"
+#include "CommonOptions.h"
+#include "ocean/DatasetReport.h"
+#include "ocean/OceanReader.h"
+
+namespace oceanrl::cli {
+
+int runInfo(int argc, char** argv) {
+  try {
+    const Args args(argc, argv, 2, {"at", "depth", "time-index"}, {"surface", "help"});
+    if (args.has("help") || args.positional().empty()) {
+      std::printf(
+          "usage: oceanrl info FILE.nc [--at LON,LAT [--depth M | --surface] [--time-index N]]\n\n"
+          "Describes the file: data family, velocity variables, grid, region, depths, times,\n"
+          "land fraction and current speeds. With --at, prints the interpolated east and north\n"
+          "current at that point in m/s (or says it is land).\n");
+      return args.has("help") ? 0 : 2;
+    }
+    if (args.positional().size() > 1)
+      throw UsageError("give one file, got '" + args.positional()[1] + "' as well");
+    if (args.has("surface") && args.has("depth"))
+      throw UsageError("give either --surface or --depth, not both");
+    const std::string path = args.positional().front();
+    const auto reader = openOceanFile(path);
+    const DatasetInfo info = reader->info();
+    SliceRequest request;
+    request.surface = !args.has("depth") || args.number("depth", 0.0) == 0.0;
+    request.depthMetres = args.number("depth", 0.0);
+    if (request.depthMetres < 0) throw UsageError("--depth is in metres, positive down");
+    const int timeIndex = args.integer("time-index", 0);
+    if (timeIndex < 0 || timeIndex >= static_cast<int>(std::max<size_t>(info.times.size(), 1)))
+      throw UsageError("--time-index " + std::to_string(timeIndex) + " is out of range: the file has " +
+                       std::to_string(info.times.size()) + " time(s)");
+    request.timeIndex = timeIndex;
+    if (auto at = args.lonLat("at")) {
+      const FlowField field = reader->read(request);
+      std::printf("%s\n", describePoint(field, *at).c_str());
+      return 0;
+    }
+    if (args.has("depth") || args.has("time-index"))
+      throw UsageError("--depth, --surface and --time-index go with --at");
+    request.surface = true;
+    request.timeIndex = std::nullopt;
+    const FlowField field = reader->read(request);
+    std::printf("%s", describeDataset(info, field).c_str());
+    return 0;
+  } catch (...) {
+    return reportFailure("info");
+  }
+}
+
+}  // namespace oceanrl::cli

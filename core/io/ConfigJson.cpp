@@ -1,0 +1,198 @@
+#include "io/ConfigJson.h"
+
+#include <fstream>
+#include <set>
+
+#include "sim/Environment.h"
+
+namespace oceanrl {
+namespace {
+
+using nlohmann::json;
+
+json lonLat(LonLat p) { return json::array({p.lon, p.lat}); }
+
+class Reader {
+ public:
+  Reader(const json& j, std::string section) : j_(j), section_(std::move(section)) {
+    if (!j_.is_object()) fail("", "an object");
+  }
+  void number(const char* key, double* out) {
+    if (const json* v = get(key)) {
+      if (!v->is_number()) fail(key, "a number");
+      *out = v->get<double>();
+    }
+  }
+  void integer(const char* key, int* out) {
+    if (const json* v = get(key)) {
+      if (!v->is_number_integer()) fail(key, "a whole number");
+      *out = v->get<int>();
+    }
+  }
+  void seed(const char* key, std::uint64_t* out) {
+    if (const json* v = get(key)) {
+      if (!v->is_number_unsigned()) fail(key, "a non-negative whole number");
+      *out = v->get<std::uint64_t>();
+    }
+  }
+  void boolean(const char* key, bool* out) {
+    if (const json* v = get(key)) {
+      if (!v->is_boolean()) fail(key, "true or false");
+      *out = v->get<bool>();
+    }
+  }
+  void string(const char* key, std::string* out) {
+    if (const json* v = get(key)) {
+      if (!v->is_string()) fail(key, "a string");
+      *out = v->get<std::string>();
+    }
+  }
+  void lonLat(const char* key, LonLat* out) {
+    if (const json* v = get(key)) {
+      if (!v->is_array() || v->size() != 2 || !(*v)[0].is_number() || !(*v)[1].is_number())
+        fail(key, "[lon, lat] in degrees");
+      *out = {(*v)[0].get<double>(), (*v)[1].get<double>()};
+    }
+  }
+  template <typename E>
+  void choice(const char* key, E* out, bool (*parse)(const std::string&, E*), const char* names) {
+    std::string s;
+    string(key, &s);
+    if (!s.empty() && !parse(s, out)) fail(key, names);
+  }
+  // Call last: every key must have been read.
+  void finish() const {
+    for (const auto& item : j_.items())
+      if (!seen_.count(item.key()))
+        throw SettingsError("config: unknown setting '" + prefix() + item.key() + "'");
+  }
+
+ private:
+  const json* get(const char* key) {
+    seen_.insert(key);
+    const auto it = j_.find(key);
+    return it == j_.end() ? nullptr : &*it;
+  }
+  std::string prefix() const { return section_.empty() ? "" : section_ + "."; }
+  [[noreturn]] void fail(const std::string& key, const char* expected) const {
+    throw SettingsError("config: " + prefix() + key + " must be " + expected);
+  }
+  const json& j_;
+  std::string section_;
+  std::set<std::string> seen_;
+};
+
+}  // namespace
+
+json settingsToJson(const RunSettings& s) {
+  json j;
+  j["data"] = {{"path", s.data.path},
+               {"surface", s.data.surface},
+               {"depth_m", s.data.depthMetres},
+               {"time_index", s.data.timeIndex},
+               {"time_varying", s.data.timeVarying},
+               {"past_last_time", toString(s.data.pastLastTime)}};
+  j["mission"] = {{"start", lonLat(s.mission.start)},
+                  {"goal", lonLat(s.mission.goal)},
+                  {"goal_radius_m", s.mission.goalRadiusMetres},
+                  {"goal_radius_fraction", s.mission.goalRadiusFraction}};
+  j["vehicle"] = {{"vmax_mps", s.vehicle.vmax},
+                  {"dt_s", s.vehicle.dt},
+                  {"turn_deg", s.vehicle.turnDegrees},
+                  {"rk4_substeps", s.vehicle.rk4Substeps},
+                  {"heading_mode", toString(s.vehicle.headingMode)}};
+  j["environment"] = {{"max_steps", s.environment.maxSteps},
+                      {"obstacle_rule", toString(s.environment.obstacleRule)}};
+  j["learner"] = {{"episodes", s.learner.episodes}, {"epsilon", s.learner.epsilon},
+                  {"alpha", s.learner.alpha},       {"lambda", s.learner.lambda},
+                  {"gamma", s.learner.gamma},       {"seed", s.learner.seed},
+                  {"tilings", s.learner.tilings},   {"tiles", s.learner.tiles},
+                  {"tile_heading", s.learner.tileHeading},
+                  {"tile_time", s.learner.tileTime},
+                  {"time_tiles", s.learner.timeTiles},
+                  {"initial_value", s.learner.initialValue}};
+  return j;
+}
+
+RunSettings settingsFromJson(const json& j, const RunSettings& base) {
+  RunSettings s = base;
+  if (!j.is_object()) throw SettingsError("config: the top level must be a JSON object");
+  static const json kEmpty = json::object();
+  auto section = [&](const char* name) -> const json& {
+    const auto it = j.find(name);
+    return it == j.end() ? kEmpty : *it;
+  };
+  for (const char* name : {"data", "mission", "vehicle", "environment", "learner"})
+    if (j.contains(name) && !j[name].is_object())
+      throw SettingsError(std::string("config: ") + name + " must be an object");
+  {
+    Reader r(section("data"), "data");
+    r.string("path", &s.data.path);
+    r.boolean("surface", &s.data.surface);
+    r.number("depth_m", &s.data.depthMetres);
+    r.integer("time_index", &s.data.timeIndex);
+    r.boolean("time_varying", &s.data.timeVarying);
+    r.choice("past_last_time", &s.data.pastLastTime, parsePastLastTime, "\"hold\" or \"loop\"");
+    r.finish();
+  }
+  {
+    Reader r(section("mission"), "mission");
+    r.lonLat("start", &s.mission.start);
+    r.lonLat("goal", &s.mission.goal);
+    r.number("goal_radius_m", &s.mission.goalRadiusMetres);
+    r.number("goal_radius_fraction", &s.mission.goalRadiusFraction);
+    r.finish();
+  }
+  {
+    Reader r(section("vehicle"), "vehicle");
+    r.number("vmax_mps", &s.vehicle.vmax);
+    r.number("dt_s", &s.vehicle.dt);
+    r.number("turn_deg", &s.vehicle.turnDegrees);
+    r.integer("rk4_substeps", &s.vehicle.rk4Substeps);
+    r.choice("heading_mode", &s.vehicle.headingMode, parseHeadingMode,
+             "\"goal-relative\" or \"incremental\"");
+    r.finish();
+  }
+  {
+    Reader r(section("environment"), "environment");
+    r.integer("max_steps", &s.environment.maxSteps);
+    r.choice("obstacle_rule", &s.environment.obstacleRule, parseObstacleRule,
+             "\"stay\" or \"end\"");
+    r.finish();
+  }
+  {
+    Reader r(section("learner"), "learner");
+    r.integer("episodes", &s.learner.episodes);
+    r.number("epsilon", &s.learner.epsilon);
+    r.number("alpha", &s.learner.alpha);
+    r.number("lambda", &s.learner.lambda);
+    r.number("gamma", &s.learner.gamma);
+    r.seed("seed", &s.learner.seed);
+    r.integer("tilings", &s.learner.tilings);
+    r.integer("tiles", &s.learner.tiles);
+    r.boolean("tile_heading", &s.learner.tileHeading);
+    r.boolean("tile_time", &s.learner.tileTime);
+    r.integer("time_tiles", &s.learner.timeTiles);
+    r.number("initial_value", &s.learner.initialValue);
+    r.finish();
+  }
+  for (const auto& item : j.items()) {
+    static const std::set<std::string> kSections{"data", "mission", "vehicle", "environment",
+                                                 "learner", "version", "program"};
+    if (!kSections.count(item.key()))
+      throw SettingsError("config: unknown setting '" + item.key() + "'");
+  }
+  return s;
+}
+
+json readJsonFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw SettingsError("cannot open config file " + path);
+  try {
+    return json::parse(in);
+  } catch (const json::parse_error& e) {
+    throw SettingsError("config file " + path + " is not valid JSON: " + e.what());
+  }
+}
+
+}  // namespace oceanrl

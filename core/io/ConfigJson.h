@@ -1,0 +1,20 @@
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "sim/Settings.h"
+
+namespace oceanrl {
+
+// RunSettings <-> JSON, the format of config.json in every run folder and of --config.
+// Reading is strict: an unknown key or a value of the wrong type is a SettingsError naming
+// the key, so a typo in a study's config never runs silently with a default.
+nlohmann::json settingsToJson(const RunSettings& s);
+// Applies the keys present in `j` over `base` (missing keys keep base's values).
+RunSettings settingsFromJson(const nlohmann::json& j, const RunSettings& base = RunSettings{});
+// Reads a JSON file; throws SettingsError naming the file on I/O or parse errors.
+nlohmann::json readJsonFile(const std::string& path);
+
+}  // namespace oceanrl

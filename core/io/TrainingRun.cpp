@@ -1,0 +1,121 @@
+#include "io/TrainingRun.h"
+
+#include <algorithm>
+#include <chrono>
+
+#include "io/ConfigJson.h"
+#include "ocean/CfTime.h"
+
+#ifndef OCEANRL_VERSION
+#define OCEANRL_VERSION "0.1.0"
+#endif
+
+namespace oceanrl {
+
+TrainingRun::TrainingRun(std::shared_ptr<const FlowField> field, const RunSettings& settings)
+    : field_(field), trainer_(field, settings) {
+  episodes_.reserve(settings.learner.episodes);
+}
+
+void TrainingRun::train(const std::function<void(const TrainingRun&)>& progress,
+                        const std::atomic<bool>* cancel) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const int total = trainer_.settings().learner.episodes;
+  while (trainer_.episodesDone() < total) {
+    if (cancel && cancel->load(std::memory_order_relaxed)) break;
+    episodes_.push_back(trainer_.runEpisode());
+    if (progress) {
+      seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      progress(*this);
+    }
+  }
+  seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (cancel && cancel->load()) return;
+  greedy_ = trainer_.greedyRollout();
+}
+
+double TrainingRun::stepsPerSecond() const {
+  return seconds_ > 0 ? static_cast<double>(trainer_.totalSteps()) / seconds_ : 0.0;
+}
+
+double TrainingRun::meanStepsLast(int n) const {
+  if (episodes_.empty()) return 0.0;
+  const size_t k = std::min(episodes_.size(), static_cast<size_t>(n));
+  double sum = 0;
+  for (size_t i = episodes_.size() - k; i < episodes_.size(); ++i) sum += episodes_[i].steps;
+  return sum / static_cast<double>(k);
+}
+
+double TrainingRun::successRateLast(int n) const {
+  if (episodes_.empty()) return 0.0;
+  const size_t k = std::min(episodes_.size(), static_cast<size_t>(n));
+  size_t hits = 0;
+  for (size_t i = episodes_.size() - k; i < episodes_.size(); ++i) hits += episodes_[i].reachedGoal;
+  return static_cast<double>(hits) / static_cast<double>(k);
+}
+
+nlohmann::json fieldToJson(const FlowField& f) {
+  const FieldOrigin& o = f.origin();
+  const LonLat lo = f.projection().toLonLat({f.xMin(), f.yMin()});
+  const LonLat hi = f.projection().toLonLat({f.xMax(), f.yMax()});
+  return {{"path", o.path},
+          {"family", o.family},
+          {"u_variable", o.uVariable},
+          {"v_variable", o.vVariable},
+          {"layer", o.verticalLabel},
+          {"grid", {f.nx(), f.ny()}},
+          {"spacing_m", {f.dx(), f.dy()}},
+          {"lon_range", {lo.lon, hi.lon}},
+          {"lat_range", {lo.lat, hi.lat}},
+          {"times", f.nt()},
+          {"first_time", isoUtc(f.times().front())},
+          {"last_time", isoUtc(f.times().back())}};
+}
+
+nlohmann::json TrainingRun::summary() const {
+  const MissionXY& m = trainer_.environment().mission();
+  const RunSettings& s = settings();
+  int reached = 0;
+  std::int64_t steps = 0;
+  for (const EpisodeStats& e : episodes_) {
+    reached += e.reachedGoal;
+    steps += e.steps;
+  }
+  nlohmann::json j;
+  j["program"] = "oceanrl " OCEANRL_VERSION;
+  j["episodes"] = episodes_.size();
+  j["total_steps"] = steps;
+  j["training_time_s"] = seconds_;
+  j["steps_per_second"] = stepsPerSecond();
+  j["episodes_reaching_goal"] = reached;
+  j["mean_steps_last_100"] = meanStepsLast(100);
+  j["success_rate_last_100"] = successRateLast(100);
+  j["greedy"] = {{"reached_goal", greedy_.reachedGoal},
+                 {"steps", greedy_.steps},
+                 {"return", greedy_.ret},
+                 {"travel_time_s", greedy_.travelTime}};
+  j["mission"] = {{"start", {s.mission.start.lon, s.mission.start.lat}},
+                  {"goal", {s.mission.goal.lon, s.mission.goal.lat}},
+                  {"distance_m", m.distance},
+                  {"goal_radius_m", m.goalRadius}};
+  j["field"] = fieldToJson(*field_);
+  return j;
+}
+
+void TrainingRun::writeRunFolder(const OutputFolder& out) const {
+  writeEpisodesCsv(out.file("episodes.csv"), episodes_);
+  writePathCsv(out.file("greedy_path.csv"), greedy_.path);
+  const RunSettings& s = settings();
+  const int startIndex = s.data.timeVarying ? s.data.timeIndex : std::min(s.data.timeIndex, field_->nt() - 1);
+  writePathGeoJson(out.file("greedy_path.geojson"), greedy_.path, s.mission,
+                   {{"reached_goal", greedy_.reachedGoal},
+                    {"steps", greedy_.steps},
+                    {"travel_time_s", greedy_.travelTime}},
+                   isoUtc(field_->times()[startIndex]));
+  nlohmann::json config = settingsToJson(s);
+  config["version"] = 1;
+  writeJson(out.file("config.json"), config);
+  writeJson(out.file("summary.json"), summary());
+}
+
+}  // namespace oceanrl

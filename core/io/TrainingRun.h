@@ -1,0 +1,55 @@
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "io/RunFolder.h"
+#include "rl/Trainer.h"
+
+namespace oceanrl {
+
+// One training run as a user sees it: the trainer, the per-episode history, the timing,
+// the greedy path at the end, and the run folder it writes. Shared by `train`, sweeps and
+// the app's exports.
+//
+// Threading: single-threaded; progress callbacks run on the training thread.
+class TrainingRun {
+ public:
+  TrainingRun(std::shared_ptr<const FlowField> field, const RunSettings& settings);
+
+  // Runs the remaining episodes (progress after each), then the greedy rollout. Returns
+  // early, without the rollout, when `cancel` becomes true.
+  void train(const std::function<void(const TrainingRun&)>& progress = {},
+             const std::atomic<bool>* cancel = nullptr);
+
+  Trainer& trainer() { return trainer_; }
+  const Trainer& trainer() const { return trainer_; }
+  const RunSettings& settings() const { return trainer_.settings(); }
+  const FlowField& field() const { return *field_; }
+  const std::vector<EpisodeStats>& episodes() const { return episodes_; }
+  const RolloutResult& greedy() const { return greedy_; }
+  double trainingSeconds() const { return seconds_; }
+  double stepsPerSecond() const;
+  double meanStepsLast(int n) const;
+  double successRateLast(int n) const;
+
+  nlohmann::json summary() const;
+  // episodes.csv, greedy_path.csv, greedy_path.geojson, config.json, summary.json.
+  void writeRunFolder(const OutputFolder& out) const;
+
+ private:
+  std::shared_ptr<const FlowField> field_;
+  Trainer trainer_;
+  std::vector<EpisodeStats> episodes_;
+  RolloutResult greedy_;
+  double seconds_ = 0.0;
+};
+
+// Facts about the field for config/summary files: source, variables, layer, times.
+nlohmann::json fieldToJson(const FlowField& field);
+
+}  // namespace oceanrl

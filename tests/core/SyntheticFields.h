@@ -1,0 +1,35 @@
+#pragma once
+
+#include <functional>
+#include <memory>
+
+#include "ocean/FlowField.h"
+
+namespace oceanrl::testing {
+
+// A field of nx x ny nodes, spacing `spacing` metres, centred on (lon0, lat0), with the
+// current given by a function of (x, y, time index). All water unless `land` says not.
+inline std::shared_ptr<FlowField> makeField(
+    int nx, int ny, double spacing, int nt,
+    const std::function<Vec2(double x, double y, int t)>& current,
+    const std::function<bool(double x, double y)>& land = {}, double lon0 = -118.0,
+    double lat0 = 33.5) {
+  const double x0 = -0.5 * (nx - 1) * spacing, y0 = -0.5 * (ny - 1) * spacing;
+  auto f = std::make_shared<FlowField>(nx, ny, nt, x0, y0, spacing, spacing,
+                                       LocalProjection(lon0, lat0));
+  for (int t = 0; t < nt; ++t)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const double x = x0 + i * spacing, y = y0 + j * spacing;
+        const bool isLand = land && land(x, y);
+        const Vec2 c = isLand ? Vec2{0, 0} : current(x, y, t);
+        f->u(t, j, i) = static_cast<float>(c.x);
+        f->v(t, j, i) = static_cast<float>(c.y);
+        if (t == 0) f->setWaterNode(j, i, !isLand);
+      }
+  return f;
+}
+
+inline Vec2 stillWater(double, double, int) { return {0.0, 0.0}; }
+
+}  // namespace oceanrl::testing

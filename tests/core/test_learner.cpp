@@ -1,0 +1,204 @@
+#include <gtest/gtest.h>
+
+#include <numeric>
+
+#include "SyntheticFields.h"
+#include "rl/Rng.h"
+#include "rl/SarsaLambda.h"
+#include "rl/Trainer.h"
+
+namespace oceanrl {
+namespace {
+
+using testing::makeField;
+
+// Algorithm 1 exactly as written: dense eligibility vector, a sweep over all weights.
+class DenseSarsaLambda {
+ public:
+  DenseSarsaLambda(int weights, int actions, int active, double alpha, double gamma, double lambda)
+      : w_(weights, 0.0), z_(weights, 0.0), actions_(actions), active_(active),
+        alpha_(alpha / active), gamma_(gamma), lambda_(lambda) {}
+  double value(const int* f, int a) const {
+    double q = 0;
+    for (int k = 0; k < active_; ++k) q += w_[f[k] * actions_ + a];
+    return q;
+  }
+  void startEpisode() { std::fill(z_.begin(), z_.end(), 0.0); }
+  void step(const int* f, int a, double r, const int* f2, int a2) {
+    double delta = r;
+    for (int k = 0; k < active_; ++k) {
+      delta -= w_[f[k] * actions_ + a];
+      z_[f[k] * actions_ + a] = 1.0;
+    }
+    if (!f2) {
+      for (size_t i = 0; i < w_.size(); ++i) w_[i] += alpha_ * delta * z_[i];
+      return;
+    }
+    for (int k = 0; k < active_; ++k) delta += gamma_ * w_[f2[k] * actions_ + a2];
+    for (size_t i = 0; i < w_.size(); ++i) w_[i] += alpha_ * delta * z_[i];
+    for (double& z : z_) z *= gamma_ * lambda_;
+  }
+  const std::vector<double>& weights() const { return w_; }
+
+ private:
+  std::vector<double> w_, z_;
+  int actions_, active_;
+  double alpha_, gamma_, lambda_;
+};
+
+void compareSparseWithDense(double alpha, double gamma, double lambda, int steps) {
+  const int features = 60, actions = 7, active = 4;
+  SarsaLambda sparse(features, actions, active, alpha, gamma, lambda);
+  DenseSarsaLambda dense(features * actions, actions, active, alpha, gamma, lambda);
+  Rng rng(42);
+  auto randomState = [&](int* f) {
+    // One feature per "tiling" block, as a tile coder gives.
+    for (int k = 0; k < active; ++k) f[k] = k * 15 + rng.below(15);
+  };
+  int f[4], f2[4];
+  double q[7];
+  int episodeSteps = 0;
+  randomState(f);
+  int a = rng.below(actions);
+  dense.startEpisode();
+  for (int s = 0; s < steps; ++s) {
+    const bool terminal = rng.uniform() < 0.004 || episodeSteps > 900;
+    const double r = terminal ? 100.0 : -0.1;
+    if (terminal) {
+      sparse.updateTerminal(f, a, r);
+      dense.step(f, a, r, nullptr, 0);
+      sparse.resetTraces();
+      dense.startEpisode();
+      randomState(f);
+      a = rng.below(actions);
+      episodeSteps = 0;
+      continue;
+    }
+    randomState(f2);
+    sparse.actionValues(f2, q);
+    // Greedy on the sparse values most of the time, so weights grow as in training.
+    const int a2 = rng.uniform() < 0.3 ? rng.below(actions)
+                                        : static_cast<int>(std::max_element(q, q + actions) - q);
+    ASSERT_NEAR(q[a2], dense.value(f2, a2), 1e-9) << "step " << s;
+    sparse.update(f, a, r, q[a2]);
+    dense.step(f, a, r, f2, a2);
+    std::copy(f2, f2 + active, f);
+    a = a2;
+    ++episodeSteps;
+  }
+  const std::vector<double> ws = sparse.weights();
+  double maxDiff = 0, maxAbs = 0;
+  for (size_t i = 0; i < ws.size(); ++i) {
+    maxDiff = std::max(maxDiff, std::abs(ws[i] - dense.weights()[i]));
+    maxAbs = std::max(maxAbs, std::abs(dense.weights()[i]));
+  }
+  EXPECT_LT(maxDiff, 1e-9) << "largest weight " << maxAbs;
+  EXPECT_GT(maxAbs, 1.0);  // the comparison is not trivially between zeros
+}
+
+TEST(SarsaLambda, LazyTracesGiveTheDenseAlgorithmWeights) {
+  compareSparseWithDense(0.7, 1.0, 0.9, 60000);
+}
+TEST(SarsaLambda, LazyTracesMatchDenseWithDiscountAndShortTraces) {
+  compareSparseWithDense(0.3, 0.95, 0.5, 30000);
+}
+TEST(SarsaLambda, LazyTracesMatchDenseWithLambdaZeroAndOne) {
+  compareSparseWithDense(0.5, 1.0, 0.0, 20000);
+  compareSparseWithDense(0.1, 1.0, 1.0, 20000);
+}
+
+TEST(SarsaLambda, WeightsRoundTrip) {
+  SarsaLambda a(10, 7, 2, 0.5, 1.0, 0.9);
+  const int f[2] = {1, 6};
+  a.update(f, 3, -0.1, 2.0);
+  a.updateTerminal(f, 3, 100.0);
+  const std::vector<double> w = a.weights();
+  SarsaLambda b(10, 7, 2, 0.5, 1.0, 0.9);
+  b.setWeights(w);
+  EXPECT_EQ(b.weights(), w);
+  EXPECT_THROW(b.setWeights(std::vector<double>(3)), std::invalid_argument);
+}
+
+// A straight water corridor 5.3 km long and 670 m wide in still water. The fastest way to
+// the goal circle is full speed ahead: (3200 - 1450) / 300 -> 6 steps. A discount below 1
+// and optimistic initial values make the step-count differences between actions large
+// enough for 8 tilings of 8x8 to resolve.
+std::shared_ptr<FlowField> corridor() {
+  return makeField(41, 11, 4000.0 / 30, 1, testing::stillWater,
+                   [](double, double y) { return std::abs(y) > 4000.0 / 12; });
+}
+
+RunSettings corridorSettings(const FlowField& f) {
+  RunSettings s;
+  s.mission.start = f.projection().toLonLat({-1600, 0});
+  s.mission.goal = f.projection().toLonLat({1600, 0});
+  s.mission.goalRadiusMetres = 1450.0;
+  s.learner.episodes = 1000;
+  s.learner.gamma = 0.9;
+  s.learner.alpha = 0.2;
+  s.learner.epsilon = 0.1;
+  s.learner.initialValue = 100.0;
+  s.environment.maxSteps = 300;
+  return s;
+}
+
+TEST(Trainer, CorridorConvergesToTheOptimalStepCount) {
+  auto f = corridor();
+  for (std::uint64_t seed : {1, 2, 3}) {
+    RunSettings s = corridorSettings(*f);
+    s.learner.seed = seed;
+    Trainer trainer(f, s);
+    std::vector<EpisodeStats> history;
+    trainer.run([&](const EpisodeStats& e) { history.push_back(e); });
+    ASSERT_EQ(history.size(), 1000u);
+    const RolloutResult greedy = trainer.greedyRollout();
+    EXPECT_TRUE(greedy.reachedGoal) << "seed " << seed;
+    EXPECT_EQ(greedy.steps, 6) << "seed " << seed;
+    // The exploring episodes improve too: early ones wander, late ones are near optimal.
+    double early = 0, late = 0;
+    for (size_t i = 0; i < 20; ++i) early += history[i].steps;
+    for (size_t i = history.size() - 100; i < history.size(); ++i) late += history[i].steps;
+    EXPECT_GT(early / 20, 9.0) << "seed " << seed;
+    EXPECT_LT(late / 100, 8.0) << "seed " << seed;
+  }
+}
+
+TEST(Trainer, SameSeedGivesIdenticalEpisodes) {
+  auto f = corridor();
+  RunSettings s = corridorSettings(*f);
+  s.learner.episodes = 50;
+  s.learner.initialValue = 0.0;  // ties at the start exercise the random tie-breaking
+  auto runOnce = [&](std::uint64_t seed) {
+    s.learner.seed = seed;
+    Trainer t(f, s);
+    std::vector<std::pair<int, double>> out;
+    t.run([&](const EpisodeStats& e) { out.emplace_back(e.steps, e.ret); });
+    return std::make_pair(out, t.learner().weights());
+  };
+  const auto a = runOnce(7), b = runOnce(7), c = runOnce(8);
+  EXPECT_EQ(a.first, b.first);
+  EXPECT_EQ(a.second, b.second);
+  EXPECT_NE(a.first, c.first);
+}
+
+TEST(Trainer, CancelStopsBetweenEpisodes) {
+  auto f = corridor();
+  RunSettings s = corridorSettings(*f);
+  Trainer t(f, s);
+  std::atomic<bool> cancel{false};
+  t.run([&](const EpisodeStats& e) { if (e.episode == 5) cancel = true; }, &cancel);
+  EXPECT_EQ(t.episodesDone(), 5);
+}
+
+TEST(Trainer, RecordsTheEpisodePath) {
+  auto f = corridor();
+  Trainer t(f, corridorSettings(*f));
+  std::vector<PathPoint> path;
+  const EpisodeStats e = t.runEpisode(&path);
+  ASSERT_EQ(path.size(), static_cast<size_t>(e.steps) + 1);
+  EXPECT_NEAR(path.front().x, -1600, 1e-6);
+  EXPECT_NEAR(path.back().x, e.endXY.x, 1e-9);
+}
+
+}  // namespace
+}  // namespace oceanrl
