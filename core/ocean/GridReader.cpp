@@ -253,7 +253,7 @@ GridReader::GridReader(const std::string& path) : path_(path) {
   }
 }
 
-FlowField GridReader::read(const SliceRequest& request) const {
+NativeSlice GridReader::readNative(const SliceRequest& request) const {
   if (!request.surface && depthAxis_ < 0)
     throw DataError(path_ + ": cannot read at depth " + detail::verticalLabel(request) +
                     ": the file holds surface currents only");
@@ -332,12 +332,21 @@ FlowField GridReader::read(const SliceRequest& request) const {
       slice.times.push_back(info_.times[t]);
     }
     detail::checkIncreasing(slice.times, path_);
-    FlowField field = buildFlowField(slice);
-    field.setOrigin(detail::makeOrigin(info_, request));
-    return field;
+    return slice;
   } catch (const DataError&) {
     throw;
   } catch (const std::exception& e) {
+    throw DataError(path_ + ": " + e.what());
+  }
+}
+
+FlowField GridReader::read(const SliceRequest& request) const {
+  const NativeSlice slice = readNative(request);
+  try {
+    FlowField field = buildFlowField(slice);
+    field.setOrigin(detail::makeOrigin(info_, request));
+    return field;
+  } catch (const DataError& e) {
     throw DataError(path_ + ": " + e.what());
   }
 }

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "ocean/OceanReader.h"
+#include "ocean/Resample.h"
 
 namespace oceanrl {
 
@@ -17,6 +18,8 @@ class GridReader : public OceanReader {
   explicit GridReader(const std::string& path);
   DatasetInfo info() const override { return info_; }
   FlowField read(const SliceRequest& request) const override;
+  // East/north at the file's own horizontal points (before resampling), for tests and tools.
+  NativeSlice readNative(const SliceRequest& request) const;
 
  private:
   std::string path_;

@@ -1,5 +1,7 @@
 #include "ocean/NcVariable.h"
 
+#include <netcdf.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -16,6 +18,31 @@ namespace {
 }
 
 std::vector<size_t> fullCount(const netCDF::NcVar& var) { return dimensionSizes(var); }
+
+// netCDF-3 files cut short still open, and reads past the end silently return fill values.
+// The data of every variable must fit in the file, so a file smaller than the sum of all
+// variable sizes is truncated. (netCDF-4/HDF5 files fail on open or read instead.)
+void checkClassicFileComplete(const netCDF::NcFile& file, const std::string& path) {
+  int format = 0;
+  if (nc_inq_format(file.getId(), &format) != NC_NOERR) return;
+  if (format != NC_FORMAT_CLASSIC && format != NC_FORMAT_64BIT_OFFSET && format != NC_FORMAT_CDF5)
+    return;
+  std::uintmax_t needed = 0;
+  try {
+    for (const auto& [name, var] : file.getVars()) {
+      std::uintmax_t bytes = var.getType().getSize();
+      for (const auto& dim : var.getDims()) bytes *= dim.getSize();
+      needed += bytes;
+    }
+  } catch (const std::exception&) {
+    return;
+  }
+  std::error_code ec;
+  const std::uintmax_t actual = std::filesystem::file_size(path, ec);
+  if (!ec && actual < needed)
+    throw DataError(path + ": file truncated or damaged: " + std::to_string(actual) +
+                    " bytes, but its variables need at least " + std::to_string(needed));
+}
 
 }  // namespace
 
@@ -38,12 +65,15 @@ std::unique_ptr<netCDF::NcFile> openNetcdf(const std::string& path) {
                       ": not a NetCDF file (no netCDF-3 'CDF' or netCDF-4/HDF5 signature at the "
                       "start)");
   }
+  std::unique_ptr<netCDF::NcFile> file;
   try {
-    return std::make_unique<netCDF::NcFile>(path, netCDF::NcFile::read);
+    file = std::make_unique<netCDF::NcFile>(path, netCDF::NcFile::read);
   } catch (const std::exception& e) {
     throw DataError(path + ": cannot open as NetCDF (" + e.what() +
                     "); the file may be truncated or damaged");
   }
+  checkClassicFileComplete(*file, path);
+  return file;
 }
 
 std::optional<netCDF::NcVar> variableNamed(const netCDF::NcFile& file, const std::string& name) {

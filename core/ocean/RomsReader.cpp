@@ -249,7 +249,7 @@ void RomsReader::facesToRho(const std::vector<double>& uFaces, const std::vector
     }
 }
 
-FlowField RomsReader::read(const SliceRequest& request) const {
+NativeSlice RomsReader::readNative(const SliceRequest& request) const {
   if (!request.surface) {
     if (ns_ == 0)
       throw DataError(path_ + ": cannot read at depth " + detail::verticalLabel(request) +
@@ -354,12 +354,21 @@ FlowField RomsReader::read(const SliceRequest& request) const {
                       " is below the seabed everywhere (deepest water " +
                       std::to_string(static_cast<int>(maxWaterColumn)) + " m)");
     detail::checkIncreasing(slice.times, path_);
-    FlowField field = buildFlowField(slice);
-    field.setOrigin(detail::makeOrigin(info_, request));
-    return field;
+    return slice;
   } catch (const DataError&) {
     throw;
   } catch (const std::exception& e) {
+    throw DataError(path_ + ": " + e.what());
+  }
+}
+
+FlowField RomsReader::read(const SliceRequest& request) const {
+  const NativeSlice slice = readNative(request);
+  try {
+    FlowField field = buildFlowField(slice);
+    field.setOrigin(detail::makeOrigin(info_, request));
+    return field;
+  } catch (const DataError& e) {
     throw DataError(path_ + ": " + e.what());
   }
 }

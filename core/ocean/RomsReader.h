@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "ocean/OceanReader.h"
+#include "ocean/Resample.h"
 
 namespace oceanrl {
 
@@ -16,6 +17,8 @@ class RomsReader : public OceanReader {
   explicit RomsReader(const std::string& path);
   DatasetInfo info() const override { return info_; }
   FlowField read(const SliceRequest& request) const override;
+  // East/north at the file's own horizontal points (before resampling), for tests and tools.
+  NativeSlice readNative(const SliceRequest& request) const;
 
  private:
   // East/north at rho points for one s-level (or the surface field) of one time.
