@@ -74,8 +74,8 @@ class FlowField {
   // treated as whole cells centred on the nodes.
   bool isWater(double x, double y) const {
     if (!inside(x, y)) return false;
-    const int i = static_cast<int>(std::lround((x - x0_) * invDx_));
-    const int j = static_cast<int>(std::lround((y - y0_) * invDy_));
+    const int i = static_cast<int>((x - x0_) * invDx_ + 0.5);  // >= 0 inside: round half up
+    const int j = static_cast<int>((y - y0_) * invDy_ + 0.5);
     return water_[static_cast<size_t>(j) * nx_ + i] != 0;
   }
 

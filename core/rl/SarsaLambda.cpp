@@ -1,5 +1,6 @@
 #include "rl/SarsaLambda.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace oceanrl {
@@ -11,22 +12,24 @@ SarsaLambda::SarsaLambda(int numFeatures, int numActions, int activePerState, do
       stepPerWeight_(alpha / activePerState),
       gamma_(gamma),
       gammaLambda_(gamma * lambda),
-      cells_(static_cast<size_t>(numFeatures) * numActions) {
-  if (numFeatures < 1 || numActions < 1 || activePerState < 1)
-    throw std::invalid_argument("SarsaLambda needs features, actions and active features");
-  live_.reserve(cells_.size());
-  for (Cell& c : cells_) c.base = initialValue / activePerState;
+      blocks_(static_cast<size_t>(std::max(numFeatures, 0))) {
+  if (numFeatures < 1 || numActions < 1 || numActions > kLanes || activePerState < 1)
+    throw std::invalid_argument("SarsaLambda needs features, 1 to 8 actions and active features");
+  live_.reserve(blocks_.size() * kLanes);
+  for (Block& b : blocks_)
+    for (int a = 0; a < numActions_; ++a) b.base[a] = initialValue / activePerState;
 }
 
 void SarsaLambda::renormalise() {
   size_t kept = 0;
   for (const int i : live_) {
-    Cell& c = cells_[i];
-    c.base += (acc_ - c.mark) * c.zhat;
-    c.mark = 0.0;
-    c.zhat *= scale_;
-    if (c.zhat < kNegligibleTrace) {
-      c.zhat = 0.0;
+    Block& b = blocks_[i / kLanes];
+    const int a = i % kLanes;
+    b.base[a] += (acc_ - b.mark[a]) * b.zhat[a];
+    b.mark[a] = 0.0;
+    b.zhat[a] *= scale_;
+    if (b.zhat[a] < kNegligibleTrace) {
+      b.zhat[a] = 0.0;
     } else {
       live_[kept++] = i;
     }
@@ -38,10 +41,11 @@ void SarsaLambda::renormalise() {
 
 void SarsaLambda::resetTraces() {
   for (const int i : live_) {
-    Cell& c = cells_[i];
-    c.base += (acc_ - c.mark) * c.zhat;
-    c.mark = 0.0;
-    c.zhat = 0.0;
+    Block& b = blocks_[i / kLanes];
+    const int a = i % kLanes;
+    b.base[a] += (acc_ - b.mark[a]) * b.zhat[a];
+    b.mark[a] = 0.0;
+    b.zhat[a] = 0.0;
   }
   live_.clear();
   acc_ = 0.0;
@@ -49,17 +53,23 @@ void SarsaLambda::resetTraces() {
 }
 
 std::vector<double> SarsaLambda::weights() const {
-  std::vector<double> w(cells_.size());
-  for (size_t i = 0; i < cells_.size(); ++i) w[i] = weight(static_cast<int>(i));
+  std::vector<double> w(static_cast<size_t>(numWeights()));
+  for (size_t i = 0; i < w.size(); ++i) w[i] = weight(static_cast<int>(i));
   return w;
 }
 
 void SarsaLambda::setWeights(const std::vector<double>& w) {
-  if (w.size() != cells_.size())
+  if (w.size() != static_cast<size_t>(numWeights()))
     throw std::invalid_argument("weight vector has " + std::to_string(w.size()) +
-                                " entries, the learner needs " + std::to_string(cells_.size()));
+                                " entries, the learner needs " + std::to_string(numWeights()));
   resetTraces();
-  for (size_t i = 0; i < w.size(); ++i) cells_[i] = Cell{w[i], 0.0, 0.0};
+  for (size_t i = 0; i < w.size(); ++i) {
+    Block& b = blocks_[i / numActions_];
+    const int a = static_cast<int>(i % numActions_);
+    b.base[a] = w[i];
+    b.mark[a] = 0.0;
+    b.zhat[a] = 0.0;
+  }
 }
 
 }  // namespace oceanrl

@@ -26,26 +26,34 @@ class SarsaLambda {
               double lambda, double initialValue = 0.0);
 
   int numActions() const { return numActions_; }
-  int numWeights() const { return static_cast<int>(cells_.size()); }
+  int numWeights() const { return static_cast<int>(blocks_.size()) * numActions_; }
   int activePerState() const { return active_; }
 
   double weight(int i) const {
-    const Cell& c = cells_[i];
-    return c.base + (acc_ - c.mark) * c.zhat;
+    const Block& b = blocks_[i / numActions_];
+    const int a = i % numActions_;
+    return b.base[a] + (acc_ - b.mark[a]) * b.zhat[a];
   }
 
-  // q[a] for every action of the state whose active features are `features`.
+  // q[a] for every action of the state whose active features are `features`. The eight
+  // lanes of a block are summed together, which the compiler turns into vector code.
   void actionValues(const int* features, double* q) const {
-    for (int a = 0; a < numActions_; ++a) q[a] = 0.0;
+    double sum[kLanes] = {};
+    const double acc = acc_;
     for (int k = 0; k < active_; ++k) {
-      const Cell* c = &cells_[static_cast<size_t>(features[k]) * numActions_];
-      for (int a = 0; a < numActions_; ++a) q[a] += c[a].base + (acc_ - c[a].mark) * c[a].zhat;
+      const Block& b = blocks_[features[k]];
+      for (int a = 0; a < kLanes; ++a) sum[a] += b.base[a] + (acc - b.mark[a]) * b.zhat[a];
     }
+    for (int a = 0; a < numActions_; ++a) q[a] = sum[a];
   }
 
   double value(const int* features, int action) const {
     double q = 0.0;
-    for (int k = 0; k < active_; ++k) q += weight(features[k] * numActions_ + action);
+    const double acc = acc_;
+    for (int k = 0; k < active_; ++k) {
+      const Block& b = blocks_[features[k]];
+      q += b.base[action] + (acc - b.mark[action]) * b.zhat[action];
+    }
     return q;
   }
 
@@ -72,25 +80,27 @@ class SarsaLambda {
   std::vector<double> weights() const;
   void setWeights(const std::vector<double>& w);
 
+  static constexpr int kLanes = 8;  // most actions a learner takes
   static constexpr double kRenormalise = 1e-4;
   static constexpr double kNegligibleTrace = 1e-16;
 
  private:
-  struct Cell {
-    double base = 0.0;
-    double mark = 0.0;
-    double zhat = 0.0;  // trace / scale_; 0 = no trace
+  // All actions of one feature side by side: base weight, accumulator mark and scaled
+  // trace (0 = no trace). w = base + (acc - mark) * zhat.
+  struct alignas(64) Block {
+    double base[kLanes] = {};
+    double mark[kLanes] = {};
+    double zhat[kLanes] = {};
   };
 
   void setTraces(const int* features, int action) {
     const double zhat = 1.0 / scale_;
     for (int k = 0; k < active_; ++k) {
-      const int i = features[k] * numActions_ + action;
-      Cell& c = cells_[i];
-      if (c.zhat == 0.0) live_.push_back(i);
-      c.base += (acc_ - c.mark) * c.zhat;
-      c.mark = acc_;
-      c.zhat = zhat;  // replacing trace: z_i = 1
+      Block& b = blocks_[features[k]];
+      if (b.zhat[action] == 0.0) live_.push_back(features[k] * kLanes + action);
+      b.base[action] += (acc_ - b.mark[action]) * b.zhat[action];
+      b.mark[action] = acc_;
+      b.zhat[action] = zhat;  // replacing trace: z_i = 1
     }
   }
   void renormalise();
@@ -102,8 +112,8 @@ class SarsaLambda {
   double gammaLambda_;
   double scale_ = 1.0;
   double acc_ = 0.0;
-  std::vector<Cell> cells_;
-  std::vector<int> live_;  // weights with a trace; capacity reserved for all weights
+  std::vector<Block> blocks_;
+  std::vector<int> live_;  // block * kLanes + action of every traced weight; capacity reserved
 };
 
 }  // namespace oceanrl

@@ -36,21 +36,24 @@ class TileCoder {
   // Values outside [lo, hi] are clamped to the edge tiles (non-wrapping dimensions).
   void activeFeatures(const double* state, int* out) const {
     const int nd = static_cast<int>(dims_.size());
-    int q[kMaxDims];
+    double u[kMaxDims];  // position in tile widths
     for (int k = 0; k < nd; ++k) {
-      double s = (state[k] - dims_[k].lo) * scale_[k];  // in units of 1/n tile
+      double s = (state[k] - dims_[k].lo) * scale_[k];
       if (dims_[k].wrap) {
         s = std::fmod(s, period_[k]);
         if (s < 0) s += period_[k];
       } else {
-        s = s < 0.0 ? 0.0 : (s > maxQ_[k] ? maxQ_[k] : s);
+        s = s < 0.0 ? 0.0 : (s > maxU_[k] ? maxU_[k] : s);
       }
-      q[k] = static_cast<int>(s);
+      u[k] = s;
     }
+    // floor((floor(u*n) + o) / n) == floor(u + o/n) for integer o: tiles3's integer
+    // arithmetic without an integer division per tiling and dimension.
     for (int t = 0; t < tilings_; ++t) {
       int index = t * tilesPerTiling_;
+      const double* off = &offset_[t * kMaxDims];
       for (int k = 0; k < nd; ++k) {
-        int c = (q[k] + offset_[t * kMaxDims + k]) / tilings_;
+        int c = static_cast<int>(u[k] + off[k]);
         if (dims_[k].wrap && c >= dims_[k].tiles) c -= dims_[k].tiles;
         index += c * stride_[k];
       }
@@ -64,9 +67,9 @@ class TileCoder {
   int tilings_ = 0;
   int tilesPerTiling_ = 0;
   std::vector<Dimension> dims_;
-  std::vector<double> scale_, maxQ_, period_;
+  std::vector<double> scale_, maxU_, period_;
   std::vector<int> stride_;
-  std::vector<int> offset_;  // [t * kMaxDims + k] = t * (2k + 1) mod n, in 1/n tile units
+  std::vector<double> offset_;  // [t * kMaxDims + k] = (t * (2k + 1) mod n) / n tile widths
 };
 
 }  // namespace oceanrl

@@ -32,6 +32,7 @@ Trainer::Trainer(std::shared_ptr<const FlowField> field, const RunSettings& sett
   tileHeading_ = settings.learner.tileHeading ||
                  settings.vehicle.headingMode == HeadingMode::Incremental;
   tileTime_ = settings.learner.tileTime;
+  env_.setTrackHeading(tileHeading_);
 }
 
 PathPoint Trainer::pointOf(const Environment& env, int step, int action) const {
@@ -42,7 +43,7 @@ PathPoint Trainer::pointOf(const Environment& env, int step, int action) const {
   p.x = s.x;
   p.y = s.y;
   p.position = env.field().projection().toLonLat({s.x, s.y});
-  p.heading = s.heading;
+  p.heading = env.heading();
   p.action = action;
   p.speedThroughWater = action >= 0 ? env.actionSpeed(action) : 0.0;
   return p;

@@ -83,6 +83,8 @@ void Environment::reset() {
   state_.x = mission_.start.x;
   state_.y = mission_.start.y;
   state_.heading = std::atan2(mission_.goal.y - mission_.start.y, mission_.goal.x - mission_.start.x);
+  dirX_ = std::cos(state_.heading);
+  dirY_ = std::sin(state_.heading);
 }
 
 }  // namespace oceanrl

@@ -85,7 +85,7 @@ class Environment {
       // Commanded heading = goal bearing (Eq. 2) + dphi, held for the step; rotation by
       // precomputed cos/sin keeps trigonometry out of the loop.
       const double ex = mission_.goal.x - x, ey = mission_.goal.y - y;
-      const double inv = 1.0 / std::max(std::hypot(ex, ey), 1e-9);
+      const double inv = 1.0 / std::max(std::sqrt(ex * ex + ey * ey), 1e-9);
       const double bx = ex * inv, by = ey * inv;
       const double hx = bx * cosTurn_[action] - by * sinTurn_[action];
       const double hy = bx * sinTurn_[action] + by * cosTurn_[action];
@@ -102,7 +102,11 @@ class Environment {
         y = ny;
         t += h;
       }
-      phi = std::atan2(hy, hx);
+      dirX_ = hx;
+      dirY_ = hy;
+      // The angle is needed only when heading is a tile-coding dimension; heading() below
+      // gives it on demand otherwise.
+      if (trackHeading_) phi = std::atan2(hy, hx);
     } else {
       // Incremental heading: the turn dphi is spread over the step (omega = dphi / dt) and
       // integrated with the position.
@@ -150,6 +154,13 @@ class Environment {
     return out;
   }
 
+  // Heading of the last step (radians, counter-clockwise from east).
+  double heading() const {
+    return goalRelative_ && !trackHeading_ ? std::atan2(dirY_, dirX_) : state_.heading;
+  }
+  // Keep AgentState::heading current in goal-relative mode (costs an atan2 per step).
+  void setTrackHeading(bool on) { trackHeading_ = on; }
+
   static constexpr double kGoalReward = 100.0;
   static constexpr double kStepReward = -0.1;
 
@@ -161,6 +172,8 @@ class Environment {
   double goalRadius2_ = 0.0;
   std::array<double, kNumActions> speed_{}, turn_{}, cosTurn_{}, sinTurn_{};
   bool goalRelative_ = true;
+  bool trackHeading_ = false;
+  double dirX_ = 1.0, dirY_ = 0.0;
   bool obstacleEnds_ = false;
   bool timeVarying_ = false;
   bool loop_ = false;
