@@ -289,7 +289,15 @@ void refine(const Context& ctx, std::vector<Vec2>& p, Vec2 goal, double radius, 
   const double target = std::max(polylineLength(p) / 64.0, 2.0 * h);
   double step0 = h;
   for (int level = 0; level < 12; ++level) {
-    relax(ctx, p, goal, radius, step0, 1e-3 * h, 200);
+    // A vertex whose step fell below the floor freezes while its neighbours still move;
+    // restarting with fresh steps lets it follow them.
+    double previous = arrivalTimes(ctx, p).back();
+    for (int restart = 0; restart < 4; ++restart) {
+      relax(ctx, p, goal, radius, restart == 0 ? step0 : 0.125 * h, 1e-3 * h, 200);
+      const double now = arrivalTimes(ctx, p).back();
+      if (!(previous - now > 1e-9 * now)) break;
+      previous = now;
+    }
     double longest = 0.0;
     for (size_t k = 1; k < p.size(); ++k)
       longest = std::max(longest, std::hypot(p[k].x - p[k - 1].x, p[k].y - p[k - 1].y));

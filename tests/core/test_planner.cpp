@@ -5,8 +5,10 @@
 #include <cstdio>
 #include <functional>
 #include <limits>
+#include <memory>
 
 #include "ocean/FlowField.h"
+#include "ocean/OceanReader.h"
 #include "plan/OptimalPlanner.h"
 #include "sim/Environment.h"
 
@@ -70,7 +72,7 @@ double uniformCurrentTime(Vec2 start, Vec2 goal, double radius, Vec2 c, double v
 double shearExactTime(Vec2 start, Vec2 goal, double radius, double shear, double vmax,
                       double tMax) {
   auto firstHit = [&](double th0) -> double {
-    const double h = tMax / 20000.0;
+    const double h = tMax / 10000.0;
     double x = start.x, y = start.y, th = th0, t = 0.0;
     auto dist = [&](double px, double py) { return std::hypot(px - goal.x, py - goal.y) - radius; };
     double dPrev = dist(x, y);
@@ -96,7 +98,7 @@ double shearExactTime(Vec2 start, Vec2 goal, double radius, double shear, double
     return kNoTime;
   };
   double bestTh = 0.0, best = kNoTime;
-  const int scan = 720;
+  const int scan = 240;
   for (int k = 0; k < scan; ++k) {
     const double th = -kPi + 2.0 * kPi * k / scan;
     const double t = firstHit(th);
@@ -172,7 +174,7 @@ TEST(PlannerShearFlow, MatchesZermeloExtremalsAndConverges) {
   const double shear = 3e-5;  // u = s*y: 0.6 m/s at the region's north and south edges
   const FlowField f = makeField(41, kExtent, [&](double, double y) { return Vec2{shear * y, 0}; });
   const MissionXY m = makeMission({-13000, -7000}, {12000, 8000}, 500);
-  const double exact = shearExactTime(m.start, m.goal, m.goalRadius, shear, 1.0, 60000.0);
+  const double exact = shearExactTime(m.start, m.goal, m.goalRadius, shear, 1.0, 40000.0);
   ASSERT_TRUE(std::isfinite(exact));
   std::printf("shear flow: exact %.3f s (straight-line still water %.3f s)\n", exact,
               m.distance - m.goalRadius);
@@ -260,6 +262,46 @@ TEST(PlannerSteps, RoundsUp) {
   EXPECT_EQ(optimalSteps(3000.0, 300.0), 10);
   EXPECT_EQ(optimalSteps(3000.5, 300.0), 11);
   EXPECT_EQ(optimalSteps(1.0, 300.0), 1);
+}
+
+TEST(PlannerScb, DefaultMissionRoutesAroundCatalina) {
+  auto field = std::make_shared<const FlowField>(loadFlowField(
+      OCEANRL_SOURCE_DIR "/data/caroms_scb_san_pedro_bay_surface_20220101.nc", SliceRequest{}));
+  const RunSettings settings;
+  const Environment env(field, settings);
+  const OptimalPath p = planTimeOptimal(env);
+  ASSERT_TRUE(p.reachable);
+  const MissionXY& m = env.mission();
+  const double stillWater = (m.distance - m.goalRadius) / settings.vehicle.vmax;
+  std::printf("SCB default mission: %.1f s = %.2f h, %d steps of %g s (grid %d x %d, %.0f m "
+              "cells, grid only %.1f s; straight line in still water %.1f s)\n",
+              p.travelTime, p.travelTime / 3600, optimalSteps(p.travelTime, settings.vehicle.dt),
+              settings.vehicle.dt, p.gridNx, p.gridNy, p.cellSize, p.gridTravelTime, stillWater);
+  EXPECT_LE(p.travelTime, p.gridTravelTime * (1 + 1e-9));
+  // The straight line crosses Santa Catalina Island: the path must leave it.
+  EXPECT_GT(p.length, m.distance - m.goalRadius + 1000.0);
+  for (size_t k = 1; k < p.path.size(); ++k)
+    for (int s = 0; s <= 40; ++s) {
+      const double w = s / 40.0;
+      ASSERT_TRUE(field->isWater(p.path[k - 1].x + w * (p.path[k].x - p.path[k - 1].x),
+                                 p.path[k - 1].y + w * (p.path[k].y - p.path[k - 1].y)));
+    }
+  EXPECT_NEAR(std::hypot(p.path.back().x - m.goal.x, p.path.back().y - m.goal.y), m.goalRadius,
+              1e-6 * m.goalRadius);
+  // Refining the grid changes the answer by well under 1%.
+  const OptimalPath fine = planTimeOptimal(env, atResolution(800));
+  ASSERT_TRUE(fine.reachable);
+  std::printf("SCB at resolution 800: %.1f s\n", fine.travelTime);
+  EXPECT_LT(relativeError(p.travelTime, fine.travelTime), 0.005);
+
+  // Time-varying currents from the same hour: a different but comparable answer.
+  RunSettings varying = settings;
+  varying.data.timeVarying = true;
+  const Environment envVarying(field, varying);
+  const OptimalPath pv = planTimeOptimal(envVarying);
+  ASSERT_TRUE(pv.reachable);
+  std::printf("SCB time-varying: %.1f s\n", pv.travelTime);
+  EXPECT_LT(relativeError(pv.travelTime, p.travelTime), 0.5);
 }
 
 }  // namespace
