@@ -17,6 +17,7 @@ const Command kCommands[] = {
     {"info", runInfo, "describe a NetCDF current file, or the current at a point"},
     {"train", runTrain, "train a SARSA(lambda) agent headless and write a run folder"},
     {"bench", runBench, "measure training speed in environment steps per second"},
+    {"render", runRender, "draw the map of a current field (and a run's paths) as an image"},
 };
 
 void printUsage(std::FILE* out) {

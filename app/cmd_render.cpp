@@ -1,0 +1,106 @@
+// `oceanrl render`: the app's map of a current field as an image, with a run folder's paths.
+#include <QApplication>
+#include <QFileInfo>
+#include <cstdio>
+#include <cstdlib>
+
+#include "Commands.h"
+#include "CommonOptions.h"
+#include "MapView.h"
+#include "PlotExport.h"
+#include "RunFiles.h"
+#include "ocean/OceanReader.h"
+#include "sim/Environment.h"
+
+namespace oceanrl::cli {
+namespace {
+
+const char* kHelp =
+    "usage: oceanrl render --out MAP.png [--data FILE.nc] [--run DIR] [--depth M | --surface]\n"
+    "                      [--time-index N] [--width PX] [--height PX]\n\n"
+    "Draws the app's map without a display: current speed with a colour bar, direction\n"
+    "arrows, land, and, with --run, the run's episode end points (episodes.csv: white reached\n"
+    "the goal, red did not), its greedy path (greedy_path.csv) and mission (config.json).\n"
+    "The format follows the suffix of --out: .png, .svg or .pdf.\n"
+    "--data defaults to the run's data file, else the bundled Southern California Bight file.\n"
+    "--width/--height default to 1400 x 1000 pixels.\n";
+
+}  // namespace
+
+int runRender(int argc, char** argv) {
+  try {
+    const Args args(argc, argv, 2, {"data", "out", "run", "depth", "time-index", "width", "height"},
+                    {"surface", "help"});
+    if (args.has("help")) {
+      std::printf("%s", kHelp);
+      return 0;
+    }
+    if (!args.positional().empty())
+      throw UsageError("unexpected argument '" + args.positional().front() + "'");
+    if (args.has("surface") && args.has("depth"))
+      throw UsageError("give either --surface or --depth, not both");
+    const std::string out = args.require("out");
+    const int width = args.integer("width", 1400), height = args.integer("height", 1000);
+    if (width < 200 || height < 150 || width > 20000 || height > 20000)
+      throw UsageError("--width and --height must be between 200x150 and 20000x20000 pixels");
+
+    if (qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY") &&
+        qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
+      qputenv("QT_QPA_PLATFORM", "offscreen");
+    int qtArgc = 1;
+    QApplication app(qtArgc, argv);
+
+    ui::RunOverlay run;
+    if (const auto dir = args.value("run")) {
+      QString error;
+      if (!ui::readRunFolder(QString::fromStdString(*dir), &run, &error)) {
+        std::fprintf(stderr, "oceanrl render: %s\n", error.toStdString().c_str());
+        return 1;
+      }
+    }
+    RunSettings s = run.settings.value_or(RunSettings{});
+    if (const auto data = args.value("data")) s.data.path = *data;
+    s.data.path = resolveDataPath(s.data.path);
+    if (args.has("surface")) s.data.surface = true;
+    if (args.has("depth")) {
+      const double d = args.number("depth", 0.0);
+      if (d < 0) throw UsageError("--depth is in metres, positive down");
+      s.data.surface = d == 0.0;
+      s.data.depthMetres = d;
+    }
+    int timeIndex = args.integer("time-index", run.settings ? s.data.timeIndex : 0);
+    const std::shared_ptr<const FlowField> field = loadField(s);
+    if (timeIndex < 0 || timeIndex >= field->nt())
+      throw UsageError("--time-index " + std::to_string(timeIndex) + " is out of range: the file has " +
+                       std::to_string(field->nt()) + " time(s), 0 to " +
+                       std::to_string(field->nt() - 1));
+
+    ui::MapView map;
+    map.resize(width, height);
+    map.setField(field, timeIndex);
+    if (run.settings) {
+      double radius = 0.0;
+      try {
+        radius = resolveMission(*field, s.mission).goalRadius;
+      } catch (const SettingsError&) {
+        radius = s.mission.goalRadiusMetres;
+      }
+      map.setMission(s.mission.start, s.mission.goal, radius);
+      map.setMissionVisible(true);
+    }
+    map.addEndPoints(run.episodes);
+    map.setGreedyPath(run.greedyPath);
+    map.replot();
+    QString error;
+    if (!ui::savePlot(&map, QString::fromStdString(out), &error, width, height)) {
+      std::fprintf(stderr, "oceanrl render: %s\n", error.toStdString().c_str());
+      return 1;
+    }
+    std::printf("wrote %s (%dx%d)\n", out.c_str(), width, height);
+    return 0;
+  } catch (...) {
+    return reportFailure("render");
+  }
+}
+
+}  // namespace oceanrl::cli

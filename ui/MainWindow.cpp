@@ -1,0 +1,781 @@
+#include "MainWindow.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QCoreApplication>
+#include <QDir>
+#include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenu>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QSettings>
+#include <QSlider>
+#include <QStatusBar>
+#include <QThread>
+#include <QToolBar>
+#include <QUrl>
+#include <cmath>
+#include <exception>
+
+#include "MapView.h"
+#include "PlotExport.h"
+#include "TrainingPanel.h"
+#include "TrainingPlots.h"
+#include "ocean/CfTime.h"
+#include "sim/Environment.h"
+
+namespace oceanrl::ui {
+namespace {
+
+constexpr const char* kBundledFile = "caroms_scb_san_pedro_bay_surface_20220101.nc";
+constexpr int kMaxRecent = 8;
+
+QString lonLatText(LonLat p) {
+  return QStringLiteral("%1°, %2°").arg(p.lon, 0, 'f', 4).arg(p.lat, 0, 'f', 4);
+}
+
+}  // namespace
+
+QString MainWindow::bundledDataPath() {
+  QStringList dirs;
+  const QString exeDir = QCoreApplication::instance() ? QCoreApplication::applicationDirPath()
+                                                      : QString();
+  if (!exeDir.isEmpty()) {
+    dirs << exeDir + "/data" << exeDir + "/../share/oceanrl/data";
+    QDir up(exeDir);
+    for (int k = 0; k < 4 && up.cdUp(); ++k) dirs << up.filePath("data");
+  }
+#ifdef OCEANRL_SOURCE_DIR
+  dirs << QStringLiteral(OCEANRL_SOURCE_DIR "/data");
+#endif
+  dirs << QDir::currentPath() + "/data";
+  for (const QString& d : dirs) {
+    const QFileInfo f(QDir(d).filePath(kBundledFile));
+    if (f.isFile()) return f.canonicalFilePath();
+  }
+  return QString();
+}
+
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+  setWindowTitle(QStringLiteral("oceanrl"));
+  setAcceptDrops(true);
+  map_ = new MapView(this);
+  panel_ = new TrainingPanel;
+  plots_ = new TrainingPlots;
+  refreshTimer_.setSingleShot(true);
+  refreshTimer_.setInterval(33);
+  connect(&refreshTimer_, &QTimer::timeout, this, &MainWindow::refresh);
+  buildActions();
+  buildLayout();
+
+  connect(map_, &MapView::startPicked, this, [this](LonLat p) { setStart(p); });
+  connect(map_, &MapView::goalPicked, this, [this](LonLat p) { setGoal(p); });
+  connect(map_, &MapView::hovered, hoverLabel_, &QLabel::setText);
+  connect(panel_, &TrainingPanel::startRequested, this, [this] { startTraining(); });
+  connect(panel_, &TrainingPanel::pauseRequested, this, &MainWindow::pauseTraining);
+  connect(panel_, &TrainingPanel::resumeRequested, this, &MainWindow::resumeTraining);
+  connect(panel_, &TrainingPanel::stopRequested, this, &MainWindow::stopTraining);
+  connect(panel_, &TrainingPanel::resetRequested, this, &MainWindow::resetResults);
+  connect(panel_, &TrainingPanel::missionEdited, this, &MainWindow::onMissionEdited);
+  resize(1500, 950);
+}
+
+MainWindow::~MainWindow() { shutdownWorker(); }
+
+void MainWindow::buildActions() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  QAction* open = file->addAction(tr("&Open NetCDF…"), this, [this] {
+    const QString start = path_.isEmpty() ? QDir::currentPath() : QFileInfo(path_).absolutePath();
+    const QString p = QFileDialog::getOpenFileName(this, tr("Open a current field"), start,
+                                                   tr("NetCDF files (*.nc *.nc4 *.cdf);;All files (*)"));
+    if (!p.isEmpty()) openFile(p);
+  });
+  open->setShortcut(QKeySequence::Open);
+  recentMenu_ = file->addMenu(tr("Open &recent"));
+  file->addSeparator();
+  file->addAction(tr("Export &map…"), this,
+                  [this] { exportDialog(tr("Export map"), &MainWindow::exportMap, "map"); });
+  file->addAction(tr("Export &steps plot…"), this, [this] {
+    exportDialog(tr("Export steps plot"), &MainWindow::exportStepsPlot, "steps");
+  });
+  file->addAction(tr("Export &return plot…"), this, [this] {
+    exportDialog(tr("Export return plot"), &MainWindow::exportReturnPlot, "return");
+  });
+  file->addAction(tr("Export learning curve (&CSV)…"), this, [this] {
+    const QString p = QFileDialog::getSaveFileName(this, tr("Export learning curve"),
+                                                   "episodes.csv", tr("CSV (*.csv)"));
+    QString error;
+    if (!p.isEmpty() && !exportLearningCurve(p, &error)) showError(tr("Export failed"), error);
+  });
+  file->addSeparator();
+  QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
+  quit->setShortcut(QKeySequence::Quit);
+
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  showCurrents_ = view->addAction(tr("Current &arrows"));
+  showCurrents_->setCheckable(true);
+  showCurrents_->setChecked(true);
+  connect(showCurrents_, &QAction::toggled, map_, &MapView::setCurrentArrowsVisible);
+  showPolicy_ = view->addAction(tr("&Greedy actions"));
+  showPolicy_->setCheckable(true);
+  showPolicy_->setToolTip(tr("Arrows of the learned policy's greedy action"));
+  connect(showPolicy_, &QAction::toggled, this, [this](bool on) {
+    map_->setPolicyArrowsVisible(on);
+    updateOverlayRequest();
+  });
+  showValue_ = view->addAction(tr("&Value function"));
+  showValue_->setCheckable(true);
+  showValue_->setToolTip(tr("Learned state value max over actions, as a colour map"));
+  connect(showValue_, &QAction::toggled, this, [this](bool on) {
+    map_->setValueMapVisible(on);
+    updateOverlayRequest();
+  });
+  view->addSeparator();
+  QAction* fit = view->addAction(tr("&Fit map"), map_, [this] { map_->fitToField(); });
+  fit->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_0));
+
+  QToolBar* bar = addToolBar(tr("Data"));
+  bar->setObjectName("dataToolBar");
+  bar->setMovable(false);
+  bar->addAction(open);
+  bar->addSeparator();
+  bar->addWidget(new QLabel(tr(" Depth ")));
+  depth_ = new QComboBox;
+  depth_->setToolTip(tr("Slice of the file: the surface, or a depth where the file allows it"));
+  depth_->setSizeAdjustPolicy(QComboBox::AdjustToContents);
+  bar->addWidget(depth_);
+  connect(depth_, qOverload<int>(&QComboBox::activated), this, [this](int) {
+    const double d = depth_->currentData().toDouble();
+    setDepth(d < 0, d < 0 ? 0.0 : d);
+  });
+  bar->addSeparator();
+  bar->addWidget(new QLabel(tr(" Time ")));
+  time_ = new QSlider(Qt::Horizontal);
+  time_->setMinimumWidth(260);
+  time_->setToolTip(tr("Model hour shown and used as the start hour of training"));
+  bar->addWidget(time_);
+  timeLabel_ = new QLabel;
+  timeLabel_->setMinimumWidth(230);
+  bar->addWidget(timeLabel_);
+  connect(time_, &QSlider::valueChanged, this, [this](int v) {
+    map_->setTimeIndex(v);
+    updateTimeLabel();
+  });
+  bar->addSeparator();
+  bar->addAction(fit);
+  bar->addAction(showCurrents_);
+  bar->addAction(showPolicy_);
+  bar->addAction(showValue_);
+}
+
+void MainWindow::buildLayout() {
+  setCentralWidget(map_);
+  auto* scroll = new QScrollArea;
+  scroll->setWidget(panel_);
+  scroll->setWidgetResizable(true);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  scroll->setMinimumWidth(panel_->sizeHint().width() + 24);
+  auto* left = new QDockWidget(tr("Mission and training"), this);
+  left->setObjectName("trainingDock");
+  left->setWidget(scroll);
+  left->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+  addDockWidget(Qt::LeftDockWidgetArea, left);
+  auto* bottom = new QDockWidget(tr("Learning curves"), this);
+  bottom->setObjectName("plotsDock");
+  bottom->setWidget(plots_);
+  bottom->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+  addDockWidget(Qt::BottomDockWidgetArea, bottom);
+  resizeDocks({bottom}, {290}, Qt::Vertical);
+  hoverLabel_ = new QLabel;
+  hoverLabel_->setMinimumWidth(520);
+  dataLabel_ = new QLabel;
+  statusBar()->addPermanentWidget(hoverLabel_);
+  statusBar()->addPermanentWidget(dataLabel_);
+}
+
+void MainWindow::showError(const QString& title, const QString& text) {
+  lastError_ = text;
+  statusBar()->showMessage(text, 15000);
+  if (quietErrors_) return;
+  auto* box = new QMessageBox(QMessageBox::Warning, title, text, QMessageBox::Ok, this);
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->open();
+}
+
+void MainWindow::showStatus(const QString& text) { statusBar()->showMessage(text, 10000); }
+
+bool MainWindow::openFile(const QString& path) {
+  std::unique_ptr<OceanReader> reader;
+  DatasetInfo info;
+  try {
+    reader = openOceanFile(path.toStdString());
+    info = reader->info();
+  } catch (const std::exception& e) {
+    showError(tr("Cannot open file"), QString::fromStdString(e.what()));
+    return false;
+  }
+  if (isTraining()) shutdownWorker();
+  std::swap(reader_, reader);
+  std::swap(info_, info);
+  const QString oldPath = path_;
+  path_ = QFileInfo(path).absoluteFilePath();
+  if (!loadSlice(true, 0.0)) {
+    std::swap(reader_, reader);
+    std::swap(info_, info);
+    path_ = oldPath;
+    return false;
+  }
+  fillDepthChoices();
+  addRecentFile(path_);
+  setWindowTitle(QStringLiteral("oceanrl — %1").arg(QFileInfo(path_).fileName()));
+  showStatus(tr("Opened %1").arg(path_));
+  emit fileLoaded(path_);
+  return true;
+}
+
+bool MainWindow::loadSlice(bool surface, double depthMetres) {
+  if (!reader_) return false;
+  std::shared_ptr<FlowField> field;
+  try {
+    SliceRequest req;
+    req.surface = surface;
+    req.depthMetres = depthMetres;
+    field = std::make_shared<FlowField>(reader_->read(req));
+  } catch (const std::exception& e) {
+    showError(tr("Cannot read the currents"), QString::fromStdString(e.what()));
+    return false;
+  }
+  if (field->nx() < 2 || field->ny() < 2 || field->nt() < 1) {
+    showError(tr("Cannot read the currents"), tr("%1 has no usable grid").arg(path_));
+    return false;
+  }
+  if (isTraining()) shutdownWorker();
+  resetResults();
+  field_ = field;
+  surface_ = surface;
+  depthMetres_ = depthMetres;
+  const int t = std::clamp(time_->value(), 0, field_->nt() - 1);
+  {
+    const QSignalBlocker block(time_);
+    time_->setRange(0, field_->nt() - 1);
+    time_->setValue(t);
+    time_->setEnabled(field_->nt() > 1);
+  }
+  map_->setField(field_, t);
+  updateTimeLabel();
+  chooseMissionForField();
+  dataLabel_->setText(tr("%1 · %2 · %3×%4 nodes · %5 h")
+                          .arg(QString::fromStdString(info_.family),
+                               surface ? tr("surface") : tr("%1 m").arg(depthMetres))
+                          .arg(field_->nx())
+                          .arg(field_->ny())
+                          .arg(field_->nt()));
+  return true;
+}
+
+void MainWindow::fillDepthChoices() {
+  const QSignalBlocker block(depth_);
+  depth_->clear();
+  depth_->addItem(tr("Surface"), -1.0);
+  if (info_.depthInterpolation) {
+    std::vector<double> depths;
+    const bool zLevels = QString::fromStdString(info_.verticalKind).contains("z", Qt::CaseInsensitive);
+    if (zLevels) {
+      for (double d : info_.levels)
+        if (d > 0.0) depths.push_back(d);
+    }
+    if (depths.empty()) depths = {5, 10, 20, 50, 100, 200, 500};
+    for (double d : depths) depth_->addItem(tr("%1 m").arg(d, 0, 'g', 5), d);
+  }
+  depth_->setEnabled(depth_->count() > 1);
+  depth_->setToolTip(info_.depthInterpolation
+                         ? tr("Depth of the slice")
+                         : tr("Surface only: %1").arg(QString::fromStdString(info_.depthNote)));
+  int index = 0;
+  for (int k = 1; k < depth_->count(); ++k)
+    if (!surface_ && std::abs(depth_->itemData(k).toDouble() - depthMetres_) < 1e-9) index = k;
+  depth_->setCurrentIndex(index);
+}
+
+bool MainWindow::setDepth(bool surface, double depthMetres) {
+  if (!surface && !info_.depthInterpolation) {
+    showError(tr("Depth not available"),
+              tr("%1 offers the surface only: %2")
+                  .arg(QFileInfo(path_).fileName(), QString::fromStdString(info_.depthNote)));
+    fillDepthChoices();
+    return false;
+  }
+  const bool ok = loadSlice(surface, depthMetres);
+  fillDepthChoices();
+  return ok;
+}
+
+void MainWindow::setTimeIndex(int index) { time_->setValue(index); }
+
+void MainWindow::updateTimeLabel() {
+  if (!field_ || field_->times().empty()) {
+    timeLabel_->clear();
+    return;
+  }
+  const int t = std::clamp(time_->value(), 0, static_cast<int>(field_->times().size()) - 1);
+  const double hours = (field_->times()[t] - field_->times().front()) / 3600.0;
+  timeLabel_->setText(tr(" %1  (+%2 h, %3 of %4)")
+                          .arg(QString::fromStdString(isoUtc(field_->times()[t])))
+                          .arg(hours, 0, 'f', 1)
+                          .arg(t + 1)
+                          .arg(field_->nt()));
+}
+
+QString MainWindow::landCheck(LonLat p) const {
+  if (!field_) return tr("no current field is loaded");
+  const Vec2 xy = field_->projection().toXY(p);
+  if (!field_->inside(xy.x, xy.y)) return tr("%1 is outside the data region").arg(lonLatText(p));
+  if (!field_->isWater(xy.x, xy.y)) return tr("%1 is on land").arg(lonLatText(p));
+  return QString();
+}
+
+double MainWindow::goalRadiusMetres(const MissionSettings& m) const {
+  if (m.goalRadiusMetres > 0.0) return m.goalRadiusMetres;
+  if (!field_) return 0.0;
+  const Vec2 a = field_->projection().toXY(m.start), b = field_->projection().toXY(m.goal);
+  return m.goalRadiusFraction * std::hypot(b.x - a.x, b.y - a.y);
+}
+
+void MainWindow::applyMission(const MissionSettings& m) {
+  mission_ = m;
+  panel_->setMission(m);
+  map_->setMission(m.start, m.goal, goalRadiusMetres(m));
+  map_->setMissionVisible(field_ != nullptr);
+}
+
+bool MainWindow::setStart(LonLat p) {
+  if (isTraining()) {
+    showStatus(tr("Stop training to change the mission"));
+    return false;
+  }
+  const QString why = landCheck(p);
+  if (!why.isEmpty()) {
+    lastError_ = tr("Start refused: %1").arg(why);
+    showStatus(lastError_);
+    applyMission(mission_);
+    return false;
+  }
+  MissionSettings m = mission_;
+  m.start = p;
+  applyMission(m);
+  showStatus(tr("Start set to %1").arg(lonLatText(p)));
+  return true;
+}
+
+bool MainWindow::setGoal(LonLat p) {
+  if (isTraining()) {
+    showStatus(tr("Stop training to change the mission"));
+    return false;
+  }
+  const QString why = landCheck(p);
+  if (!why.isEmpty()) {
+    lastError_ = tr("Goal refused: %1").arg(why);
+    showStatus(lastError_);
+    applyMission(mission_);
+    return false;
+  }
+  MissionSettings m = mission_;
+  m.goal = p;
+  applyMission(m);
+  showStatus(tr("Goal set to %1").arg(lonLatText(p)));
+  return true;
+}
+
+void MainWindow::onMissionEdited() {
+  const MissionSettings m = panel_->mission();
+  for (const auto& [what, p] : {std::pair{tr("Start"), m.start}, std::pair{tr("Goal"), m.goal}}) {
+    const QString why = landCheck(p);
+    if (!why.isEmpty()) {
+      lastError_ = tr("%1 refused: %2").arg(what, why);
+      showStatus(lastError_);
+      applyMission(mission_);
+      return;
+    }
+  }
+  applyMission(m);
+}
+
+void MainWindow::chooseMissionForField() {
+  if (!field_) return;
+  if (landCheck(mission_.start).isEmpty() && landCheck(mission_.goal).isEmpty()) {
+    applyMission(mission_);
+    return;
+  }
+  MissionSettings m = mission_;
+  const MissionSettings defaults;
+  if (landCheck(defaults.start).isEmpty() && landCheck(defaults.goal).isEmpty()) {
+    m.start = defaults.start;
+    m.goal = defaults.goal;
+  } else {
+    // Water nodes nearest to the west and east thirds of the middle row.
+    const FlowField& f = *field_;
+    auto nearestWater = [&](double fx, double fy) {
+      const double tx = f.xMin() + fx * (f.xMax() - f.xMin());
+      const double ty = f.yMin() + fy * (f.yMax() - f.yMin());
+      double best = -1;
+      Vec2 at{tx, ty};
+      for (int j = 0; j < f.ny(); ++j)
+        for (int i = 0; i < f.nx(); ++i) {
+          if (!f.waterNode(j, i)) continue;
+          const double x = f.x0() + i * f.dx(), y = f.y0() + j * f.dy();
+          const double d = std::hypot(x - tx, y - ty);
+          if (best < 0 || d < best) {
+            best = d;
+            at = {x, y};
+          }
+        }
+      return f.projection().toLonLat(at);
+    };
+    m.start = nearestWater(0.25, 0.5);
+    m.goal = nearestWater(0.75, 0.5);
+    showStatus(tr("The saved mission is not in open water here: start and goal were placed "
+                  "automatically; click the map to change them"));
+  }
+  applyMission(m);
+}
+
+bool MainWindow::startTraining() {
+  if (isTraining()) return false;
+  if (!field_) {
+    showError(tr("Cannot train"), tr("Open a current field first"));
+    return false;
+  }
+  RunSettings s = panel_->settings();
+  s.mission = mission_;
+  s.data.path = path_.toStdString();
+  s.data.surface = surface_;
+  s.data.depthMetres = depthMetres_;
+  s.data.timeIndex = time_->value();
+  const auto problems = s.validate();
+  if (!problems.empty()) {
+    QStringList all;
+    for (const auto& p : problems) all << QString::fromStdString(p);
+    showError(tr("Invalid settings"), all.join('\n'));
+    return false;
+  }
+  try {
+    resolveMission(*field_, s.mission);
+  } catch (const std::exception& e) {
+    showError(tr("Invalid mission"), QString::fromStdString(e.what()));
+    return false;
+  }
+  resetResults();
+  plots_->setExpectedEpisodes(s.learner.episodes);
+  thread_ = new QThread(this);
+  thread_->setObjectName("TrainingWorker");
+  worker_ = new TrainingWorker(field_, s);
+  worker_->moveToThread(thread_);
+  connect(thread_, &QThread::started, worker_, &TrainingWorker::run);
+  connect(worker_, &TrainingWorker::snapshot, this, &MainWindow::onSnapshot);
+  connect(worker_, &TrainingWorker::overlay, this, &MainWindow::onOverlay);
+  connect(worker_, &TrainingWorker::greedyPath, this, &MainWindow::onGreedyPath);
+  connect(worker_, &TrainingWorker::failed, this,
+          [this](const QString& m) { showError(tr("Training failed"), m); });
+  connect(worker_, &TrainingWorker::paused, this, [this](int done) {
+    showStatus(tr("Paused after %1 episodes").arg(done));
+  });
+  connect(worker_, &TrainingWorker::finished, this, &MainWindow::onWorkerFinished);
+  updateOverlayRequest();
+  stopping_ = false;
+  panel_->setRunState(TrainingPanel::RunState::Running);
+  panel_->setProgress(0, s.learner.episodes, 0, 0);
+  map_->setMarkersEditable(false);
+  thread_->start();
+  showStatus(tr("Training %1 episodes…").arg(s.learner.episodes));
+  return true;
+}
+
+void MainWindow::pauseTraining() {
+  if (!worker_) return;
+  worker_->requestPause();
+  panel_->setRunState(TrainingPanel::RunState::Paused);
+}
+
+void MainWindow::resumeTraining() {
+  if (!worker_) return;
+  worker_->requestResume();
+  panel_->setRunState(TrainingPanel::RunState::Running);
+  showStatus(tr("Resumed"));
+}
+
+void MainWindow::stopTraining() {
+  if (!worker_) return;
+  stopping_ = true;
+  worker_->requestStop();
+  panel_->stopButton()->setEnabled(false);
+  panel_->pauseButton()->setEnabled(false);
+  panel_->resumeButton()->setEnabled(false);
+  showStatus(tr("Stopping…"));
+}
+
+void MainWindow::resetResults() {
+  if (isTraining()) return;
+  history_.clear();
+  plots_->clear();
+  map_->clearTrainingResults();
+  panel_->setProgress(0, panel_->settings().learner.episodes, 0, 0);
+  panel_->setResultText(QString());
+  map_->replot();
+}
+
+void MainWindow::updateOverlayRequest() {
+  if (worker_) worker_->setOverlaysWanted(showPolicy_->isChecked() || showValue_->isChecked());
+}
+
+void MainWindow::onSnapshot(const TrainingSnapshot& s) {
+  ++snapshots_;
+  history_.insert(history_.end(), s.newEpisodes.begin(), s.newEpisodes.end());
+  plots_->append(s.newEpisodes);
+  map_->addEndPoints(s.newEpisodes);
+  if (!s.latestPath.empty()) map_->setCurrentPath(s.latestPath);
+  panel_->setProgress(s.episodesDone, s.episodesTotal, s.episodesPerSecond, s.stepsPerSecond);
+  if (worker_) worker_->acknowledgeSnapshot();
+  scheduleRefresh();
+}
+
+void MainWindow::onOverlay(const PolicyOverlay& o) {
+  map_->setPolicyOverlay(o);
+  scheduleRefresh();
+}
+
+void MainWindow::onGreedyPath(const RolloutResult& r) {
+  map_->setGreedyPath(r.path);
+  const QString text =
+      r.reachedGoal
+          ? tr("Greedy policy reaches the goal in %1 steps (%2 h of travel).")
+                .arg(r.steps)
+                .arg(r.travelTime / 3600.0, 0, 'f', 1)
+          : tr("Greedy policy does not reach the goal within %1 steps.").arg(r.steps);
+  panel_->setResultText(text);
+  scheduleRefresh();
+}
+
+void MainWindow::onWorkerFinished(bool completed) {
+  if (thread_) {
+    thread_->quit();
+    thread_->wait();
+  }
+  delete worker_;
+  worker_ = nullptr;
+  delete thread_;
+  thread_ = nullptr;
+  panel_->setRunState(TrainingPanel::RunState::Idle);
+  map_->setMarkersEditable(true);
+  showStatus(completed ? tr("Training finished: %1 episodes").arg(history_.size())
+                       : tr("Training stopped after %1 episodes").arg(history_.size()));
+  refresh();
+  emit trainingFinished(completed);
+}
+
+void MainWindow::shutdownWorker() {
+  if (!thread_) return;
+  worker_->requestStop();
+  worker_->requestResume();
+  thread_->quit();
+  thread_->wait();
+  delete worker_;
+  worker_ = nullptr;
+  delete thread_;
+  thread_ = nullptr;
+  panel_->setRunState(TrainingPanel::RunState::Idle);
+  map_->setMarkersEditable(true);
+}
+
+void MainWindow::scheduleRefresh() {
+  if (!refreshTimer_.isActive()) refreshTimer_.start();
+}
+
+void MainWindow::refresh() {
+  ++refreshes_;
+  map_->replot(QCustomPlot::rpImmediateRefresh);
+  plots_->replot();
+}
+
+bool MainWindow::exportMap(const QString& path, QString* error) {
+  return savePlot(map_, path, error, 0, 0, 2.0);
+}
+
+bool MainWindow::exportStepsPlot(const QString& path, QString* error) {
+  return savePlot(plots_->stepsPlot(), path, error, 0, 0, 2.0);
+}
+
+bool MainWindow::exportReturnPlot(const QString& path, QString* error) {
+  return savePlot(plots_->returnPlot(), path, error, 0, 0, 2.0);
+}
+
+bool MainWindow::exportLearningCurve(const QString& path, QString* error) {
+  return writeLearningCurveCsv(history_, path, error);
+}
+
+void MainWindow::exportDialog(const QString& title,
+                              bool (MainWindow::*fn)(const QString&, QString*),
+                              const QString& baseName) {
+  QString selected;
+  const QString p = QFileDialog::getSaveFileName(
+      this, title, baseName + ".png", tr("PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)"),
+      &selected);
+  if (p.isEmpty()) return;
+  QString target = p;
+  if (QFileInfo(target).suffix().isEmpty())
+    target += selected.contains("svg") ? ".svg" : selected.contains("pdf") ? ".pdf" : ".png";
+  QString error;
+  if ((this->*fn)(target, &error)) showStatus(tr("Saved %1").arg(target));
+  else showError(tr("Export failed"), error);
+}
+
+void MainWindow::addRecentFile(const QString& path) {
+  recent_.removeAll(path);
+  recent_.prepend(path);
+  while (recent_.size() > kMaxRecent) recent_.removeLast();
+  rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu() {
+  recentMenu_->clear();
+  for (const QString& p : recent_)
+    recentMenu_->addAction(QFileInfo(p).fileName(), this, [this, p] { openFile(p); })
+        ->setToolTip(p);
+  recentMenu_->setEnabled(!recent_.isEmpty());
+}
+
+void MainWindow::loadSettings() {
+  QSettings q;
+  restoreGeometry(q.value("window/geometry").toByteArray());
+  restoreState(q.value("window/state").toByteArray());
+  recent_ = q.value("data/recent").toStringList();
+  rebuildRecentMenu();
+  RunSettings s;
+  q.beginGroup("run");
+  s.vehicle.vmax = q.value("vmax", s.vehicle.vmax).toDouble();
+  s.vehicle.dt = q.value("dt", s.vehicle.dt).toDouble();
+  s.vehicle.turnDegrees = q.value("turnDegrees", s.vehicle.turnDegrees).toDouble();
+  s.vehicle.rk4Substeps = q.value("rk4Substeps", s.vehicle.rk4Substeps).toInt();
+  parseHeadingMode(q.value("headingMode", toString(s.vehicle.headingMode)).toString().toStdString(),
+                   &s.vehicle.headingMode);
+  s.environment.maxSteps = q.value("maxSteps", s.environment.maxSteps).toInt();
+  parseObstacleRule(q.value("obstacle", toString(s.environment.obstacleRule)).toString().toStdString(),
+                    &s.environment.obstacleRule);
+  s.data.timeVarying = q.value("timeVarying", s.data.timeVarying).toBool();
+  parsePastLastTime(q.value("pastLastTime", toString(s.data.pastLastTime)).toString().toStdString(),
+                    &s.data.pastLastTime);
+  s.learner.episodes = q.value("episodes", s.learner.episodes).toInt();
+  s.learner.epsilon = q.value("epsilon", s.learner.epsilon).toDouble();
+  s.learner.alpha = q.value("alpha", s.learner.alpha).toDouble();
+  s.learner.lambda = q.value("lambda", s.learner.lambda).toDouble();
+  s.learner.gamma = q.value("gamma", s.learner.gamma).toDouble();
+  s.learner.seed = q.value("seed", static_cast<qulonglong>(s.learner.seed)).toULongLong();
+  s.learner.tilings = q.value("tilings", s.learner.tilings).toInt();
+  s.learner.tiles = q.value("tiles", s.learner.tiles).toInt();
+  s.learner.tileHeading = q.value("tileHeading", s.learner.tileHeading).toBool();
+  s.learner.tileTime = q.value("tileTime", s.learner.tileTime).toBool();
+  s.learner.timeTiles = q.value("timeTiles", s.learner.timeTiles).toInt();
+  q.endGroup();
+  q.beginGroup("mission");
+  s.mission.start.lon = q.value("startLon", s.mission.start.lon).toDouble();
+  s.mission.start.lat = q.value("startLat", s.mission.start.lat).toDouble();
+  s.mission.goal.lon = q.value("goalLon", s.mission.goal.lon).toDouble();
+  s.mission.goal.lat = q.value("goalLat", s.mission.goal.lat).toDouble();
+  s.mission.goalRadiusFraction = q.value("radiusFraction", s.mission.goalRadiusFraction).toDouble();
+  s.mission.goalRadiusMetres = q.value("radiusMetres", s.mission.goalRadiusMetres).toDouble();
+  q.endGroup();
+  panel_->setSettings(s);
+  mission_ = s.mission;
+  showCurrents_->setChecked(q.value("view/currents", true).toBool());
+  showPolicy_->setChecked(q.value("view/policy", false).toBool());
+  showValue_->setChecked(q.value("view/value", false).toBool());
+
+  const QString last = q.value("data/lastFile").toString();
+  const bool surface = q.value("data/surface", true).toBool();
+  const double depth = q.value("data/depth", 0.0).toDouble();
+  const int timeIndex = q.value("data/timeIndex", 0).toInt();
+  QString file = !last.isEmpty() && QFileInfo(last).isFile() ? last : bundledDataPath();
+  if (file.isEmpty()) {
+    showStatus(tr("The bundled data file %1 was not found: use File > Open").arg(kBundledFile));
+    return;
+  }
+  if (!openFile(file) && file != bundledDataPath() && !bundledDataPath().isEmpty())
+    openFile(bundledDataPath());
+  if (!surface && info_.depthInterpolation) setDepth(false, depth);
+  if (field_) time_->setValue(std::clamp(timeIndex, 0, field_->nt() - 1));
+}
+
+void MainWindow::saveSettings() const {
+  QSettings q;
+  q.setValue("window/geometry", saveGeometry());
+  q.setValue("window/state", saveState());
+  q.setValue("data/recent", recent_);
+  q.setValue("data/lastFile", path_);
+  q.setValue("data/surface", surface_);
+  q.setValue("data/depth", depthMetres_);
+  q.setValue("data/timeIndex", time_->value());
+  const RunSettings s = panel_->settings();
+  q.beginGroup("run");
+  q.setValue("vmax", s.vehicle.vmax);
+  q.setValue("dt", s.vehicle.dt);
+  q.setValue("turnDegrees", s.vehicle.turnDegrees);
+  q.setValue("rk4Substeps", s.vehicle.rk4Substeps);
+  q.setValue("headingMode", toString(s.vehicle.headingMode));
+  q.setValue("maxSteps", s.environment.maxSteps);
+  q.setValue("obstacle", toString(s.environment.obstacleRule));
+  q.setValue("timeVarying", s.data.timeVarying);
+  q.setValue("pastLastTime", toString(s.data.pastLastTime));
+  q.setValue("episodes", s.learner.episodes);
+  q.setValue("epsilon", s.learner.epsilon);
+  q.setValue("alpha", s.learner.alpha);
+  q.setValue("lambda", s.learner.lambda);
+  q.setValue("gamma", s.learner.gamma);
+  q.setValue("seed", static_cast<qulonglong>(s.learner.seed));
+  q.setValue("tilings", s.learner.tilings);
+  q.setValue("tiles", s.learner.tiles);
+  q.setValue("tileHeading", s.learner.tileHeading);
+  q.setValue("tileTime", s.learner.tileTime);
+  q.setValue("timeTiles", s.learner.timeTiles);
+  q.endGroup();
+  q.beginGroup("mission");
+  q.setValue("startLon", mission_.start.lon);
+  q.setValue("startLat", mission_.start.lat);
+  q.setValue("goalLon", mission_.goal.lon);
+  q.setValue("goalLat", mission_.goal.lat);
+  q.setValue("radiusFraction", mission_.goalRadiusFraction);
+  q.setValue("radiusMetres", mission_.goalRadiusMetres);
+  q.endGroup();
+  q.setValue("view/currents", showCurrents_->isChecked());
+  q.setValue("view/policy", showPolicy_->isChecked());
+  q.setValue("view/value", showValue_->isChecked());
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  shutdownWorker();
+  saveSettings();
+  event->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  const QMimeData* m = event->mimeData();
+  if (m->hasUrls() && !m->urls().isEmpty() && m->urls().first().isLocalFile())
+    event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  const QList<QUrl> urls = event->mimeData()->urls();
+  if (urls.isEmpty() || !urls.first().isLocalFile()) return;
+  event->acceptProposedAction();
+  openFile(urls.first().toLocalFile());
+}
+
+}  // namespace oceanrl::ui

@@ -1,0 +1,124 @@
+#pragma once
+
+#include <QColor>
+#include <QImage>
+#include <QString>
+#include <memory>
+#include <qcustomplot.h>
+#include <vector>
+
+#include "TrainingWorker.h"
+#include "ocean/FlowField.h"
+#include "rl/Trainer.h"
+
+namespace oceanrl::ui {
+
+class VectorFieldItem;
+class PolicyArrowsItem;
+class EndPointsItem;
+
+// The map: current speed as a colour map with a colour bar, direction arrows whose grid is
+// laid in screen pixels (so their density follows the zoom), land in a land colour, lon/lat
+// axes kept at the true aspect (1 deg of longitude is cos(lat) deg of latitude on screen),
+// wheel zoom and drag pan, the mission (start, goal, dashed goal circle) and training
+// overlays (latest episode path, end points of past episodes, greedy path, greedy action
+// arrows, value function).
+//
+// Mouse: left click = set start, right click = set goal, drag a marker to move it, drag
+// elsewhere to pan, wheel to zoom; fitToField() restores the full view. The view only proposes positions
+// (startPicked/goalPicked); the owner validates them and calls setMission().
+//
+// Threading: GUI thread only. It shares the FlowField read-only with the training worker.
+class MapView : public QCustomPlot {
+  Q_OBJECT
+
+ public:
+  explicit MapView(QWidget* parent = nullptr);
+  ~MapView() override;
+
+  // Shows `field` at model time `timeIndex` and fits the view to it.
+  void setField(std::shared_ptr<const FlowField> field, int timeIndex = 0);
+  void setTimeIndex(int timeIndex);
+  const std::shared_ptr<const FlowField>& field() const { return field_; }
+  int timeIndex() const { return timeIndex_; }
+
+  void setMission(LonLat start, LonLat goal, double goalRadiusMetres);
+  void setMissionVisible(bool visible);
+  void setMarkersEditable(bool editable) { editable_ = editable; }
+
+  void setCurrentPath(const std::vector<PathPoint>& path);
+  void setGreedyPath(const std::vector<PathPoint>& path);
+  void addEndPoints(const std::vector<EpisodeStats>& episodes);
+  void clearTrainingResults();
+  void setPolicyOverlay(const PolicyOverlay& overlay);
+
+  void setCurrentArrowsVisible(bool on);
+  void setPolicyArrowsVisible(bool on);
+  void setValueMapVisible(bool on);
+  bool valueMapVisible() const { return valueMapVisible_; }
+
+  // Fits the whole field in the view at the true aspect.
+  void fitToField();
+
+  QPointF lonLatToPixel(LonLat p) const;
+  LonLat pixelToLonLat(QPointF px) const;
+  // "lon -118.4123°, lat 33.5012°  u 0.123 m/s  v -0.045 m/s  speed 0.131 m/s" (or land).
+  QString describePoint(LonLat p) const;
+
+  static QColor landColor() { return QColor(214, 196, 152); }
+  static QColor outsideColor() { return QColor(236, 238, 241); }
+  // The colour of the slowest and of the fastest current.
+  QColor speedColor(double fraction) const;
+
+  // The plot's axis rectangle (the map area) in widget pixels.
+  QRect mapRect() const;
+
+ signals:
+  void startPicked(oceanrl::LonLat p);
+  void goalPicked(oceanrl::LonLat p);
+  void hovered(const QString& text);
+
+ protected:
+  void resizeEvent(QResizeEvent* event) override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+  void wheelEvent(QWheelEvent* event) override;
+
+ private:
+  enum class Drag { None, Start, Goal };
+  void rebuildSpeedMap();
+  void enforceAspect();
+  void updateMissionItems();
+  double aspectRatio() const;
+
+  std::shared_ptr<const FlowField> field_;
+  int timeIndex_ = 0;
+  double speedScaleMax_ = 1.0;
+  QCPColorGradient speedGradient_;
+  QCPColorMap* speedMap_ = nullptr;
+  QCPColorMap* valueMap_ = nullptr;
+  QCPColorScale* colorScale_ = nullptr;
+  VectorFieldItem* currents_ = nullptr;
+  PolicyArrowsItem* policyArrows_ = nullptr;
+  EndPointsItem* endPoints_ = nullptr;
+  QCPCurve* currentPath_ = nullptr;
+  QCPCurve* greedyPath_ = nullptr;
+  QCPItemTracer* startMarker_ = nullptr;
+  QCPItemTracer* goalMarker_ = nullptr;
+  QCPItemText* startLabel_ = nullptr;
+  QCPItemText* goalLabel_ = nullptr;
+  QCPItemEllipse* goalCircle_ = nullptr;
+  LonLat start_{}, goal_{};
+  double goalRadius_ = 0.0;
+  bool missionVisible_ = false;
+  bool editable_ = true;
+  bool valueMapVisible_ = false;
+  bool userNavigated_ = false;
+  bool hasOverlay_ = false;
+  Drag drag_ = Drag::None;
+  QPoint pressPos_;
+  bool pressed_ = false;
+};
+
+}  // namespace oceanrl::ui

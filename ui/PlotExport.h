@@ -1,0 +1,53 @@
+#pragma once
+
+#include <QString>
+#include <memory>
+#include <vector>
+
+#include "rl/Trainer.h"
+
+class QCustomPlot;
+class QApplication;
+
+namespace oceanrl {
+
+// Writes the learning curves of a run to `dir`: steps.png and return.png (plus steps.pdf,
+// steps.svg, return.pdf, return.svg), each the per-episode values with a 50-episode moving
+// average, as the app draws them. Creates an offscreen QApplication for the call if the
+// process has none (so `oceanrl train --plots` needs no display and no Qt setup); if a
+// QCoreApplication that is not a QApplication exists, it fails with a message. Returns
+// false with *error set (file not writable, ...). Call from the thread that owns the
+// application (the main thread).
+bool writeTrainingPlots(const std::vector<EpisodeStats>& episodes, const QString& dir,
+                        QString* error);
+
+namespace ui {
+
+// Saves a plot as PNG, SVG or PDF, chosen by the file suffix (case-insensitive). width and
+// height 0 = the widget's size. Returns false with *error set on failure.
+// scale multiplies the pixel size of PNG output (2 = sharp on high-density screens).
+bool savePlot(QCustomPlot* plot, const QString& path, QString* error, int width = 0,
+              int height = 0, double scale = 1.0);
+
+// episode,steps,return,reached_goal,end_lon,end_lat (the columns of a run's episodes.csv).
+bool writeLearningCurveCsv(const std::vector<EpisodeStats>& episodes, const QString& path,
+                           QString* error);
+
+// Makes sure a QApplication exists for offscreen drawing: if none does, sets
+// QT_QPA_PLATFORM=offscreen (unless the variable is already set) and creates one that lives
+// as long as this object. Threading: main thread only.
+class OffscreenApplication {
+ public:
+  OffscreenApplication();
+  ~OffscreenApplication();
+  bool ok() const { return ok_; }
+  const QString& error() const { return error_; }
+
+ private:
+  std::unique_ptr<QApplication> app_;
+  bool ok_ = false;
+  QString error_;
+};
+
+}  // namespace ui
+}  // namespace oceanrl

@@ -1,0 +1,132 @@
+#include "TrainingPlots.h"
+
+#include <QHBoxLayout>
+#include <algorithm>
+
+namespace oceanrl::ui {
+
+double MovingAverage::push(double v) {
+  values_.push_back(v);
+  sum_ += v;
+  if (static_cast<int>(values_.size()) > window_) {
+    sum_ -= values_.front();
+    values_.pop_front();
+  }
+  return sum_ / static_cast<double>(values_.size());
+}
+
+void MovingAverage::clear() {
+  values_.clear();
+  sum_ = 0.0;
+}
+
+void styleLearningPlot(QCustomPlot* plot, const QString& title, const QString& yLabel) {
+  plot->plotLayout()->insertRow(0);
+  auto* t = new QCPTextElement(plot, title, QFont(plot->font().family(), plot->font().pointSize() + 1, QFont::Bold));
+  plot->plotLayout()->addElement(0, 0, t);
+  plot->xAxis->setLabel(QObject::tr("Episode"));
+  plot->yAxis->setLabel(yLabel);
+  plot->legend->setVisible(true);
+  plot->legend->setBrush(QColor(255, 255, 255, 220));
+  plot->legend->setBorderPen(QPen(QColor(180, 180, 180)));
+  plot->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
+  for (QCPAxis* a : {plot->xAxis, plot->yAxis}) a->grid()->setPen(QPen(QColor(225, 225, 225)));
+  plot->xAxis->ticker()->setTickCount(6);
+  plot->setMinimumSize(260, 180);
+}
+
+LearningCurve::LearningCurve(QCustomPlot* plot, const QString& title, const QString& yLabel,
+                             const QColor& color, int window)
+    : plot_(plot), ma_(window) {
+  styleLearningPlot(plot, title, yLabel);
+  raw_ = plot->addGraph();
+  raw_->setName(QObject::tr("per episode"));
+  QColor light = color;
+  light.setAlpha(90);
+  raw_->setPen(QPen(light, 1.0));
+  avg_ = plot->addGraph();
+  avg_->setName(QObject::tr("moving average (%1)").arg(window));
+  avg_->setPen(QPen(color.darker(130), 2.2));
+  plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
+  QObject::connect(plot, &QCustomPlot::mousePress, plot, [this](QMouseEvent*) { autoRange = false; });
+  QObject::connect(plot, &QCustomPlot::mouseWheel, plot, [this](QWheelEvent*) { autoRange = false; });
+  QObject::connect(plot, &QCustomPlot::mouseDoubleClick, plot, [this](QMouseEvent*) {
+    autoRange = true;
+    updateRanges();
+    plot_->replot();
+  });
+  updateRanges();
+}
+
+void LearningCurve::clear() {
+  raw_->data()->clear();
+  avg_->data()->clear();
+  ma_.clear();
+  any_ = false;
+  lo_ = hi_ = last_ = 0.0;
+  autoRange = true;
+}
+
+void LearningCurve::append(double episode, double value) {
+  raw_->addData(episode, value);
+  avg_->addData(episode, ma_.push(value));
+  if (!any_) {
+    lo_ = hi_ = value;
+    any_ = true;
+  } else {
+    lo_ = std::min(lo_, value);
+    hi_ = std::max(hi_, value);
+  }
+  last_ = episode;
+}
+
+void LearningCurve::updateRanges() {
+  if (!autoRange) return;
+  const double xMax = std::max({last_, static_cast<double>(expected_), 1.0});
+  plot_->xAxis->setRange(0.0, xMax * 1.01);
+  if (!any_) {
+    plot_->yAxis->setRange(0.0, 1.0);
+    return;
+  }
+  const double pad = std::max(1e-9, (hi_ - lo_) * 0.05);
+  plot_->yAxis->setRange(lo_ - pad, hi_ + (hi_ > lo_ ? pad : 1.0));
+}
+
+TrainingPlots::TrainingPlots(QWidget* parent)
+    : QWidget(parent),
+      steps_(new QCustomPlot(this), tr("Steps per episode"), tr("Steps (decisions)"),
+             QColor(31, 119, 180)),
+      return_(new QCustomPlot(this), tr("Return per episode"), tr("Return (reward sum)"),
+              QColor(44, 160, 44)) {
+  auto* layout = new QHBoxLayout(this);
+  layout->setContentsMargins(4, 4, 4, 4);
+  layout->addWidget(steps_.plot());
+  layout->addWidget(return_.plot());
+}
+
+void TrainingPlots::clear() {
+  steps_.clear();
+  return_.clear();
+  replot();
+}
+
+void TrainingPlots::setExpectedEpisodes(int n) {
+  steps_.setExpectedEpisodes(n);
+  return_.setExpectedEpisodes(n);
+}
+
+void TrainingPlots::append(const std::vector<EpisodeStats>& episodes) {
+  for (const EpisodeStats& e : episodes) {
+    steps_.append(e.episode, e.steps);
+    return_.append(e.episode, e.ret);
+  }
+}
+
+void TrainingPlots::replot() {
+  steps_.updateRanges();
+  return_.updateRanges();
+  steps_.plot()->replot(QCustomPlot::rpQueuedReplot);
+  return_.plot()->replot(QCustomPlot::rpQueuedReplot);
+}
+
+}  // namespace oceanrl::ui

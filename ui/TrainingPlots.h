@@ -1,0 +1,79 @@
+#pragma once
+
+#include <QWidget>
+#include <deque>
+#include <qcustomplot.h>
+#include <vector>
+
+#include "rl/Trainer.h"
+
+namespace oceanrl::ui {
+
+// Trailing moving average over the last `window` values (fewer at the start).
+class MovingAverage {
+ public:
+  explicit MovingAverage(int window = 50) : window_(window) {}
+  double push(double v);
+  void clear();
+  int window() const { return window_; }
+
+ private:
+  int window_;
+  std::deque<double> values_;
+  double sum_ = 0.0;
+};
+
+// One learning curve: per-episode values (thin, light) and their moving average (bold), with
+// axis ranges tracked incrementally so a replot never rescans a million points.
+// Threading: GUI thread (or any single thread that owns the QCustomPlot).
+class LearningCurve {
+ public:
+  LearningCurve(QCustomPlot* plot, const QString& title, const QString& yLabel,
+                const QColor& color, int window = 50);
+  void clear();
+  void append(double episode, double value);
+  void setExpectedEpisodes(int n) { expected_ = n; }
+  void updateRanges();  // fit the axes to the data (unless the user zoomed)
+  QCustomPlot* plot() const { return plot_; }
+  QCPGraph* raw() const { return raw_; }
+  QCPGraph* average() const { return avg_; }
+  bool autoRange = true;
+
+ private:
+  QCustomPlot* plot_;
+  QCPGraph* raw_;
+  QCPGraph* avg_;
+  MovingAverage ma_;
+  double lo_ = 0.0, hi_ = 0.0, last_ = 0.0;
+  bool any_ = false;
+  int expected_ = 0;
+};
+
+// The two live plots of the paper: steps per episode and return per episode.
+// Threading: GUI thread only; fed with copies of EpisodeStats from TrainingSnapshot.
+class TrainingPlots : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit TrainingPlots(QWidget* parent = nullptr);
+
+  void clear();
+  void setExpectedEpisodes(int n);
+  void append(const std::vector<EpisodeStats>& episodes);
+  void replot();  // fit ranges and redraw now
+
+  QCustomPlot* stepsPlot() const { return steps_.plot(); }
+  QCustomPlot* returnPlot() const { return return_.plot(); }
+  LearningCurve& stepsCurve() { return steps_; }
+  LearningCurve& returnCurve() { return return_; }
+  int pointCount() const { return stepsPlot()->graph(0)->dataCount(); }
+
+ private:
+  LearningCurve steps_;
+  LearningCurve return_;
+};
+
+// Styles `plot` as a learning-curve plot (fonts, grid, labels, legend).
+void styleLearningPlot(QCustomPlot* plot, const QString& title, const QString& yLabel);
+
+}  // namespace oceanrl::ui

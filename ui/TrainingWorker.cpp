@@ -1,0 +1,177 @@
+#include "TrainingWorker.h"
+
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <thread>
+
+namespace oceanrl::ui {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsBetween(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+struct TypeRegistration {
+  TypeRegistration() {
+    qRegisterMetaType<TrainingSnapshot>();
+    qRegisterMetaType<PolicyOverlay>();
+    qRegisterMetaType<RolloutResult>();
+  }
+};
+
+}  // namespace
+
+TrainingWorker::TrainingWorker(std::shared_ptr<const FlowField> field, const RunSettings& settings,
+                               QObject* parent)
+    : QObject(parent), field_(std::move(field)), settings_(settings) {
+  static const TypeRegistration registration;
+}
+
+PolicyOverlay TrainingWorker::sampleOverlay(const Trainer& trainer, int maxCells,
+                                            int arrowsAcross) {
+  const Environment& env = trainer.environment();
+  const FlowField& f = env.field();
+  const LocalProjection& proj = f.projection();
+  const MissionXY& m = env.mission();
+  const double width = f.xMax() - f.xMin(), height = f.yMax() - f.yMin();
+  PolicyOverlay o;
+  o.episode = trainer.episodesDone();
+  const double longest = std::max(width, height);
+  o.nx = std::max(2, static_cast<int>(std::lround(maxCells * width / longest)));
+  o.ny = std::max(2, static_cast<int>(std::lround(maxCells * height / longest)));
+  const LonLat lo = proj.toLonLat({f.xMin(), f.yMin()});
+  const LonLat hi = proj.toLonLat({f.xMax(), f.yMax()});
+  o.lonMin = lo.lon;
+  o.latMin = lo.lat;
+  o.lonMax = hi.lon;
+  o.latMax = hi.lat;
+  auto stateAt = [&](double x, double y) {
+    AgentState s;
+    s.x = x;
+    s.y = y;
+    s.heading = std::atan2(m.goal.y - y, m.goal.x - x);  // facing the goal
+    s.elapsed = 0.0;
+    return s;
+  };
+  o.value.assign(static_cast<size_t>(o.nx) * o.ny, std::numeric_limits<double>::quiet_NaN());
+  for (int j = 0; j < o.ny; ++j) {
+    const double y = f.yMin() + height * j / (o.ny - 1);
+    for (int i = 0; i < o.nx; ++i) {
+      const double x = f.xMin() + width * i / (o.nx - 1);
+      if (f.isWater(x, y)) o.value[static_cast<size_t>(j) * o.nx + i] = trainer.stateValue(stateAt(x, y));
+    }
+  }
+  const double spacing = longest / std::max(2, arrowsAcross);
+  const double vmax = env.vehicle().vmax;
+  for (double y = f.yMin() + 0.5 * spacing; y < f.yMax(); y += spacing) {
+    for (double x = f.xMin() + 0.5 * spacing; x < f.xMax(); x += spacing) {
+      if (!f.isWater(x, y)) continue;
+      const AgentState s = stateAt(x, y);
+      const int a = trainer.greedyAction(s);
+      const double heading = s.heading + env.actionTurn(a);
+      const double scale = vmax > 0.0 ? env.actionSpeed(a) / vmax : 0.0;
+      PolicyArrow arrow;
+      arrow.at = proj.toLonLat({x, y});
+      arrow.east = std::cos(heading) * scale;
+      arrow.north = std::sin(heading) * scale;
+      o.arrows.push_back(arrow);
+    }
+  }
+  return o;
+}
+
+void TrainingWorker::run() {
+  std::unique_ptr<Trainer> trainer;
+  try {
+    trainer = std::make_unique<Trainer>(field_, settings_);
+  } catch (const std::exception& e) {
+    emit failed(QString::fromStdString(e.what()));
+    emit finished(false);
+    return;
+  }
+  const int total = settings_.learner.episodes;
+  std::vector<EpisodeStats> buffer;
+  buffer.reserve(1024);
+  std::vector<PathPoint> path;
+  int pathEpisode = 0;
+  bool pathFresh = false;   // path recorded since the last snapshot
+  bool recordNext = true;   // record the next episode's path
+  double trainedSeconds = 0.0;
+  Clock::time_point segmentStart = Clock::now();
+  Clock::time_point lastEmit = segmentStart;
+  Clock::time_point lastOverlay = segmentStart;
+
+  auto elapsedTraining = [&](Clock::time_point now) {
+    return trainedSeconds + secondsBetween(segmentStart, now);
+  };
+  auto emitSnapshot = [&](Clock::time_point now, bool force) {
+    if (!force && inFlight_.load() >= 2) return false;
+    TrainingSnapshot s;
+    s.newEpisodes = std::move(buffer);
+    buffer = {};
+    buffer.reserve(1024);
+    if (pathFresh) {
+      s.latestPath = path;
+      s.latestPathEpisode = pathEpisode;
+    }
+    s.episodesDone = trainer->episodesDone();
+    s.episodesTotal = total;
+    s.totalSteps = trainer->totalSteps();
+    s.trainingSeconds = elapsedTraining(now);
+    if (s.trainingSeconds > 0.0) {
+      s.stepsPerSecond = s.totalSteps / s.trainingSeconds;
+      s.episodesPerSecond = s.episodesDone / s.trainingSeconds;
+    }
+    inFlight_.fetch_add(1);
+    emit snapshot(s);
+    lastEmit = now;
+    pathFresh = false;
+    return true;
+  };
+
+  while (trainer->episodesDone() < total) {
+    if (stop_.load(std::memory_order_relaxed)) break;
+    if (paused_.load(std::memory_order_relaxed)) {
+      const Clock::time_point now = Clock::now();
+      emitSnapshot(now, true);
+      trainedSeconds = elapsedTraining(now);
+      emit paused(trainer->episodesDone());
+      while (paused_.load() && !stop_.load())
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      segmentStart = Clock::now();
+      continue;
+    }
+    const bool record = recordNext && pathsWanted_.load(std::memory_order_relaxed);
+    const EpisodeStats stats = trainer->runEpisode(record ? &path : nullptr);
+    if (record) {
+      pathEpisode = stats.episode;
+      pathFresh = true;
+      recordNext = false;
+    }
+    buffer.push_back(stats);
+    const Clock::time_point now = Clock::now();
+    if (secondsBetween(lastEmit, now) * 1000.0 >= intervalMs_.load(std::memory_order_relaxed)) {
+      if (!pathFresh && pathsWanted_.load(std::memory_order_relaxed)) {
+        recordNext = true;  // send the freshest path: record one more episode, then emit
+      } else {
+        emitSnapshot(now, false);
+      }
+    }
+    if (overlaysWanted_.load(std::memory_order_relaxed) &&
+        secondsBetween(lastOverlay, now) * 1000.0 >= overlayIntervalMs_.load()) {
+      emit overlay(sampleOverlay(*trainer));
+      lastOverlay = Clock::now();
+    }
+  }
+  const bool completed = trainer->episodesDone() >= total;
+  emitSnapshot(Clock::now(), true);
+  emit overlay(sampleOverlay(*trainer));
+  emit greedyPath(trainer->greedyRollout());
+  emit finished(completed);
+}
+
+}  // namespace oceanrl::ui

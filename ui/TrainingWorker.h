@@ -1,0 +1,111 @@
+#pragma once
+
+#include <QMetaType>
+#include <QObject>
+#include <QString>
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "ocean/FlowField.h"
+#include "rl/Trainer.h"
+#include "sim/Settings.h"
+
+namespace oceanrl::ui {
+
+// What the window learns about a run, at most every snapshotInterval: the episodes finished
+// since the previous snapshot and a copy of the most recent episode's path. Plain values,
+// safe to hand across threads.
+struct TrainingSnapshot {
+  std::vector<EpisodeStats> newEpisodes;  // in order, since the previous snapshot
+  std::vector<PathPoint> latestPath;      // the last recorded episode (may be empty)
+  int latestPathEpisode = 0;              // 1-based episode of latestPath, 0 = none
+  int episodesDone = 0;
+  int episodesTotal = 0;
+  std::int64_t totalSteps = 0;
+  double stepsPerSecond = 0.0;     // over the time spent training (pauses excluded)
+  double episodesPerSecond = 0.0;
+  double trainingSeconds = 0.0;    // wall time spent training, pauses excluded
+};
+
+// One arrow of the greedy-policy overlay: the heading the policy commands at a point.
+struct PolicyArrow {
+  LonLat at;
+  double east = 0.0, north = 0.0;  // unit direction scaled by commanded speed / vmax
+};
+
+// The learned policy sampled on a grid of the field (computed on the worker thread).
+struct PolicyOverlay {
+  int nx = 0, ny = 0;               // value raster size; node (i, j) at lon0 + i*dLon ...
+  double lonMin = 0, lonMax = 0, latMin = 0, latMax = 0;  // centres of the corner cells
+  std::vector<double> value;        // ny*nx, row-major [j][i]; NaN over land
+  std::vector<PolicyArrow> arrows;  // water points only
+  int episode = 0;                  // episodes learned when sampled
+};
+
+// Runs a Trainer on its own thread.
+//
+// Threading contract: construct on the GUI thread, then moveToThread() a QThread and connect
+// QThread::started to run(). run() creates the Trainer on the worker thread and loops
+// runEpisode() without returning to the event loop, so the control methods requestPause(),
+// requestResume(), requestStop(), setOverlaysWanted() and acknowledgeSnapshot() are plain
+// methods on std::atomic flags, callable from any thread, not slots. All signals carry value
+// types and reach the GUI through queued connections. The FlowField is shared read-only.
+class TrainingWorker : public QObject {
+  Q_OBJECT
+
+ public:
+  TrainingWorker(std::shared_ptr<const FlowField> field, const RunSettings& settings,
+                 QObject* parent = nullptr);
+
+  // Snapshot period in milliseconds (default 33, i.e. ~30 updates per second).
+  void setSnapshotIntervalMs(int ms) { intervalMs_.store(ms); }
+  // Record and send the latest path with each snapshot (on by default).
+  void setPathsWanted(bool on) { pathsWanted_.store(on); }
+  // Sample the greedy policy and value function every overlayIntervalMs while training.
+  void setOverlaysWanted(bool on) { overlaysWanted_.store(on); }
+  void setOverlayIntervalMs(int ms) { overlayIntervalMs_.store(ms); }
+
+  void requestPause() { paused_.store(true); }
+  void requestResume() { paused_.store(false); }
+  void requestStop() { stop_.store(true); }
+  bool isPaused() const { return paused_.load(); }
+  // The GUI calls this after handling a snapshot; at most two are in flight, the worker
+  // keeps accumulating episodes meanwhile, so a slow GUI never slows training.
+  void acknowledgeSnapshot() { inFlight_.fetch_sub(1); }
+
+  // Samples the policy overlay from a trainer (any thread that owns the trainer).
+  static PolicyOverlay sampleOverlay(const Trainer& trainer, int maxCells = 160,
+                                     int arrowsAcross = 28);
+
+ public slots:
+  // The training loop; returns when all episodes are done or a stop was requested.
+  void run();
+
+ signals:
+  void snapshot(const oceanrl::ui::TrainingSnapshot& s);
+  void overlay(const oceanrl::ui::PolicyOverlay& o);
+  void paused(int episodesDone);
+  // After the last episode (or a stop): the greedy rollout of the learned policy.
+  void greedyPath(const oceanrl::RolloutResult& r);
+  void failed(const QString& message);
+  void finished(bool completed);  // completed = all episodes ran
+
+ private:
+  std::shared_ptr<const FlowField> field_;
+  RunSettings settings_;
+  std::atomic<int> intervalMs_{33};
+  std::atomic<int> overlayIntervalMs_{400};
+  std::atomic<bool> pathsWanted_{true};
+  std::atomic<bool> overlaysWanted_{false};
+  std::atomic<bool> paused_{false};
+  std::atomic<bool> stop_{false};
+  std::atomic<int> inFlight_{0};
+};
+
+}  // namespace oceanrl::ui
+
+Q_DECLARE_METATYPE(oceanrl::ui::TrainingSnapshot)
+Q_DECLARE_METATYPE(oceanrl::ui::PolicyOverlay)
+Q_DECLARE_METATYPE(oceanrl::RolloutResult)
