@@ -18,6 +18,7 @@ const Command kCommands[] = {
     {"train", runTrain, "train a SARSA(lambda) agent headless and write a run folder"},
     {"bench", runBench, "measure training speed in environment steps per second"},
     {"render", runRender, "draw the map of a current field (and a run's paths) as an image"},
+    {"optimal", runOptimal, "time-optimal path and travel time for a mission (the baseline)"},
 };
 
 void printUsage(std::FILE* out) {

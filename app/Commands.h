@@ -11,6 +11,7 @@ int dispatch(int argc, char** argv);
 int runInfo(int argc, char** argv);
 int runTrain(int argc, char** argv);
 int runBench(int argc, char** argv);
+int runOptimal(int argc, char** argv);
 int runRender(int argc, char** argv);
 int runDesktop(int argc, char** argv);  // the window (ui/); argc/argv as given to main
 

@@ -1,0 +1,158 @@
+// `oceanrl optimal`: the time-optimal baseline for a mission, written as a run folder.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include <nlohmann/json.hpp>
+
+#include "Commands.h"
+#include "CommonOptions.h"
+#include "io/RunFolder.h"
+#include "ocean/OceanReader.h"
+#include "plan/OptimalPlanner.h"
+#include "sim/Environment.h"
+
+namespace oceanrl::cli {
+namespace {
+
+void printHelp() {
+  const RunSettings d;
+  const PlannerOptions p;
+  std::printf(
+      "usage: oceanrl optimal [OPTIONS] --out DIR\n\n"
+      "The least travel time from the start to the goal circle at speed vmax with a free\n"
+      "heading, and the path that achieves it (grid search with exact travel times in the\n"
+      "current, then continuous path refinement; land and the region's edge are obstacles).\n"
+      "Writes DIR/optimal_path.csv, optimal_path.geojson and summary.json.\n\n"
+      "  --out DIR               output folder (must not hold files, unless --overwrite)\n"
+      "  --overwrite             replace the files of an existing output folder\n"
+      "  --quiet                 no result line\n"
+      "  --data FILE.nc          current field (default: bundled Southern California Bight)\n"
+      "  --surface | --depth M   layer (default surface; M metres, positive down)\n"
+      "  --time-index N          model time to use (default 0)\n"
+      "  --time-varying          currents change with time, linear between model steps\n"
+      "  --past-last-time R      hold | loop after the last model time (default hold)\n"
+      "  --start LON,LAT         (default %.2f,%.2f)\n"
+      "  --goal LON,LAT          (default %.2f,%.2f)\n"
+      "  --goal-radius M         goal circle radius in metres (default: 10%% of the distance)\n"
+      "  --vmax V                speed through water, m/s (default %g)\n"
+      "  --dt S                  seconds per decision step, for optimal_steps (default %g)\n"
+      "  --resolution N          planner cells along the region's longer side (default %d)\n",
+      d.mission.start.lon, d.mission.start.lat, d.mission.goal.lon, d.mission.goal.lat,
+      d.vehicle.vmax, d.vehicle.dt, p.resolution);
+}
+
+void writeOptimalCsv(const std::filesystem::path& file, const std::vector<PlanPoint>& path) {
+  std::string s = "index,time_s,lon,lat,x_m,y_m,heading_deg\n";
+  char line[200];
+  for (size_t k = 0; k < path.size(); ++k) {
+    const PlanPoint& p = path[k];
+    std::snprintf(line, sizeof line, "%zu,%.1f,%.6f,%.6f,%.2f,%.2f,%.2f\n", k, p.time, p.lon, p.lat,
+                  p.x, p.y, p.heading / kDegToRad);
+    s += line;
+  }
+  writeTextFile(file, s);
+}
+
+}  // namespace
+
+int runOptimal(int argc, char** argv) {
+  try {
+    const Args args(argc, argv, 2,
+                    {"data", "depth", "time-index", "past-last-time", "start", "goal",
+                     "goal-radius", "goal-radius-fraction", "vmax", "dt", "resolution", "out"},
+                    {"surface", "time-varying", "overwrite", "quiet", "help"});
+    if (args.has("help")) {
+      printHelp();
+      return 0;
+    }
+    if (!args.positional().empty())
+      throw UsageError("unexpected argument '" + args.positional().front() + "'");
+
+    RunSettings settings;
+    applyDataOptions(args, &settings);
+    applyRunOptions(args, &settings);
+    PlannerOptions options;
+    options.resolution = args.integer("resolution", options.resolution);
+    if (options.resolution < 10 || options.resolution > 4000)
+      throw UsageError("--resolution must be between 10 and 4000 cells");
+    const auto problems = settings.validate();
+    if (!problems.empty()) throw SettingsError(problems.front());
+
+    OutputFolder out(args.require("out"), args.has("overwrite"));
+    settings.data.path = resolveDataPath(settings.data.path);
+    const auto field = loadField(settings);
+    const Environment env(field, settings);
+
+    const auto began = std::chrono::steady_clock::now();
+    const OptimalPath plan = planTimeOptimal(env, options);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+    if (!plan.reachable) {
+      char vmax[32];
+      std::snprintf(vmax, sizeof vmax, "%g", settings.vehicle.vmax);
+      throw SettingsError(std::string("the goal cannot be reached from the start at vmax ") + vmax +
+                          " m/s: land, the region's edge or currents stronger than the vehicle "
+                          "cut it off");
+    }
+
+    const int steps = optimalSteps(plan.travelTime, settings.vehicle.dt);
+    writeOptimalCsv(out.file("optimal_path.csv"), plan.path);
+
+    std::vector<PathPoint> line;
+    for (size_t k = 0; k < plan.path.size(); ++k) {
+      PathPoint q;
+      q.step = static_cast<int>(k);
+      q.elapsed = plan.path[k].time;
+      q.x = plan.path[k].x;
+      q.y = plan.path[k].y;
+      q.position = {plan.path[k].lon, plan.path[k].lat};
+      q.heading = plan.path[k].heading;
+      line.push_back(q);
+    }
+    const nlohmann::json lineProps = {{"kind", "time-optimal"},
+                                      {"optimal_travel_time_s", plan.travelTime},
+                                      {"optimal_steps", steps},
+                                      {"dt_s", settings.vehicle.dt},
+                                      {"vmax_mps", settings.vehicle.vmax}};
+    writePathGeoJson(out.file("optimal_path.geojson"), line, settings.mission, lineProps, "");
+
+    const MissionXY& m = env.mission();
+    const nlohmann::json summary = {
+        {"optimal_travel_time_s", plan.travelTime},
+        {"optimal_travel_time_h", plan.travelTime / 3600.0},
+        {"optimal_steps", steps},
+        {"dt_s", settings.vehicle.dt},
+        {"vmax_mps", settings.vehicle.vmax},
+        {"path_length_m", plan.length},
+        {"straight_line_distance_m", m.distance},
+        {"goal_radius_m", m.goalRadius},
+        {"still_water_time_s", (m.distance - m.goalRadius) / settings.vehicle.vmax},
+        {"start", {settings.mission.start.lon, settings.mission.start.lat}},
+        {"goal", {settings.mission.goal.lon, settings.mission.goal.lat}},
+        {"data", settings.data.path},
+        {"time_varying", settings.data.timeVarying},
+        {"time_index", settings.data.timeIndex},
+        {"heading_convention", "degrees counter-clockwise from east"},
+        {"planner",
+         {{"method", "Dijkstra on a square grid, exact edge travel times, path refinement"},
+          {"grid_nx", plan.gridNx},
+          {"grid_ny", plan.gridNy},
+          {"cell_m", plan.cellSize},
+          {"directions", plan.directions},
+          {"grid_travel_time_s", plan.gridTravelTime},
+          {"settled_nodes", plan.settledNodes},
+          {"solve_seconds", seconds}}}};
+    writeJson(out.file("summary.json"), summary);
+    out.commit();
+    if (!args.has("quiet"))
+      std::fprintf(stderr, "optimal: %.1f s (%.2f h) = %d steps of %g s; solved in %.2f s\nwrote %s\n",
+                   plan.travelTime, plan.travelTime / 3600.0, steps, settings.vehicle.dt, seconds,
+                   out.target().string().c_str());
+    return 0;
+  } catch (...) {
+    return reportFailure("optimal");
+  }
+}
+
+}  // namespace oceanrl::cli
