@@ -12,6 +12,7 @@
 #include "ocean/OceanReader.h"
 #include "rl/Trainer.h"
 #include "io/TrainingRun.h"
+#include "PlotExport.h"
 
 namespace oceanrl::cli {
 namespace {
@@ -28,6 +29,7 @@ void printHelp() {
       "  --out DIR               output folder (must not hold files, unless --overwrite)\n"
       "  --overwrite             replace the files of an existing output folder\n"
       "  --quiet                 no progress lines\n"
+      "  --plots                 also draw steps.png and return.png (and .svg, .pdf)\n"
       "%s",
       runOptionsHelp().c_str());
 }
@@ -85,6 +87,11 @@ int runTrain(int argc, char** argv) {
       return 130;
     }
     run.writeRunFolder(out);
+    if (args.has("plots")) {
+      QString error;
+      if (!writeTrainingPlots(run.episodes(), QString::fromStdString(out.file("").string()), &error))
+        throw SettingsError("cannot draw the learning curves: " + error.toStdString());
+    }
     out.commit();
     if (!quiet) {
       const RolloutResult& g = run.greedy();

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages oceanrl needs to build, test and run, skipping those
+# already present. Uses sudo when not run as root.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config
+  qt6-base-dev qt6-svg-dev libqcustomplot-dev   # desktop app, plots, SVG export
+  libnetcdf-c++4-dev netcdf-bin                 # NetCDF reading and writing (ncdump for checks)
+  libeigen3-dev nlohmann-json3-dev              # numerics, JSON run files
+  libgtest-dev libbenchmark-dev                 # tests and benchmarks
+  xvfb xauth                                    # the app on machines without a display
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "oceanrl: all build dependencies are installed"
+  exit 0
+fi
+
+sudo=""
+[ "$(id -u)" -eq 0 ] || sudo="sudo"
+echo "oceanrl: installing ${missing[*]}"
+$sudo apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
