@@ -335,8 +335,15 @@ OptimalPath planTimeOptimal(const FlowField& field, const MissionXY& mission, do
   // a node is then joined to the nearest point of the real circle.
   const double reach = std::max(mission.goalRadius, 1.5 * grid.h);
   const Vec2 goal = mission.goal;
+  auto circlePoint = [&](Vec2 q) {
+    const double d = std::hypot(q.x - goal.x, q.y - goal.y);
+    return Vec2{goal.x + mission.goalRadius * (q.x - goal.x) / d,
+                goal.y + mission.goalRadius * (q.y - goal.y) / d};
+  };
   auto inGoal = [&](Vec2 q) {
-    return (q.x - goal.x) * (q.x - goal.x) + (q.y - goal.y) * (q.y - goal.y) <= reach * reach;
+    const double d2 = (q.x - goal.x) * (q.x - goal.x) + (q.y - goal.y) * (q.y - goal.y);
+    if (d2 <= mission.goalRadius * mission.goalRadius) return true;
+    return d2 <= reach * reach && segmentClear(field, q, circlePoint(q));
   };
 
   const size_t n = static_cast<size_t>(grid.nx) * grid.ny;
@@ -411,8 +418,7 @@ OptimalPath planTimeOptimal(const FlowField& field, const MissionXY& mission, do
   if (lastDist <= mission.goalRadius) {
     pts.back() = circleEntry(pts[pts.size() - 2], last, goal, mission.goalRadius);
   } else {
-    pts.push_back({goal.x + mission.goalRadius * (last.x - goal.x) / lastDist,
-                   goal.y + mission.goalRadius * (last.y - goal.y) / lastDist});
+    pts.push_back(circlePoint(last));
   }
   out.gridTravelTime = arrivalTimes(ctx, pts).back();
 

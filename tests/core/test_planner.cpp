@@ -141,6 +141,19 @@ TEST(PlannerStillWater, StraightLineTimeWithinOnePercent) {
   }
 }
 
+TEST(PlannerStillWater, GoalCircleSmallerThanACellAndSmallerStencils) {
+  const FlowField f = makeField(41, kExtent, [](double, double) { return Vec2{0, 0}; });
+  const MissionXY m = makeMission({-14000, -9000}, {13000, 6000}, 50);  // cells are 400 m
+  for (int radius : {1, 2, 3}) {
+    PlannerOptions o = atResolution(100);
+    o.stencilRadius = radius;
+    const OptimalPath p = planTimeOptimal(f, m, 1.0, o);
+    ASSERT_TRUE(p.reachable);
+    EXPECT_LT(relativeError(p.travelTime, m.distance - m.goalRadius), 0.01) << radius;
+    EXPECT_NEAR(std::hypot(p.path.back().x - m.goal.x, p.path.back().y - m.goal.y), 50.0, 1e-6);
+  }
+}
+
 TEST(PlannerUniformCurrent, MatchesZermeloDisc) {
   const Vec2 c{0.45, -0.3};
   const FlowField f = makeField(21, kExtent, [&](double, double) { return c; });
