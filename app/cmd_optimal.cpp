@@ -2,7 +2,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-
 #include <nlohmann/json.hpp>
 
 #include "Commands.h"
@@ -146,7 +145,8 @@ int runOptimal(int argc, char** argv) {
     writeJson(out.file("summary.json"), summary);
     out.commit();
     if (!args.has("quiet"))
-      std::fprintf(stderr, "optimal: %.1f s (%.2f h) = %d steps of %g s; solved in %.2f s\nwrote %s\n",
+      std::fprintf(stderr,
+                   "optimal: %.1f s (%.2f h) = %d steps of %g s; solved in %.2f s\nwrote %s\n",
                    plan.travelTime, plan.travelTime / 3600.0, steps, settings.vehicle.dt, seconds,
                    out.target().string().c_str());
     return 0;

@@ -48,8 +48,8 @@ void BM_PlannerSynthetic500(benchmark::State& state) {
   state.counters["grid_nodes"] = static_cast<double>(p.gridNx) * p.gridNy;
   state.counters["settled"] = static_cast<double>(p.settledNodes);
   state.counters["travel_h"] = p.travelTime / 3600.0;
-  std::printf("synthetic: grid %d x %d, %d directions, settled %ld, travel time %.1f s\n",
-              p.gridNx, p.gridNy, p.directions, p.settledNodes, p.travelTime);
+  std::printf("synthetic: grid %d x %d, %d directions, settled %ld, travel time %.1f s\n", p.gridNx,
+              p.gridNy, p.directions, p.settledNodes, p.travelTime);
 }
 BENCHMARK(BM_PlannerSynthetic500)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
@@ -71,8 +71,8 @@ void BM_PlannerScb500(benchmark::State& state) {
   state.counters["settled"] = static_cast<double>(p.settledNodes);
   state.counters["travel_h"] = p.travelTime / 3600.0;
   std::printf("SCB: grid %d x %d, settled %ld, travel time %.1f s = %d steps of %g s\n", p.gridNx,
-              p.gridNy, p.settledNodes, p.travelTime, optimalSteps(p.travelTime, settings.vehicle.dt),
-              settings.vehicle.dt);
+              p.gridNy, p.settledNodes, p.travelTime,
+              optimalSteps(p.travelTime, settings.vehicle.dt), settings.vehicle.dt);
 }
 BENCHMARK(BM_PlannerScb500)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 

@@ -28,8 +28,10 @@ bool segmentClear(const FlowField& field, Vec2 a, Vec2 b) {
   const int nx = field.nx(), ny = field.ny();
   const std::uint8_t* water = field.waterData();
   // Cell coordinates: cell i spans [i, i + 1) here.
-  const double ax = (a.x - field.x0()) / field.dx() + 0.5, ay = (a.y - field.y0()) / field.dy() + 0.5;
-  const double bx = (b.x - field.x0()) / field.dx() + 0.5, by = (b.y - field.y0()) / field.dy() + 0.5;
+  const double ax = (a.x - field.x0()) / field.dx() + 0.5,
+               ay = (a.y - field.y0()) / field.dy() + 0.5;
+  const double bx = (b.x - field.x0()) / field.dx() + 0.5,
+               by = (b.y - field.y0()) / field.dy() + 0.5;
   int i = std::clamp(static_cast<int>(std::floor(ax)), 0, nx - 1);
   int j = std::clamp(static_cast<int>(std::floor(ay)), 0, ny - 1);
   const int ib = std::clamp(static_cast<int>(std::floor(bx)), 0, nx - 1);
@@ -72,8 +74,8 @@ double segmentTime(const Context& ctx, Vec2 a, Vec2 b, double t0) {
   for (int k = 0; k < n; ++k) {
     const double f = (k + 0.5) / n;
     // The current is taken half a sub-step ahead in time, estimated from the last speed.
-    const Vec2 c = ctx.current(a.x + f * (b.x - a.x), a.y + f * (b.y - a.y),
-                               t + 0.5 * ds / lastSpeed);
+    const Vec2 c =
+        ctx.current(a.x + f * (b.x - a.x), a.y + f * (b.y - a.y), t + 0.5 * ds / lastSpeed);
     const double s = groundSpeed(ex, ey, c, ctx.vmax);
     if (s == 0.0) return kInf;
     t += ds / s;
@@ -91,13 +93,14 @@ double segmentCost(const Context& ctx, Vec2 a, Vec2 b, double t0) {
 // cannot be flown).
 std::vector<double> arrivalTimes(const Context& ctx, const std::vector<Vec2>& p) {
   std::vector<double> t(p.size(), 0.0);
-  for (size_t k = 1; k < p.size(); ++k) t[k] = t[k - 1] + segmentTime(ctx, p[k - 1], p[k], t[k - 1]);
+  for (size_t k = 1; k < p.size(); ++k)
+    t[k] = t[k - 1] + segmentTime(ctx, p[k - 1], p[k], t[k - 1]);
   return t;
 }
 
 struct Offset {
   int di = 0, dj = 0;
-  double length = 0.0;      // metres
+  double length = 0.0;  // metres
   double ex = 0.0, ey = 0.0;
 };
 
@@ -272,8 +275,7 @@ void relax(const Context& ctx, std::vector<Vec2>& p, Vec2 goal, double radius, d
       continue;
     }
     const double after = arrivalTimes(ctx, p).back();
-    if (before - after < 1e-12 * after &&
-        *std::max_element(step.begin() + 1, step.end()) < minStep)
+    if (before - after < 1e-12 * after && *std::max_element(step.begin() + 1, step.end()) < minStep)
       break;
   }
 }
@@ -305,8 +307,7 @@ void refine(const Context& ctx, std::vector<Vec2>& p, Vec2 goal, double radius, 
     std::vector<Vec2> finer{p.front()};
     for (size_t k = 1; k < p.size(); ++k) {
       const double len = std::hypot(p[k].x - p[k - 1].x, p[k].y - p[k - 1].y);
-      if (len > target)
-        finer.push_back({0.5 * (p[k - 1].x + p[k].x), 0.5 * (p[k - 1].y + p[k].y)});
+      if (len > target) finer.push_back({0.5 * (p[k - 1].x + p[k].x), 0.5 * (p[k - 1].y + p[k].y)});
       finer.push_back(p[k]);
     }
     p = std::move(finer);

@@ -27,9 +27,9 @@ namespace oceanrl {
 // never arrives earlier), and the reported time integrates along the path in time.
 
 struct PlannerOptions {
-  int resolution = 400;     // planner cells along the longer side of the region
-  int stencilRadius = 3;    // 1: 8 directions, 2: 16, 3: 32, 4: 48
-  bool refine = true;       // shorten and relax the grid path; false = raw grid result
+  int resolution = 400;   // planner cells along the longer side of the region
+  int stencilRadius = 3;  // 1: 8 directions, 2: 16, 3: 32, 4: 48
+  bool refine = true;     // shorten and relax the grid path; false = raw grid result
   // Used by the FlowField overload only (the Environment overload follows the
   // environment's own settings):
   int timeIndex = 0;         // the model hour of a fixed-time plan, or the start hour
@@ -37,7 +37,7 @@ struct PlannerOptions {
 };
 
 struct PlanPoint {
-  double time = 0.0;     // seconds since the start
+  double time = 0.0;        // seconds since the start
   double x = 0.0, y = 0.0;  // metres, the field's local plane
   double lon = 0.0, lat = 0.0;
   double heading = 0.0;  // radians counter-clockwise from east, steered on the leg from here
@@ -45,7 +45,7 @@ struct PlanPoint {
 
 struct OptimalPath {
   bool reachable = false;
-  double travelTime = std::numeric_limits<double>::infinity();  // s, start to goal circle
+  double travelTime = std::numeric_limits<double>::infinity();      // s, start to goal circle
   double gridTravelTime = std::numeric_limits<double>::infinity();  // before refinement
   std::vector<PlanPoint> path;  // start first, last point on the goal circle
   double length = 0.0;          // metres along the path

@@ -219,8 +219,8 @@ TEST(PlannerIsland, RoutesAroundLand) {
   const double a = 12000.0, r = islandRadius;
   const double around = 2.0 * std::sqrt(a * a - r * r) + r * (kPi - 2.0 * std::acos(r / a));
   const double exact = around - m.goalRadius;
-  std::printf("island: %.1f s, round-the-disc %.1f s, straight line %.1f s\n", p.travelTime,
-              exact, m.distance - m.goalRadius);
+  std::printf("island: %.1f s, round-the-disc %.1f s, straight line %.1f s\n", p.travelTime, exact,
+              m.distance - m.goalRadius);
   EXPECT_GT(p.travelTime, m.distance - m.goalRadius + 500.0);
   EXPECT_LT(relativeError(p.travelTime, exact), 0.02);
   for (size_t k = 0; k < p.path.size(); ++k) {
@@ -286,10 +286,11 @@ TEST(PlannerScb, DefaultMissionRoutesAroundCatalina) {
   ASSERT_TRUE(p.reachable);
   const MissionXY& m = env.mission();
   const double stillWater = (m.distance - m.goalRadius) / settings.vehicle.vmax;
-  std::printf("SCB default mission: %.1f s = %.2f h, %d steps of %g s (grid %d x %d, %.0f m "
-              "cells, grid only %.1f s; straight line in still water %.1f s)\n",
-              p.travelTime, p.travelTime / 3600, optimalSteps(p.travelTime, settings.vehicle.dt),
-              settings.vehicle.dt, p.gridNx, p.gridNy, p.cellSize, p.gridTravelTime, stillWater);
+  std::printf(
+      "SCB default mission: %.1f s = %.2f h, %d steps of %g s (grid %d x %d, %.0f m "
+      "cells, grid only %.1f s; straight line in still water %.1f s)\n",
+      p.travelTime, p.travelTime / 3600, optimalSteps(p.travelTime, settings.vehicle.dt),
+      settings.vehicle.dt, p.gridNx, p.gridNy, p.cellSize, p.gridTravelTime, stillWater);
   EXPECT_LE(p.travelTime, p.gridTravelTime * (1 + 1e-9));
   // The straight line crosses Santa Catalina Island: the path must leave it.
   EXPECT_GT(p.length, m.distance - m.goalRadius + 1000.0);
