@@ -72,14 +72,18 @@ std::string fmt(const char* format, double v) {
 
 }  // namespace
 
-void writeEpisodesCsv(const fs::path& file, const std::vector<EpisodeStats>& episodes) {
-  std::string s = "episode,steps,return,reached_goal,end_lon,end_lat\n";
-  s.reserve(episodes.size() * 48 + 64);
+void writeEpisodesCsv(const fs::path& file, const std::vector<EpisodeStats>& episodes,
+                      int optimalSteps) {
+  std::string s = "episode,steps,return,reached_goal,end_lon,end_lat,optimality_gap\n";
+  s.reserve(episodes.size() * 56 + 64);
   char line[160];
   for (const EpisodeStats& e : episodes) {
-    std::snprintf(line, sizeof line, "%d,%d,%.10g,%d,%.6f,%.6f\n", e.episode, e.steps, e.ret,
-                  e.reachedGoal ? 1 : 0, e.end.lon, e.end.lat);
+    const int n = std::snprintf(line, sizeof line, "%d,%d,%.10g,%d,%.6f,%.6f,", e.episode, e.steps,
+                                e.ret, e.reachedGoal ? 1 : 0, e.end.lon, e.end.lat);
+    if (e.reachedGoal && optimalSteps > 0)
+      std::snprintf(line + n, sizeof line - n, "%.4f", static_cast<double>(e.steps) / optimalSteps);
     s += line;
+    s += '\n';
   }
   writeTextFile(file, s);
 }

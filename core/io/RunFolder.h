@@ -33,8 +33,10 @@ class OutputFolder {
   bool committed_ = false;
 };
 
-// episode,steps,return,reached_goal,end_lon,end_lat
-void writeEpisodesCsv(const std::filesystem::path& file, const std::vector<EpisodeStats>& episodes);
+// episode,steps,return,reached_goal,end_lon,end_lat,optimality_gap (steps / optimalSteps for
+// episodes that reach the goal; empty otherwise or when optimalSteps <= 0).
+void writeEpisodesCsv(const std::filesystem::path& file, const std::vector<EpisodeStats>& episodes,
+                      int optimalSteps = -1);
 // step,time_s,lon,lat,x_m,y_m,heading_deg,speed_mps,action
 void writePathCsv(const std::filesystem::path& file, const std::vector<PathPoint>& path);
 // A FeatureCollection: the path as a LineString ([lon, lat], RFC 7946) with per-point times
