@@ -1,8 +1,9 @@
 #include "CommonOptions.h"
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <filesystem>
-#include <unistd.h>
 
 #include "ocean/OceanReader.h"
 #include "sim/Environment.h"
@@ -11,11 +12,19 @@ namespace oceanrl::cli {
 namespace fs = std::filesystem;
 
 const std::set<std::string>& runValueOptions() {
-  static const std::set<std::string> k{
-      "data",   "depth",  "time-index",   "past-last-time", "start",     "goal",
-      "goal-radius", "goal-radius-fraction", "vmax", "dt", "turn", "substeps",
-      "heading-mode", "max-steps", "obstacle", "episodes", "epsilon", "alpha", "lambda",
-      "gamma",  "seed", "initial-value",   "tilings", "tiles", "time-tiles", "config"};
+  static const std::set<std::string> k{"data",         "depth",
+                                       "time-index",   "past-last-time",
+                                       "start",        "goal",
+                                       "goal-radius",  "goal-radius-fraction",
+                                       "vmax",         "dt",
+                                       "turn",         "substeps",
+                                       "heading-mode", "max-steps",
+                                       "obstacle",     "episodes",
+                                       "epsilon",      "alpha",
+                                       "lambda",       "gamma",
+                                       "seed",         "initial-value",
+                                       "tilings",      "tiles",
+                                       "time-tiles",   "config"};
   return k;
 }
 
@@ -26,7 +35,8 @@ const std::set<std::string>& runSwitches() {
 
 void applyDataOptions(const Args& a, RunSettings* s) {
   if (auto v = a.value("data")) s->data.path = *v;
-  if (a.has("surface") && a.has("depth")) throw UsageError("give either --surface or --depth, not both");
+  if (a.has("surface") && a.has("depth"))
+    throw UsageError("give either --surface or --depth, not both");
   if (a.has("surface")) s->data.surface = true;
   if (a.has("depth")) {
     s->data.surface = false;
@@ -34,8 +44,9 @@ void applyDataOptions(const Args& a, RunSettings* s) {
     if (s->data.depthMetres == 0.0) s->data.surface = true;
   }
   if (a.has("time-index") && a.has("time-varying"))
-    throw UsageError("give either --time-index or --time-varying; with --time-varying, "
-                     "--time-index is the start hour only through --config");
+    throw UsageError(
+        "give either --time-index or --time-varying; with --time-varying, "
+        "--time-index is the start hour only through --config");
   s->data.timeIndex = a.integer("time-index", s->data.timeIndex);
   if (a.has("time-varying")) s->data.timeVarying = true;
   if (auto v = a.value("past-last-time"))

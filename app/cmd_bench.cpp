@@ -32,12 +32,13 @@ int runBench(int argc, char** argv) {
     const int repeat = args.integer("repeat", 3);
     if (repeat < 1) throw UsageError("--repeat must be >= 1");
     const auto field = loadField(settings);
-    std::printf("field %s (%dx%d nodes, %d times), %d episodes, epsilon %g alpha %g lambda %g, "
-                "%d tilings of %dx%d\n",
-                field->origin().path.c_str(), field->nx(), field->ny(), field->nt(),
-                settings.learner.episodes, settings.learner.epsilon, settings.learner.alpha,
-                settings.learner.lambda, settings.learner.tilings, settings.learner.tiles,
-                settings.learner.tiles);
+    std::printf(
+        "field %s (%dx%d nodes, %d times), %d episodes, epsilon %g alpha %g lambda %g, "
+        "%d tilings of %dx%d\n",
+        field->origin().path.c_str(), field->nx(), field->ny(), field->nt(),
+        settings.learner.episodes, settings.learner.epsilon, settings.learner.alpha,
+        settings.learner.lambda, settings.learner.tilings, settings.learner.tiles,
+        settings.learner.tiles);
     double best = 0.0;
     for (int r = 0; r < repeat; ++r) {
       RunSettings s = settings;
@@ -45,7 +46,8 @@ int runBench(int argc, char** argv) {
       Trainer trainer(field, s);
       const auto t0 = std::chrono::steady_clock::now();
       trainer.run();
-      const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double sec =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       const double rate = static_cast<double>(trainer.totalSteps()) / sec;
       best = std::max(best, rate);
       std::printf("run %d: %lld steps in %.3f s = %.2f M steps/s\n", r + 1,

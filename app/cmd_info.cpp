@@ -32,8 +32,9 @@ int runInfo(int argc, char** argv) {
     if (request.depthMetres < 0) throw UsageError("--depth is in metres, positive down");
     const int timeIndex = args.integer("time-index", 0);
     if (timeIndex < 0 || timeIndex >= static_cast<int>(std::max<size_t>(info.times.size(), 1)))
-      throw UsageError("--time-index " + std::to_string(timeIndex) + " is out of range: the file has " +
-                       std::to_string(info.times.size()) + " time(s)");
+      throw UsageError("--time-index " + std::to_string(timeIndex) +
+                       " is out of range: the file has " + std::to_string(info.times.size()) +
+                       " time(s)");
     request.timeIndex = timeIndex;
     if (auto at = args.lonLat("at")) {
       const FlowField field = reader->read(request);

@@ -4,6 +4,4 @@
 
 #include "Commands.h"
 
-int main(int argc, char** argv) {
-  return oceanrl::cli::dispatch(argc, argv);
-}
+int main(int argc, char** argv) { return oceanrl::cli::dispatch(argc, argv); }

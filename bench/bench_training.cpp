@@ -33,7 +33,12 @@ void BM_PaperTrainingRun(benchmark::State& state) {
   state.counters["steps_per_run"] =
       benchmark::Counter(static_cast<double>(steps) / state.iterations());
 }
-BENCHMARK(BM_PaperTrainingRun)->Arg(90)->Arg(0)->Arg(99)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_PaperTrainingRun)
+    ->Arg(90)
+    ->Arg(0)
+    ->Arg(99)
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
 
 // The environment alone: RK4 step with four bilinear current lookups and the land test.
 void BM_EnvironmentStep(benchmark::State& state) {

@@ -103,10 +103,14 @@ json settingsToJson(const RunSettings& s) {
                   {"heading_mode", toString(s.vehicle.headingMode)}};
   j["environment"] = {{"max_steps", s.environment.maxSteps},
                       {"obstacle_rule", toString(s.environment.obstacleRule)}};
-  j["learner"] = {{"episodes", s.learner.episodes}, {"epsilon", s.learner.epsilon},
-                  {"alpha", s.learner.alpha},       {"lambda", s.learner.lambda},
-                  {"gamma", s.learner.gamma},       {"seed", s.learner.seed},
-                  {"tilings", s.learner.tilings},   {"tiles", s.learner.tiles},
+  j["learner"] = {{"episodes", s.learner.episodes},
+                  {"epsilon", s.learner.epsilon},
+                  {"alpha", s.learner.alpha},
+                  {"lambda", s.learner.lambda},
+                  {"gamma", s.learner.gamma},
+                  {"seed", s.learner.seed},
+                  {"tilings", s.learner.tilings},
+                  {"tiles", s.learner.tiles},
                   {"tile_heading", s.learner.tileHeading},
                   {"tile_time", s.learner.tileTime},
                   {"time_tiles", s.learner.timeTiles},
@@ -177,7 +181,7 @@ RunSettings settingsFromJson(const json& j, const RunSettings& base) {
     r.finish();
   }
   for (const auto& item : j.items()) {
-    static const std::set<std::string> kSections{"data", "mission", "vehicle", "environment",
+    static const std::set<std::string> kSections{"data",    "mission", "vehicle", "environment",
                                                  "learner", "version", "program"};
     if (!kSections.count(item.key()))
       throw SettingsError("config: unknown setting '" + item.key() + "'");

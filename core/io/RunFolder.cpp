@@ -1,10 +1,11 @@
 #include "io/RunFolder.h"
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <fstream>
 #include <random>
 #include <sstream>
-#include <unistd.h>
 
 namespace oceanrl {
 namespace fs = std::filesystem;
@@ -23,9 +24,10 @@ OutputFolder::OutputFolder(fs::path target, bool overwrite)
   fs::path parent = target_.parent_path();
   if (parent.empty()) parent = ".";
   if (!fs::is_directory(parent, ec))
-    throw SettingsError("cannot create output folder " + target_.string() + ": " +
-                        parent.string() + " does not exist");
-  staging_ = parent / ("." + target_.filename().string() + ".partial-" + std::to_string(::getpid()));
+    throw SettingsError("cannot create output folder " + target_.string() + ": " + parent.string() +
+                        " does not exist");
+  staging_ =
+      parent / ("." + target_.filename().string() + ".partial-" + std::to_string(::getpid()));
   fs::remove_all(staging_, ec);
   if (!fs::create_directory(staging_, ec))
     throw SettingsError("cannot create output folder in " + parent.string() + ": " + ec.message());
@@ -42,7 +44,8 @@ void OutputFolder::commit() {
   std::error_code ec;
   fs::path old;
   if (fs::exists(target_, ec)) {
-    old = target_.parent_path() / ("." + target_.filename().string() + ".old-" + std::to_string(::getpid()));
+    old = target_.parent_path() /
+          ("." + target_.filename().string() + ".old-" + std::to_string(::getpid()));
     fs::rename(target_, old, ec);
     if (ec) throw SettingsError("cannot replace " + target_.string() + ": " + ec.message());
   }
@@ -107,7 +110,8 @@ void writePathGeoJson(const fs::path& file, const std::vector<PathPoint>& path,
   json coords = json::array();
   json times = json::array();
   for (const PathPoint& p : path) {
-    coords.push_back({std::stod(fmt("%.6f", p.position.lon)), std::stod(fmt("%.6f", p.position.lat))});
+    coords.push_back(
+        {std::stod(fmt("%.6f", p.position.lon)), std::stod(fmt("%.6f", p.position.lat))});
     times.push_back(p.elapsed);
   }
   json lineProps = properties;
@@ -129,6 +133,8 @@ void writePathGeoJson(const fs::path& file, const std::vector<PathPoint>& path,
   writeTextFile(file, fc.dump(1) + "\n");
 }
 
-void writeJson(const fs::path& file, const nlohmann::json& j) { writeTextFile(file, j.dump(2) + "\n"); }
+void writeJson(const fs::path& file, const nlohmann::json& j) {
+  writeTextFile(file, j.dump(2) + "\n");
+}
 
 }  // namespace oceanrl

@@ -21,7 +21,8 @@ FlowField::FlowField(int nx, int ny, int nt, double x0, double y0, double dx, do
       water_(static_cast<size_t>(nx) * ny, 1),
       times_(nt, 0.0) {
   if (nx < 2 || ny < 2 || nt < 1 || !(dx > 0) || !(dy > 0))
-    throw std::invalid_argument("FlowField needs at least 2x2 nodes, one time and positive spacing");
+    throw std::invalid_argument(
+        "FlowField needs at least 2x2 nodes, one time and positive spacing");
   for (int t = 0; t < nt; ++t) times_[t] = t * 3600.0;
 }
 
@@ -43,7 +44,8 @@ double FlowField::maxSpeed() const {
   for (int t = 0; t < nt_; ++t)
     for (int j = 0; j < ny_; ++j)
       for (int i = 0; i < nx_; ++i)
-        if (waterNode(j, i)) best = std::max(best, std::hypot(double(u(t, j, i)), double(v(t, j, i))));
+        if (waterNode(j, i))
+          best = std::max(best, std::hypot(double(u(t, j, i)), double(v(t, j, i))));
   return best;
 }
 

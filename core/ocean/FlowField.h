@@ -12,9 +12,9 @@ namespace oceanrl {
 // Where a FlowField came from, in words a user recognises (shown by `oceanrl info`, the
 // app's status bar and every run's config.json).
 struct FieldOrigin {
-  std::string path;          // file as given by the user
-  std::string family;        // "ROMS native (C-grid)", "regular grid", ...
-  std::string uVariable;     // e.g. "water_u", "u_sur", "u"
+  std::string path;       // file as given by the user
+  std::string family;     // "ROMS native (C-grid)", "regular grid", ...
+  std::string uVariable;  // e.g. "water_u", "u_sur", "u"
   std::string vVariable;
   std::string verticalLabel;  // "surface", "5 m", ...
   double depthMetres = 0.0;   // 0 for the surface

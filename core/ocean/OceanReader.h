@@ -20,16 +20,16 @@ class DataError : public std::runtime_error {
 // What a file holds, as the reader understood it (printed by `oceanrl info`).
 struct DatasetInfo {
   std::string path;
-  std::string family;          // "ROMS native (C-grid)" or "regular grid"
+  std::string family;  // "ROMS native (C-grid)" or "regular grid"
   std::string uVariable, vVariable;
-  std::string velocityFrame;   // "east/north" or "grid-relative, rotated by angle" ...
+  std::string velocityFrame;       // "east/north" or "grid-relative, rotated by angle" ...
   int nativeNx = 0, nativeNy = 0;  // size of the file's own horizontal grid
   double lonMin = 0, lonMax = 0, latMin = 0, latMax = 0;
   std::string verticalKind;    // "surface only", "z-levels", "s-levels", ...
   std::vector<double> levels;  // depths in m (positive down) for z-levels; s values for s-levels
   bool depthInterpolation = false;  // --depth M works for this file
-  std::string depthNote;       // why not, when it does not
-  std::vector<double> times;   // seconds since 1970-01-01T00:00:00Z
+  std::string depthNote;            // why not, when it does not
+  std::vector<double> times;        // seconds since 1970-01-01T00:00:00Z
   std::string timeUnits, calendar;
   std::vector<std::string> notes;  // quirks detected and handled
 };
@@ -37,8 +37,8 @@ struct DatasetInfo {
 // Which slice of the file to turn into a FlowField.
 struct SliceRequest {
   bool surface = true;
-  double depthMetres = 0.0;          // used when !surface; positive down
-  std::optional<int> timeIndex;      // one model time; nullopt = every time (time-varying)
+  double depthMetres = 0.0;      // used when !surface; positive down
+  std::optional<int> timeIndex;  // one model time; nullopt = every time (time-varying)
 };
 
 // One reader per data family; the rest of the program only sees FlowField.

@@ -35,7 +35,8 @@ class Rng {
   double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
   // Uniform integer in [0, n).
   int below(int n) {
-    return static_cast<int>((static_cast<unsigned __int128>(next()) * static_cast<unsigned>(n)) >> 64);
+    return static_cast<int>((static_cast<unsigned __int128>(next()) * static_cast<unsigned>(n)) >>
+                            64);
   }
 
  private:

@@ -8,7 +8,8 @@ TileCoder::TileCoder(int tilings, std::vector<Dimension> dims)
     : tilings_(tilings), dims_(std::move(dims)) {
   if (tilings < 1) throw std::invalid_argument("tile coder needs at least one tiling");
   if (dims_.empty() || dims_.size() > kMaxDims)
-    throw std::invalid_argument("tile coder takes 1 to " + std::to_string(kMaxDims) + " dimensions");
+    throw std::invalid_argument("tile coder takes 1 to " + std::to_string(kMaxDims) +
+                                " dimensions");
   tilesPerTiling_ = 1;
   for (const Dimension& d : dims_) {
     if (d.tiles < 1 || !(d.hi > d.lo))

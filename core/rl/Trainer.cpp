@@ -29,8 +29,8 @@ Trainer::Trainer(std::shared_ptr<const FlowField> field, const RunSettings& sett
       maxSteps_(settings.environment.maxSteps) {
   if (settings.learner.tilings > kMaxTilings)
     throw SettingsError("tilings must be at most " + std::to_string(kMaxTilings));
-  tileHeading_ = settings.learner.tileHeading ||
-                 settings.vehicle.headingMode == HeadingMode::Incremental;
+  tileHeading_ =
+      settings.learner.tileHeading || settings.vehicle.headingMode == HeadingMode::Incremental;
   tileTime_ = settings.learner.tileTime;
   env_.setTrackHeading(tileHeading_);
 }

@@ -30,8 +30,8 @@ struct PathPoint {
   double elapsed = 0.0;  // seconds since the start of the mission
   double x = 0.0, y = 0.0;
   LonLat position;
-  double heading = 0.0;  // radians, counter-clockwise from east
-  int action = -1;       // the action that led here (-1 at the start)
+  double heading = 0.0;            // radians, counter-clockwise from east
+  int action = -1;                 // the action that led here (-1 at the start)
   double speedThroughWater = 0.0;  // m/s commanded by that action
 };
 

@@ -18,13 +18,14 @@ void requireOpenWater(const FlowField& field, LonLat where, Vec2 xy, const char*
     const LonLat hi = field.projection().toLonLat({field.xMax(), field.yMax()});
     std::ostringstream s;
     s.precision(6);
-    s << what << " " << formatLonLat(where) << " is outside the region of the data (lon "
-      << lo.lon << " to " << hi.lon << ", lat " << lo.lat << " to " << hi.lat << ")";
+    s << what << " " << formatLonLat(where) << " is outside the region of the data (lon " << lo.lon
+      << " to " << hi.lon << ", lat " << lo.lat << " to " << hi.lat << ")";
     throw SettingsError(s.str());
   }
   if (!field.isWater(xy.x, xy.y))
-    throw SettingsError(std::string(what) + " " + formatLonLat(where) +
-                        " is on land or where the data has no current; choose a point in open water");
+    throw SettingsError(
+        std::string(what) + " " + formatLonLat(where) +
+        " is on land or where the data has no current; choose a point in open water");
 }
 
 }  // namespace
@@ -82,7 +83,8 @@ void Environment::reset() {
   state_ = AgentState{};
   state_.x = mission_.start.x;
   state_.y = mission_.start.y;
-  state_.heading = std::atan2(mission_.goal.y - mission_.start.y, mission_.goal.x - mission_.start.x);
+  state_.heading =
+      std::atan2(mission_.goal.y - mission_.start.y, mission_.goal.x - mission_.start.x);
   dirX_ = std::cos(state_.heading);
   dirY_ = std::sin(state_.heading);
 }

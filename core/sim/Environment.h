@@ -39,9 +39,9 @@ struct AgentState {
 
 struct StepOutcome {
   double reward = 0.0;
-  bool terminal = false;     // goal reached, or blocked under ObstacleRule::EndEpisode
+  bool terminal = false;  // goal reached, or blocked under ObstacleRule::EndEpisode
   bool reachedGoal = false;
-  bool blocked = false;      // the step would have entered land or left the region
+  bool blocked = false;  // the step would have entered land or left the region
 };
 
 // The paper's seven actions (v, dphi) in their order.
@@ -116,13 +116,15 @@ class Environment {
         const double cm = std::cos(phi + 0.5 * h * omega), sm = std::sin(phi + 0.5 * h * omega);
         const double c1 = std::cos(phi + h * omega), s1 = std::sin(phi + h * omega);
         const Vec2 k1 = current(x, y, t);
-        const Vec2 k2 = current(x + 0.5 * h * (v * c0 + k1.x), y + 0.5 * h * (v * s0 + k1.y),
-                                t + 0.5 * h);
-        const Vec2 k3 = current(x + 0.5 * h * (v * cm + k2.x), y + 0.5 * h * (v * sm + k2.y),
-                                t + 0.5 * h);
+        const Vec2 k2 =
+            current(x + 0.5 * h * (v * c0 + k1.x), y + 0.5 * h * (v * s0 + k1.y), t + 0.5 * h);
+        const Vec2 k3 =
+            current(x + 0.5 * h * (v * cm + k2.x), y + 0.5 * h * (v * sm + k2.y), t + 0.5 * h);
         const Vec2 k4 = current(x + h * (v * cm + k3.x), y + h * (v * sm + k3.y), t + h);
-        const double nx = x + h * (v * (c0 + 4.0 * cm + c1) + k1.x + 2.0 * k2.x + 2.0 * k3.x + k4.x) / 6.0;
-        const double ny = y + h * (v * (s0 + 4.0 * sm + s1) + k1.y + 2.0 * k2.y + 2.0 * k3.y + k4.y) / 6.0;
+        const double nx =
+            x + h * (v * (c0 + 4.0 * cm + c1) + k1.x + 2.0 * k2.x + 2.0 * k3.x + k4.x) / 6.0;
+        const double ny =
+            y + h * (v * (s0 + 4.0 * sm + s1) + k1.y + 2.0 * k2.y + 2.0 * k3.y + k4.y) / 6.0;
         blocked = !field_->isWater(0.5 * (x + nx), 0.5 * (y + ny)) || !field_->isWater(nx, ny);
         x = nx;
         y = ny;

@@ -17,7 +17,8 @@ std::string num(double v) {
 std::vector<std::string> RunSettings::validate() const {
   std::vector<std::string> p;
   auto inUnit = [&](const char* name, double v) {
-    if (!(v >= 0.0 && v <= 1.0)) p.push_back(std::string(name) + " must be in [0, 1], got " + num(v));
+    if (!(v >= 0.0 && v <= 1.0))
+      p.push_back(std::string(name) + " must be in [0, 1], got " + num(v));
   };
   inUnit("epsilon", learner.epsilon);
   inUnit("lambda", learner.lambda);
@@ -39,7 +40,8 @@ std::vector<std::string> RunSettings::validate() const {
     p.push_back("turn must be in (0, 180] degrees, got " + num(vehicle.turnDegrees));
   if (vehicle.rk4Substeps < 1 || vehicle.rk4Substeps > 1000)
     p.push_back("rk4 substeps must be between 1 and 1000, got " + num(vehicle.rk4Substeps));
-  if (environment.maxSteps < 1) p.push_back("max steps must be >= 1, got " + num(environment.maxSteps));
+  if (environment.maxSteps < 1)
+    p.push_back("max steps must be >= 1, got " + num(environment.maxSteps));
   if (mission.goalRadiusMetres < 0.0)
     p.push_back("goal radius must be >= 0 m (0 = fraction of the distance), got " +
                 num(mission.goalRadiusMetres));
@@ -58,21 +60,30 @@ const char* toString(ObstacleRule r) { return r == ObstacleRule::Stay ? "stay" :
 const char* toString(PastLastTime p) { return p == PastLastTime::Hold ? "hold" : "loop"; }
 
 bool parseHeadingMode(const std::string& s, HeadingMode* out) {
-  if (s == "goal-relative") *out = HeadingMode::GoalRelative;
-  else if (s == "incremental") *out = HeadingMode::Incremental;
-  else return false;
+  if (s == "goal-relative")
+    *out = HeadingMode::GoalRelative;
+  else if (s == "incremental")
+    *out = HeadingMode::Incremental;
+  else
+    return false;
   return true;
 }
 bool parseObstacleRule(const std::string& s, ObstacleRule* out) {
-  if (s == "stay") *out = ObstacleRule::Stay;
-  else if (s == "end") *out = ObstacleRule::EndEpisode;
-  else return false;
+  if (s == "stay")
+    *out = ObstacleRule::Stay;
+  else if (s == "end")
+    *out = ObstacleRule::EndEpisode;
+  else
+    return false;
   return true;
 }
 bool parsePastLastTime(const std::string& s, PastLastTime* out) {
-  if (s == "hold") *out = PastLastTime::Hold;
-  else if (s == "loop") *out = PastLastTime::Loop;
-  else return false;
+  if (s == "hold")
+    *out = PastLastTime::Hold;
+  else if (s == "loop")
+    *out = PastLastTime::Loop;
+  else
+    return false;
   return true;
 }
 

@@ -35,10 +35,10 @@ struct MissionSettings {
 };
 
 struct VehicleSettings {
-  double vmax = 1.0;        // m/s; EcoMapper cruises at about 2 knots
-  double dt = 300.0;        // s per decision step (5 minutes, 300 m at full speed)
+  double vmax = 1.0;          // m/s; EcoMapper cruises at about 2 knots
+  double dt = 300.0;          // s per decision step (5 minutes, 300 m at full speed)
   double turnDegrees = 30.0;  // dphi of the turning actions
-  int rk4Substeps = 1;      // RK4 sub-steps per decision step
+  int rk4Substeps = 1;        // RK4 sub-steps per decision step
   HeadingMode headingMode = HeadingMode::GoalRelative;
 };
 
@@ -50,14 +50,14 @@ struct EnvironmentSettings {
 struct LearnerSettings {
   int episodes = 2000;
   double epsilon = 0.15;
-  double alpha = 0.7;   // shared across tilings: each weight moves alpha / tilings
+  double alpha = 0.7;  // shared across tilings: each weight moves alpha / tilings
   double lambda = 0.9;
-  double gamma = 1.0;   // episodic task, undiscounted: the return counts steps
+  double gamma = 1.0;  // episodic task, undiscounted: the return counts steps
   std::uint64_t seed = 1;
   int tilings = 8;
-  int tiles = 8;               // tiles per dimension
-  bool tileHeading = false;    // add heading as a dimension (always on in incremental mode)
-  bool tileTime = false;       // add elapsed time as a dimension (time-varying runs)
+  int tiles = 8;             // tiles per dimension
+  bool tileHeading = false;  // add heading as a dimension (always on in incremental mode)
+  bool tileTime = false;     // add elapsed time as a dimension (time-varying runs)
   int timeTiles = 8;
   // Initial q for every state and action. 0 as in the paper; the goal reward (100) makes
   // it optimistic, which explores every action systematically and converges faster.

@@ -38,8 +38,8 @@ inline std::string dataFile(const std::string& name) {
 class TempDir {
  public:
   explicit TempDir(const std::string& name)
-      : path_(std::filesystem::temp_directory_path() / ("oceanrl_cli_" + name + "_" +
-                                                       std::to_string(::getpid()))) {
+      : path_(std::filesystem::temp_directory_path() /
+              ("oceanrl_cli_" + name + "_" + std::to_string(::getpid()))) {
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
   }

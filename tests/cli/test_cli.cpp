@@ -3,7 +3,6 @@
 
 #include <filesystem>
 #include <fstream>
-
 #include <nlohmann/json.hpp>
 
 #include "CliRunner.h"
@@ -51,8 +50,8 @@ TEST(CliTrain, WritesACompleteRunFolder) {
   const std::string out = tmp / "run";
   const auto r = runCli(quick("--out " + out));
   ASSERT_EQ(r.exitCode, 0) << r.output;
-  for (const char* f : {"episodes.csv", "greedy_path.csv", "greedy_path.geojson", "config.json",
-                        "summary.json"})
+  for (const char* f :
+       {"episodes.csv", "greedy_path.csv", "greedy_path.geojson", "config.json", "summary.json"})
     EXPECT_TRUE(fs::exists(fs::path(out) / f)) << f;
   const std::string csv = readFile(out + "/episodes.csv");
   EXPECT_EQ(csv.rfind("episode,steps,return,reached_goal", 0), 0u);
@@ -90,11 +89,13 @@ TEST_P(CliBadInput, OneClearMessageNonZeroExitNoOutputFolder) {
   TempDir tmp("bad");
   const std::string out = tmp / "run";
   std::string args = GetParam().args;
-  for (size_t p; (p = args.find("{tmp}")) != std::string::npos;) args.replace(p, 5, tmp.path().string());
+  for (size_t p; (p = args.find("{tmp}")) != std::string::npos;)
+    args.replace(p, 5, tmp.path().string());
   const auto r = runCli(args + " --out " + out);
   EXPECT_NE(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find(GetParam().message), std::string::npos)
-      << "expected '" << GetParam().message << "' in:\n" << r.output;
+      << "expected '" << GetParam().message << "' in:\n"
+      << r.output;
   EXPECT_FALSE(fs::exists(out)) << "partial output folder left behind";
   for (const auto& e : fs::directory_iterator(tmp.path()))
     EXPECT_EQ(e.path().filename().string().find(".run.partial"), std::string::npos);
@@ -107,7 +108,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"NotNetcdf", "train --data " OCEANRL_SOURCE_DIR "/CMakeLists.txt",
                  "not a NetCDF file"},
         BadInput{"StartOnLand", quick("--start -118.44,33.37"), "start -118.44,33.37 is on land"},
-        BadInput{"GoalOutside", quick("--goal -120.5,33.4"), "goal -120.5,33.4 is outside the region"},
+        BadInput{"GoalOutside", quick("--goal -120.5,33.4"),
+                 "goal -120.5,33.4 is outside the region"},
         BadInput{"EpsilonAboveOne", quick("--epsilon 1.5"), "epsilon must be in [0, 1], got 1.5"},
         BadInput{"LambdaNegative", quick("--lambda -0.2"), "lambda must be in [0, 1], got -0.2"},
         BadInput{"AlphaZero", quick("--alpha 0"), "alpha must be > 0, got 0"},
@@ -123,7 +125,8 @@ TEST(CliTrain, TruncatedFileIsRefused) {
   TempDir tmp("trunc");
   const std::string src = readFile(dataFile(kScb));
   const std::string cut = tmp / "cut.nc";
-  std::ofstream(cut, std::ios::binary).write(src.data(), static_cast<std::streamsize>(src.size() / 2));
+  std::ofstream(cut, std::ios::binary)
+      .write(src.data(), static_cast<std::streamsize>(src.size() / 2));
   const auto r = runCli("train --data " + cut + " --out " + tmp / "run");
   EXPECT_EQ(r.exitCode, 1) << r.output;
   EXPECT_NE(r.output.find("cut.nc"), std::string::npos) << r.output;

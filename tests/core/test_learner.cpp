@@ -16,8 +16,13 @@ using testing::makeField;
 class DenseSarsaLambda {
  public:
   DenseSarsaLambda(int weights, int actions, int active, double alpha, double gamma, double lambda)
-      : w_(weights, 0.0), z_(weights, 0.0), actions_(actions), active_(active),
-        alpha_(alpha / active), gamma_(gamma), lambda_(lambda) {}
+      : w_(weights, 0.0),
+        z_(weights, 0.0),
+        actions_(actions),
+        active_(active),
+        alpha_(alpha / active),
+        gamma_(gamma),
+        lambda_(lambda) {}
   double value(const int* f, int a) const {
     double q = 0;
     for (int k = 0; k < active_; ++k) q += w_[f[k] * actions_ + a];
@@ -78,7 +83,7 @@ void compareSparseWithDense(double alpha, double gamma, double lambda, int steps
     sparse.actionValues(f2, q);
     // Greedy on the sparse values most of the time, so weights grow as in training.
     const int a2 = rng.uniform() < 0.3 ? rng.below(actions)
-                                        : static_cast<int>(std::max_element(q, q + actions) - q);
+                                       : static_cast<int>(std::max_element(q, q + actions) - q);
     ASSERT_NEAR(q[a2], dense.value(f2, a2), 1e-9) << "step " << s;
     sparse.update(f, a, r, q[a2]);
     dense.step(f, a, r, f2, a2);
@@ -186,7 +191,11 @@ TEST(Trainer, CancelStopsBetweenEpisodes) {
   RunSettings s = corridorSettings(*f);
   Trainer t(f, s);
   std::atomic<bool> cancel{false};
-  t.run([&](const EpisodeStats& e) { if (e.episode == 5) cancel = true; }, &cancel);
+  t.run(
+      [&](const EpisodeStats& e) {
+        if (e.episode == 5) cancel = true;
+      },
+      &cancel);
   EXPECT_EQ(t.episodesDone(), 5);
 }
 
