@@ -19,6 +19,9 @@ const Command kCommands[] = {
     {"bench", runBench, "measure training speed in environment steps per second"},
     {"render", runRender, "draw the map of a current field (and a run's paths) as an image"},
     {"optimal", runOptimal, "time-optimal path and travel time for a mission (the baseline)"},
+    {"evaluate", runEvaluate, "replay a saved policy (policy.nc) greedily and write its path"},
+    {"sweep", runSweep, "parameter study over seeds on all cores (the paper's Fig. 7)"},
+    {"merge", runMerge, "combine a study's run folders into summary, curves and plots"},
 };
 
 void printUsage(std::FILE* out) {

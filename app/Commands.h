@@ -1,5 +1,7 @@
 #pragma once
 
+#include <string>
+
 namespace oceanrl::cli {
 
 // Entry: `oceanrl` alone opens the desktop app; `oceanrl COMMAND ...` runs headless.
@@ -14,5 +16,12 @@ int runBench(int argc, char** argv);
 int runOptimal(int argc, char** argv);
 int runRender(int argc, char** argv);
 int runDesktop(int argc, char** argv);  // the window (ui/); argc/argv as given to main
+int runSweep(int argc, char** argv);
+int runEvaluate(int argc, char** argv);
+int runMerge(int argc, char** argv);
+
+// `merge` as the last step of `sweep` (app/cmd_merge.cpp): tables and plots of a study
+// folder. Returns the exit code; throws SettingsError/DataError like the commands do.
+int mergeSweepFolder(const std::string& dir, bool partial, bool plots, int smoothing, bool quiet);
 
 }  // namespace oceanrl::cli

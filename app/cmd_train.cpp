@@ -3,6 +3,7 @@
 #include <csignal>
 #include <cstdio>
 #include <numeric>
+#include <optional>
 
 #include "Commands.h"
 #include "CommonOptions.h"
@@ -11,6 +12,7 @@
 #include "ocean/CfTime.h"
 #include "ocean/OceanReader.h"
 #include "rl/Trainer.h"
+#include "io/PolicyFile.h"
 #include "io/TrainingRun.h"
 #include "PlotExport.h"
 
@@ -24,11 +26,14 @@ void printHelp() {
   std::printf(
       "usage: oceanrl train [OPTIONS] --out DIR\n\n"
       "Trains a SARSA(lambda) agent with tile coding to reach the goal in the fewest steps and\n"
-      "writes DIR/episodes.csv, greedy_path.csv, greedy_path.geojson, config.json (repeat the\n"
-      "run exactly with --config DIR/config.json) and summary.json.\n\n"
+      "writes DIR/episodes.csv, greedy_path.csv, greedy_path.geojson, greedy_path.kml,\n"
+      "waypoints.csv, policy.nc (replay with `oceanrl evaluate --policy`), config.json (repeat\n"
+      "the run exactly with --config DIR/config.json) and summary.json.\n\n"
       "  --out DIR               output folder (must not hold files, unless --overwrite)\n"
       "  --overwrite             replace the files of an existing output folder\n"
       "  --quiet                 no progress lines\n"
+      "  --init-policy P.nc      start from a saved policy's weights (same tile coder shape)\n"
+      "  --waypoint-spacing M    metres between the points of waypoints.csv (default 1000)\n"
       "  --plots                 also draw steps.png and return.png (and .svg, .pdf)\n"
       "%s",
       runOptionsHelp().c_str());
@@ -39,7 +44,7 @@ void printHelp() {
 int runTrain(int argc, char** argv) {
   try {
     std::set<std::string> values = runValueOptions();
-    values.insert("out");
+    values.insert({"out", "init-policy", "waypoint-spacing"});
     std::set<std::string> switches = runSwitches();
     switches.insert({"overwrite", "quiet", "help", "plots"});
     const Args args(argc, argv, 2, values, switches);
@@ -59,11 +64,22 @@ int runTrain(int argc, char** argv) {
       for (const auto& p : problems) std::fprintf(stderr, "oceanrl train: %s\n", p.c_str());
       return 1;
     }
+    RunExportOptions exportOptions;
+    exportOptions.waypointSpacingMetres = args.number("waypoint-spacing", 1000.0);
+    if (!(exportOptions.waypointSpacingMetres > 0))
+      throw UsageError("--waypoint-spacing must be > 0 metres");
+    std::optional<PolicyData> initPolicy;
+    if (auto p = args.value("init-policy")) initPolicy = readPolicyFile(*p);
     OutputFolder out(args.require("out"), args.has("overwrite"));
     settings.data.path = resolveDataPath(settings.data.path);
     const auto field = loadField(settings);
 
     TrainingRun run(field, settings);
+    if (initPolicy) {
+      const std::string path = *args.value("init-policy");
+      requireSameShape(*initPolicy, run.trainer().tileCoder(), kNumActions, path);
+      run.trainer().learner().setWeights(initPolicy->weights);
+    }
     const bool quiet = args.has("quiet");
     std::signal(SIGINT, onInterrupt);
     std::signal(SIGTERM, onInterrupt);
@@ -86,7 +102,7 @@ int runTrain(int argc, char** argv) {
                    out.target().string().c_str());
       return 130;
     }
-    run.writeRunFolder(out);
+    run.writeRunFolder(out, exportOptions);
     if (args.has("plots")) {
       QString error;
       if (!writeTrainingPlots(run.episodes(), QString::fromStdString(out.file("").string()), &error))

@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "io/ConfigJson.h"
+#include "io/PolicyFile.h"
 #include "ocean/CfTime.h"
 
 #ifndef OCEANRL_VERSION
@@ -102,16 +103,15 @@ nlohmann::json TrainingRun::summary() const {
   return j;
 }
 
-void TrainingRun::writeRunFolder(const OutputFolder& out) const {
+void TrainingRun::writeRunFolder(const OutputFolder& out, const RunExportOptions& options) const {
   writeEpisodesCsv(out.file("episodes.csv"), episodes_);
-  writePathCsv(out.file("greedy_path.csv"), greedy_.path);
   const RunSettings& s = settings();
-  const int startIndex = s.data.timeVarying ? s.data.timeIndex : std::min(s.data.timeIndex, field_->nt() - 1);
-  writePathGeoJson(out.file("greedy_path.geojson"), greedy_.path, s.mission,
-                   {{"reached_goal", greedy_.reachedGoal},
-                    {"steps", greedy_.steps},
-                    {"travel_time_s", greedy_.travelTime}},
-                   isoUtc(field_->times()[startIndex]));
+  // greedy_path.csv/.geojson/.kml and waypoints.csv, written the same way by `evaluate`.
+  writePathExports(out.file(""), greedy_, *field_, s, options);
+  if (options.writePolicy)
+    writePolicyFile(out.file("policy.nc"), trainer_,
+                    "oceanrl " OCEANRL_VERSION " trained " + std::to_string(episodes_.size()) +
+                        " episodes on " + field_->origin().path);
   nlohmann::json config = settingsToJson(s);
   config["version"] = 1;
   writeJson(out.file("config.json"), config);

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/MissionExport.h"
 #include "io/RunFolder.h"
 #include "rl/Trainer.h"
 
@@ -38,8 +39,9 @@ class TrainingRun {
   double successRateLast(int n) const;
 
   nlohmann::json summary() const;
-  // episodes.csv, greedy_path.csv, greedy_path.geojson, config.json, summary.json.
-  void writeRunFolder(const OutputFolder& out) const;
+  // episodes.csv, greedy_path.csv, greedy_path.geojson, greedy_path.kml, waypoints.csv,
+  // policy.nc (unless options.writePolicy is false), config.json, summary.json.
+  void writeRunFolder(const OutputFolder& out, const RunExportOptions& options = {}) const;
 
  private:
   std::shared_ptr<const FlowField> field_;

@@ -1,0 +1,166 @@
+// `oceanrl sweep`: a parameter study (paper Fig. 7) on all cores, or one point of it.
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <mutex>
+#include <thread>
+
+#include "Commands.h"
+#include "CommonOptions.h"
+#include "experiments/SweepRunner.h"
+#include "io/ConfigJson.h"
+
+namespace oceanrl::cli {
+namespace fs = std::filesystem;
+namespace {
+
+std::atomic<bool> gInterrupted{false};
+SweepRunner* gRunner = nullptr;
+void onInterrupt(int) {
+  gInterrupted.store(true);
+  if (gRunner) gRunner->cancel();  // an atomic store: safe in a signal handler
+}
+
+const char* kHelp =
+    "usage: oceanrl sweep (--config SWEEP.json | --preset NAME) --out DIR [OPTIONS]\n"
+    "       oceanrl sweep (--config SWEEP.json | --preset NAME) --list\n\n"
+    "Runs a parameter study: each listed value of each swept setting (others at the base\n"
+    "values), under each condition, over several seeds, in parallel on all cores. Writes\n"
+    "  DIR/sweep.json                  the study (with the overrides below)\n"
+    "  DIR/runs/<point>_seed<k>/       a full run folder per run (episodes.csv, policy.nc, ...)\n"
+    "  DIR/summary.csv, DIR/curves.csv, DIR/plots/sweep.png|svg|pdf   (as `oceanrl merge`)\n"
+    "Interrupted studies keep their finished runs; run again with the same options to add\n"
+    "the rest (--resume) and merge.\n\n"
+    "  --config FILE       study file (format: docs/EXPERIMENTS.md)\n"
+    "  --preset NAME       bundled study: fig7 (the paper's Fig. 7, surface and 5 m)\n"
+    "  --out DIR           study folder\n"
+    "  --list              print the points (K, name, runs) and exit\n"
+    "  --only K            run point K only (all its seeds), no merge: one job of a job array\n"
+    "  --resume            skip runs whose folders already hold results\n"
+    "  --overwrite         run again runs whose folders already hold results\n"
+    "  --threads N         worker threads (default: all cores)\n"
+    "  --episodes N        episodes per run for every point (overrides the study)\n"
+    "  --seeds N           seeds 1..N for every point (overrides the study)\n"
+    "  --no-plots          tables only\n"
+    "  --quiet             no progress lines\n";
+
+std::string findPreset(const std::string& name) {
+  std::vector<fs::path> dirs;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    dirs.push_back(exe.parent_path().parent_path() / "share" / "oceanrl" / "sweeps");
+    dirs.push_back(exe.parent_path() / "resources" / "sweeps");
+  }
+#ifdef OCEANRL_SOURCE_DIR
+  dirs.push_back(fs::path(OCEANRL_SOURCE_DIR) / "resources" / "sweeps");
+#endif
+  for (const fs::path& d : dirs)
+    for (const std::string& file : {name + ".json", "paper_" + name + ".json"})
+      if (fs::exists(d / file, ec)) return (d / file).string();
+  throw UsageError("no bundled study '" + name + "' (try --preset fig7)");
+}
+
+}  // namespace
+
+int runSweep(int argc, char** argv) {
+  try {
+    const Args args(argc, argv, 2,
+                    {"config", "preset", "out", "only", "threads", "episodes", "seeds"},
+                    {"list", "resume", "overwrite", "no-plots", "quiet", "help"});
+    if (args.has("help")) {
+      std::printf("%s", kHelp);
+      return 0;
+    }
+    if (!args.positional().empty())
+      throw UsageError("unexpected argument '" + args.positional().front() + "'");
+    if (args.has("config") == args.has("preset"))
+      throw UsageError("give --config FILE or --preset NAME");
+    if (args.has("resume") && args.has("overwrite"))
+      throw UsageError("give either --resume or --overwrite, not both");
+    const std::string configPath =
+        args.has("config") ? args.require("config") : findPreset(args.require("preset"));
+    SweepPlan plan = SweepPlan::fromJson(readJsonFile(configPath));
+    if (args.has("episodes")) plan.overrideEpisodes(args.integer("episodes", 0));
+    if (args.has("seeds")) plan.overrideSeeds(args.integer("seeds", 0));
+
+    if (args.has("list")) {
+      for (const SweepPoint& p : plan.points()) {
+        std::printf("%3d  %-40s  %zu run(s)\n", p.index, p.name.c_str(),
+                    plan.runsOfPoint(p.index).size());
+      }
+      return 0;
+    }
+    const std::string outDir = args.require("out");
+    std::vector<int> todo;
+    if (args.has("only")) {
+      const int k = args.integer("only", -1);
+      if (k < 0 || k >= static_cast<int>(plan.points().size()))
+        throw UsageError("--only " + std::to_string(k) +
+                         " is out of range: the study has points 0 to " +
+                         std::to_string(plan.points().size() - 1) + " (see --list)");
+      todo = plan.runsOfPoint(k);
+    } else {
+      for (const SweepRunSpec& r : plan.runs()) todo.push_back(r.index);
+    }
+    if (args.has("resume")) {
+      std::vector<int> left;
+      for (const int i : todo) {
+        std::error_code ec;
+        if (!fs::exists(fs::path(outDir) / "runs" / plan.runs()[i].name / "summary.json", ec))
+          left.push_back(i);
+      }
+      todo = left;
+    }
+
+    SweepRunner::Options options;
+    options.threads = args.integer("threads", 0);
+    if (options.threads < 0) throw UsageError("--threads must be >= 1 (0 = all cores)");
+    options.resolvePath = resolveDataPath;
+    options.outDir = outDir;
+    options.overwriteRuns = args.has("overwrite");
+    SweepRunner runner(plan, options);
+    // Every data file and mission checked before a folder is made.
+    runner.prepare();
+    prepareSweepFolder(outDir, runner.plan());
+
+    const bool quiet = args.has("quiet");
+    std::mutex printMutex;
+    int finished = 0;
+    const auto t0 = std::chrono::steady_clock::now();
+    runner.setProgressCallback([&](const SweepProgress& p) {
+      if (quiet || !p.finished) return;
+      std::lock_guard<std::mutex> lock(printMutex);
+      ++finished;
+      std::fprintf(stderr, "run %3d/%zu  %-44s mean steps (last 100) %7.1f  goal %3.0f%%\n",
+                   finished, todo.size(), runner.plan().runs()[p.run].name.c_str(),
+                   p.meanStepsLast100, 100.0 * p.successRateLast100);
+    });
+    gRunner = &runner;
+    std::signal(SIGINT, onInterrupt);
+    std::signal(SIGTERM, onInterrupt);
+    if (!todo.empty()) runner.run(todo);
+    gRunner = nullptr;
+    if (gInterrupted.load()) {
+      std::fprintf(stderr,
+                   "oceanrl sweep: interrupted; finished runs are kept in %s/runs "
+                   "(continue with --resume)\n",
+                   outDir.c_str());
+      return 130;
+    }
+    if (!quiet) {
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::fprintf(stderr, "%zu runs in %.1f s on %d thread(s)\n", todo.size(), s,
+                   options.threads > 0 ? options.threads
+                                       : static_cast<int>(std::thread::hardware_concurrency()));
+    }
+    if (args.has("only")) return 0;
+    return mergeSweepFolder(outDir, false, !args.has("no-plots"), 50, quiet);
+  } catch (...) {
+    return reportFailure("sweep");
+  }
+}
+
+}  // namespace oceanrl::cli

@@ -1,0 +1,207 @@
+#include "experiments/Sweep.h"
+
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <set>
+
+#include "io/ConfigJson.h"
+#include "sim/Environment.h"
+
+namespace oceanrl {
+namespace {
+
+using nlohmann::json;
+
+constexpr const char* kSections[] = {"data", "mission", "vehicle", "environment", "learner"};
+
+std::string slug(const std::string& text) {
+  std::string out;
+  for (const char c : text)
+    if (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-') out += c;
+  return out.empty() ? "x" : out;
+}
+
+// Resolves "epsilon" or "learner.epsilon" to (section, key) against the settings JSON.
+std::pair<std::string, std::string> resolveParameter(const std::string& name,
+                                                     const json& settings) {
+  const auto dot = name.find('.');
+  if (dot != std::string::npos) {
+    const std::string section = name.substr(0, dot), key = name.substr(dot + 1);
+    if (!settings.contains(section) || !settings[section].contains(key))
+      throw SettingsError("sweep: unknown parameter '" + name +
+                          "' (use a section.key of config.json)");
+    return {section, key};
+  }
+  std::vector<std::string> found;
+  for (const char* section : kSections)
+    if (settings[section].contains(name)) found.push_back(section);
+  if (found.empty())
+    throw SettingsError("sweep: unknown parameter '" + name + "' (use a key of config.json)");
+  if (found.size() > 1)
+    throw SettingsError("sweep: parameter '" + name + "' is ambiguous; write " + found[0] + "." +
+                        name);
+  return {found[0], name};
+}
+
+}  // namespace
+
+std::string sweepValueText(const json& value) {
+  if (value.is_null()) return "";
+  if (value.is_string()) return value.get<std::string>();
+  if (value.is_number_float()) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", value.get<double>());
+    return buf;
+  }
+  return value.dump();
+}
+
+SweepPlan SweepPlan::fromJson(const json& config) {
+  if (!config.is_object()) throw SettingsError("sweep: the config must be a JSON object");
+  for (const auto& item : config.items()) {
+    static const std::set<std::string> kKeys{"name",  "title",      "description", "base",
+                                             "seeds", "conditions", "parameters",  "caption"};
+    if (!kKeys.count(item.key())) throw SettingsError("sweep: unknown key '" + item.key() + "'");
+  }
+  SweepPlan plan;
+  plan.config_ = config;
+  plan.name_ = config.value("name", std::string("sweep"));
+  RunSettings base;
+  if (config.contains("base")) base = settingsFromJson(config["base"]);
+
+  if (config.contains("seeds")) {
+    const json& s = config["seeds"];
+    if (s.is_number_unsigned() && s.get<int>() >= 1) {
+      for (int k = 1; k <= s.get<int>(); ++k) plan.seeds_.push_back(static_cast<std::uint64_t>(k));
+    } else if (s.is_array() && !s.empty()) {
+      for (const json& v : s) {
+        if (!v.is_number_unsigned())
+          throw SettingsError("sweep: seeds must be non-negative whole numbers");
+        plan.seeds_.push_back(v.get<std::uint64_t>());
+      }
+    } else {
+      throw SettingsError("sweep: seeds must be a count >= 1 or a list of seeds");
+    }
+  } else {
+    plan.seeds_.push_back(base.learner.seed);
+  }
+
+  struct Condition {
+    std::string label;
+    json settings;
+  };
+  std::vector<Condition> conditions;
+  if (config.contains("conditions")) {
+    if (!config["conditions"].is_array() || config["conditions"].empty())
+      throw SettingsError("sweep: conditions must be a non-empty list");
+    for (const json& c : config["conditions"]) {
+      if (!c.is_object() || !c.contains("label") || !c["label"].is_string())
+        throw SettingsError("sweep: every condition needs a \"label\" string");
+      for (const auto& item : c.items())
+        if (item.key() != "label" && item.key() != "settings")
+          throw SettingsError("sweep: unknown key '" + item.key() + "' in condition " +
+                              c["label"].get<std::string>());
+      conditions.push_back({c["label"], c.value("settings", json::object())});
+    }
+  } else {
+    conditions.push_back({"base", json::object()});
+  }
+
+  struct Parameter {
+    std::string name;
+    std::vector<json> values;
+  };
+  std::vector<Parameter> parameters;
+  if (config.contains("parameters")) {
+    if (!config["parameters"].is_array()) throw SettingsError("sweep: parameters must be a list");
+    for (const json& p : config["parameters"]) {
+      if (!p.is_object() || !p.contains("name") || !p["name"].is_string() ||
+          !p.contains("values") || !p["values"].is_array() || p["values"].empty())
+        throw SettingsError(
+            "sweep: every parameter needs a \"name\" and a non-empty \"values\" list");
+      parameters.push_back({p["name"], std::vector<json>(p["values"].begin(), p["values"].end())});
+    }
+  }
+
+  std::set<std::string> names;
+  for (const Condition& c : conditions) {
+    json conditionJson = settingsToJson(base);
+    try {
+      conditionJson = settingsToJson(settingsFromJson(c.settings, base));
+    } catch (const SettingsError& e) {
+      throw SettingsError("sweep: condition " + c.label + ": " + e.what());
+    }
+    auto addPoint = [&](const std::string& section, const std::string& key, const json& value) {
+      json j = conditionJson;
+      if (!section.empty()) j[section][key] = value;
+      SweepPoint p;
+      p.index = static_cast<int>(plan.points_.size());
+      p.condition = c.label;
+      p.section = section;
+      p.parameter = key;
+      p.value = value;
+      p.name =
+          slug(c.label) + (key.empty() ? "" : "_" + slug(key) + "_" + slug(sweepValueText(value)));
+      if (!names.insert(p.name).second)
+        throw SettingsError("sweep: two points are both named " + p.name +
+                            " (repeated value or condition label?)");
+      try {
+        p.settings = settingsFromJson(j);
+      } catch (const SettingsError& e) {
+        throw SettingsError("sweep: point " + p.name + ": " + e.what());
+      }
+      const auto problems = p.settings.validate();
+      if (!problems.empty())
+        throw SettingsError("sweep: point " + p.name + ": " + problems.front());
+      plan.points_.push_back(std::move(p));
+    };
+    if (parameters.empty()) addPoint("", "", nullptr);
+    for (const Parameter& param : parameters) {
+      const auto [section, key] = resolveParameter(param.name, conditionJson);
+      for (const json& v : param.values) addPoint(section, key, v);
+    }
+  }
+  plan.buildRuns();
+  return plan;
+}
+
+void SweepPlan::buildRuns() {
+  runs_.clear();
+  for (const SweepPoint& p : points_) {
+    for (const std::uint64_t seed : seeds_) {
+      SweepRunSpec r;
+      r.index = static_cast<int>(runs_.size());
+      r.point = p.index;
+      r.seed = seed;
+      r.name = p.name + "_seed" + std::to_string(seed);
+      r.settings = p.settings;
+      r.settings.learner.seed = seed;
+      runs_.push_back(std::move(r));
+    }
+  }
+}
+
+std::vector<int> SweepPlan::runsOfPoint(int point) const {
+  std::vector<int> out;
+  for (const SweepRunSpec& r : runs_)
+    if (r.point == point) out.push_back(r.index);
+  return out;
+}
+
+void SweepPlan::overrideEpisodes(int episodes) {
+  if (episodes < 1) throw SettingsError("sweep: episodes must be >= 1");
+  for (SweepPoint& p : points_) p.settings.learner.episodes = episodes;
+  config_["base"]["learner"]["episodes"] = episodes;
+  buildRuns();
+}
+
+void SweepPlan::overrideSeeds(int count) {
+  if (count < 1) throw SettingsError("sweep: seeds must be >= 1");
+  seeds_.clear();
+  for (int k = 1; k <= count; ++k) seeds_.push_back(static_cast<std::uint64_t>(k));
+  config_["seeds"] = count;
+  buildRuns();
+}
+
+}  // namespace oceanrl

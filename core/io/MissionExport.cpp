@@ -1,0 +1,174 @@
+#include "io/MissionExport.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "io/RunFolder.h"
+#include "ocean/CfTime.h"
+
+namespace oceanrl {
+namespace fs = std::filesystem;
+
+namespace {
+
+// Compass bearing (clockwise from north) of a mathematical angle (counter-clockwise from east).
+double compassDegrees(double radiansFromEast) {
+  double deg = 90.0 - radiansFromEast / kDegToRad;
+  deg = std::fmod(deg, 360.0);
+  if (deg < 0) deg += 360.0;
+  return deg;
+}
+
+std::string xmlEscape(const std::string& s) {
+  std::string out;
+  for (const char c : s) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<Waypoint> waypointsAlongPath(const std::vector<PathPoint>& path, double spacing) {
+  if (!(spacing > 0.0) || !std::isfinite(spacing))
+    throw SettingsError("waypoint spacing must be > 0 m");
+  std::vector<Waypoint> out;
+  if (path.empty()) return out;
+  // The command sailed at point k is that of step k + 1 (the action leading to point k+1).
+  auto commandAt = [&](size_t k, Waypoint* w) {
+    const PathPoint& next = path[std::min(k + 1, path.size() - 1)];
+    w->headingDeg = compassDegrees(next.heading);
+    w->speedMps = next.speedThroughWater;
+  };
+  Waypoint first;
+  first.position = path.front().position;
+  first.elapsed = path.front().elapsed;
+  commandAt(0, &first);
+  out.push_back(first);
+  double travelled = 0.0;
+  double nextMark = spacing;
+  for (size_t k = 1; k < path.size(); ++k) {
+    const PathPoint& a = path[k - 1];
+    const PathPoint& b = path[k];
+    const double length = std::hypot(b.x - a.x, b.y - a.y);
+    while (length > 0.0 && travelled + length >= nextMark) {
+      const double f = (nextMark - travelled) / length;
+      Waypoint w;
+      w.position = {a.position.lon + f * (b.position.lon - a.position.lon),
+                    a.position.lat + f * (b.position.lat - a.position.lat)};
+      w.elapsed = a.elapsed + f * (b.elapsed - a.elapsed);
+      w.distanceMetres = nextMark;
+      commandAt(k - 1, &w);
+      out.push_back(w);
+      nextMark += spacing;
+    }
+    travelled += length;
+  }
+  const PathPoint& last = path.back();
+  // The end point, unless a spaced waypoint already fell on it.
+  if (path.size() > 1 && !(out.back().distanceMetres == travelled && out.size() > 1)) {
+    Waypoint w;
+    w.position = last.position;
+    w.elapsed = last.elapsed;
+    w.distanceMetres = travelled;
+    w.headingDeg = compassDegrees(last.heading);
+    w.speedMps = last.speedThroughWater;
+    out.push_back(w);
+  }
+  return out;
+}
+
+void writeWaypointsCsv(const fs::path& file, const std::vector<Waypoint>& waypoints,
+                       double startUnixSeconds) {
+  std::string s = "index,lon,lat,time_utc,time_s,distance_m,heading_deg,speed_mps\n";
+  char line[256];
+  for (size_t i = 0; i < waypoints.size(); ++i) {
+    const Waypoint& w = waypoints[i];
+    std::snprintf(line, sizeof line, "%zu,%.6f,%.6f,%s,%.1f,%.1f,%.1f,%.3f\n", i, w.position.lon,
+                  w.position.lat, isoUtc(startUnixSeconds + w.elapsed).c_str(), w.elapsed,
+                  w.distanceMetres, w.headingDeg, w.speedMps);
+    s += line;
+  }
+  writeTextFile(file, s);
+}
+
+void writePathKml(const fs::path& file, const std::vector<PathPoint>& path,
+                  const MissionSettings& mission, double startUnixSeconds,
+                  const std::string& name) {
+  std::string s;
+  char buf[160];
+  s += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  s += "<kml xmlns=\"http://www.opengis.net/kml/2.2\" "
+       "xmlns:gx=\"http://www.google.com/kml/ext/2.2\">\n";
+  s += "<Document>\n  <name>" + xmlEscape(name) + "</name>\n";
+  s += "  <Style "
+       "id=\"path\"><LineStyle><color>ff00a5ff</color><width>3</width></LineStyle></Style>\n";
+  s += "  <Placemark>\n    <name>greedy path</name>\n    <styleUrl>#path</styleUrl>\n";
+  s += "    <LineString>\n      <tessellate>1</tessellate>\n      <coordinates>\n";
+  for (const PathPoint& p : path) {
+    std::snprintf(buf, sizeof buf, "        %.6f,%.6f,0\n", p.position.lon, p.position.lat);
+    s += buf;
+  }
+  s += "      </coordinates>\n    </LineString>\n  </Placemark>\n";
+  auto point = [&](const char* label, LonLat p) {
+    std::snprintf(buf, sizeof buf, "%.6f,%.6f,0", p.lon, p.lat);
+    s += std::string("  <Placemark>\n    <name>") + label + "</name>\n    <Point><coordinates>" +
+         buf + "</coordinates></Point>\n  </Placemark>\n";
+  };
+  point("start", mission.start);
+  point("goal", mission.goal);
+  if (!path.empty()) {
+    s += "  <Placemark>\n    <name>greedy path (timed)</name>\n    <gx:Track>\n";
+    for (const PathPoint& p : path)
+      s += "      <when>" + isoUtc(startUnixSeconds + p.elapsed) + "</when>\n";
+    for (const PathPoint& p : path) {
+      std::snprintf(buf, sizeof buf, "      <gx:coord>%.6f %.6f 0</gx:coord>\n", p.position.lon,
+                    p.position.lat);
+      s += buf;
+    }
+    s += "    </gx:Track>\n  </Placemark>\n";
+  }
+  s += "</Document>\n</kml>\n";
+  writeTextFile(file, s);
+}
+
+double missionStartTime(const FlowField& field, const RunSettings& s) {
+  const int n = field.nt();
+  const int index = std::clamp(s.data.timeIndex, 0, n - 1);
+  return field.times()[index];
+}
+
+void writePathExports(const fs::path& folder, const RolloutResult& rollout, const FlowField& field,
+                      const RunSettings& settings, const RunExportOptions& options) {
+  const double start = missionStartTime(field, settings);
+  writePathCsv(folder / "greedy_path.csv", rollout.path);
+  writePathGeoJson(folder / "greedy_path.geojson", rollout.path, settings.mission,
+                   {{"reached_goal", rollout.reachedGoal},
+                    {"steps", rollout.steps},
+                    {"travel_time_s", rollout.travelTime}},
+                   isoUtc(start));
+  writePathKml(folder / "greedy_path.kml", rollout.path, settings.mission, start,
+               std::string("oceanrl greedy path: ") +
+                   (rollout.reachedGoal ? "reaches the goal" : "does not reach the goal") + " in " +
+                   std::to_string(rollout.steps) + " steps");
+  writeWaypointsCsv(folder / "waypoints.csv",
+                    waypointsAlongPath(rollout.path, options.waypointSpacingMetres), start);
+}
+
+}  // namespace oceanrl

@@ -1,0 +1,422 @@
+#include "io/PolicyFile.h"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <netcdf>
+
+#include "io/ConfigJson.h"
+#include "io/Sha256.h"
+#include "ocean/CfTime.h"
+#include "ocean/NcVariable.h"
+#include "ocean/OceanReader.h"
+
+#ifndef OCEANRL_VERSION
+#define OCEANRL_VERSION "0.1.0"
+#endif
+
+namespace oceanrl {
+namespace fs = std::filesystem;
+using netCDF::NcFile;
+using netCDF::NcVar;
+
+namespace {
+
+// The seven actions of Environment, in their order, as CF flag meanings.
+constexpr const char* kActionMeanings =
+    "full_speed_straight half_speed_straight full_speed_turn_right full_speed_turn_left "
+    "half_speed_turn_right half_speed_turn_left drift";
+constexpr float kValueFill = 9.96921e36f;  // netCDF's default float fill
+constexpr signed char kActionFill = -1;
+
+// The state a raster cell stands for: at the node, at the start of the mission, heading for
+// the goal (heading and time only matter when they are tiled).
+AgentState rasterState(const Trainer& trainer, double x, double y) {
+  const MissionXY& m = trainer.environment().mission();
+  AgentState s;
+  s.x = x;
+  s.y = y;
+  s.heading = std::atan2(m.goal.y - y, m.goal.x - x);
+  return s;
+}
+
+std::string nowIso() {
+  const auto now = std::chrono::system_clock::now().time_since_epoch();
+  return isoUtc(static_cast<double>(std::chrono::duration_cast<std::chrono::seconds>(now).count()));
+}
+
+const char* dimensionName(size_t k, const RunSettings& s) {
+  if (k == 0) return "x";
+  if (k == 1) return "y";
+  const bool heading = s.learner.tileHeading || s.vehicle.headingMode == HeadingMode::Incremental;
+  if (k == 2 && heading) return "heading";
+  return "elapsed_time";
+}
+
+}  // namespace
+
+void writePolicyFile(const fs::path& file, const Trainer& trainer, const std::string& history,
+                     std::string sourceSha256) {
+  const FlowField& field = trainer.environment().field();
+  const RunSettings& s = trainer.settings();
+  const TileCoder& coder = trainer.tileCoder();
+  const std::vector<double> weights = trainer.learner().weights();
+  const int numActions = trainer.learner().numActions();
+  const int numFeatures = coder.numFeatures();
+  if (sourceSha256.empty()) {
+    try {
+      sourceSha256 = sha256OfFile(field.origin().path);
+    } catch (const DataError&) {
+      sourceSha256 = "";  // an in-memory or moved field: the checksum is simply unknown
+    }
+  }
+  nlohmann::json config = settingsToJson(s);
+  config["version"] = 1;
+  try {
+    NcFile nc(file.string(), NcFile::replace, NcFile::nc4);
+    nc.putAtt("Conventions", "CF-1.8");
+    nc.putAtt("title", "oceanrl SARSA(lambda) AUV navigation policy");
+    nc.putAtt("institution", "oceanrl");
+    nc.putAtt("source", "oceanrl " OCEANRL_VERSION);
+    nc.putAtt("oceanrl_policy_version", netCDF::ncInt, kPolicyFileVersion);
+    nc.putAtt("source_data_file", fs::path(field.origin().path).filename().string());
+    nc.putAtt("source_data_sha256", sourceSha256);
+    nc.putAtt("source_data_layer", field.origin().verticalLabel);
+    nc.putAtt("history", nowIso() + " " + history);
+    nc.putAtt("episodes_trained", netCDF::ncInt, trainer.episodesDone());
+    nc.putAtt("config_json", config.dump());
+    nc.putAtt("comment",
+              "weights(feature, action) of a linear action-value function over tile-coded "
+              "(x, y[, heading][, elapsed time]) states; greedy_action and value are evaluated "
+              "at each grid node at the mission start, heading for the goal.");
+
+    const auto featureDim = nc.addDim("feature", static_cast<size_t>(numFeatures));
+    const auto actionDim = nc.addDim("action", static_cast<size_t>(numActions));
+    const auto tileDim = nc.addDim("tile_dimension", coder.dimensions().size());
+    const auto lonDim = nc.addDim("lon", static_cast<size_t>(field.nx()));
+    const auto latDim = nc.addDim("lat", static_cast<size_t>(field.ny()));
+
+    // Coordinates. The field's plane is equirectangular, so its nodes form a regular lon/lat
+    // grid and the rasters need no resampling.
+    std::vector<double> lon(field.nx()), lat(field.ny());
+    for (int i = 0; i < field.nx(); ++i)
+      lon[i] = field.projection().toLonLat({field.x0() + i * field.dx(), 0.0}).lon;
+    for (int j = 0; j < field.ny(); ++j)
+      lat[j] = field.projection().toLonLat({0.0, field.y0() + j * field.dy()}).lat;
+    NcVar lonVar = nc.addVar("lon", netCDF::ncDouble, lonDim);
+    lonVar.putAtt("standard_name", "longitude");
+    lonVar.putAtt("long_name", "longitude");
+    lonVar.putAtt("units", "degrees_east");
+    lonVar.putAtt("axis", "X");
+    NcVar latVar = nc.addVar("lat", netCDF::ncDouble, latDim);
+    latVar.putAtt("standard_name", "latitude");
+    latVar.putAtt("long_name", "latitude");
+    latVar.putAtt("units", "degrees_north");
+    latVar.putAtt("axis", "Y");
+
+    NcVar actionVar = nc.addVar("action", netCDF::ncByte, actionDim);
+    actionVar.putAtt("long_name", "action index");
+    std::vector<signed char> actionIndex(numActions);
+    for (int a = 0; a < numActions; ++a) actionIndex[a] = static_cast<signed char>(a);
+    actionVar.putAtt("flag_values", netCDF::ncByte, actionIndex.size(), actionIndex.data());
+    actionVar.putAtt("flag_meanings", kActionMeanings);
+
+    NcVar weightVar = nc.addVar("weights", netCDF::ncDouble, {featureDim, actionDim});
+    weightVar.putAtt("long_name", "SARSA(lambda) weights of the linear action-value function");
+    weightVar.putAtt("units", "1");
+    weightVar.putAtt("comment", "q(s, a) = sum over the active tiles f of s of weights(f, a)");
+
+    NcVar greedyVar = nc.addVar("greedy_action", netCDF::ncByte, {latDim, lonDim});
+    greedyVar.putAtt("long_name", "greedy action of the learned policy");
+    greedyVar.putAtt("_FillValue", netCDF::ncByte, kActionFill);
+    greedyVar.putAtt("flag_values", netCDF::ncByte, actionIndex.size(), actionIndex.data());
+    greedyVar.putAtt("flag_meanings", kActionMeanings);
+    greedyVar.putAtt("coordinates", "lat lon");
+
+    NcVar valueVar = nc.addVar("value", netCDF::ncFloat, {latDim, lonDim});
+    valueVar.putAtt("long_name", "state value, max over actions of q(s, a)");
+    valueVar.putAtt("units", "1");
+    valueVar.putAtt("_FillValue", netCDF::ncFloat, kValueFill);
+    valueVar.putAtt("coordinates", "lat lon");
+
+    NcVar coderVar = nc.addVar("tile_coder", netCDF::ncInt);
+    coderVar.putAtt("long_name", "tile coder: tilings over the dimensions listed");
+    coderVar.putAtt("tilings", netCDF::ncInt, coder.numTilings());
+    std::string names;
+    std::vector<double> lo, hi;
+    std::vector<int> tiles, wrap;
+    for (size_t k = 0; k < coder.dimensions().size(); ++k) {
+      const TileCoder::Dimension& d = coder.dimensions()[k];
+      names += (k ? " " : "") + std::string(dimensionName(k, s));
+      lo.push_back(d.lo);
+      hi.push_back(d.hi);
+      tiles.push_back(d.tiles);
+      wrap.push_back(d.wrap ? 1 : 0);
+    }
+    coderVar.putAtt("dimension_names", names);
+    coderVar.putAtt("dimension_units", "x, y: m in the local plane; heading: rad; time: s");
+    coderVar.putAtt("lo", netCDF::ncDouble, lo.size(), lo.data());
+    coderVar.putAtt("hi", netCDF::ncDouble, hi.size(), hi.data());
+    coderVar.putAtt("tiles", netCDF::ncInt, tiles.size(), tiles.data());
+    coderVar.putAtt("wrap", netCDF::ncInt, wrap.size(), wrap.data());
+    coderVar.putAtt("projection_lon0", netCDF::ncDouble, field.projection().lon0());
+    coderVar.putAtt("projection_lat0", netCDF::ncDouble, field.projection().lat0());
+    coderVar.putAtt("projection", "equirectangular local tangent plane about (lon0, lat0)");
+
+    NcVar learnerVar = nc.addVar("learner", netCDF::ncInt);
+    learnerVar.putAtt("long_name", "SARSA(lambda) settings");
+    learnerVar.putAtt("episodes", netCDF::ncInt, s.learner.episodes);
+    learnerVar.putAtt("epsilon", netCDF::ncDouble, s.learner.epsilon);
+    learnerVar.putAtt("alpha", netCDF::ncDouble, s.learner.alpha);
+    learnerVar.putAtt("lambda", netCDF::ncDouble, s.learner.lambda);
+    learnerVar.putAtt("gamma", netCDF::ncDouble, s.learner.gamma);
+    learnerVar.putAtt("seed", std::to_string(s.learner.seed));
+    learnerVar.putAtt("initial_value", netCDF::ncDouble, s.learner.initialValue);
+
+    NcVar missionVar = nc.addVar("mission", netCDF::ncInt);
+    missionVar.putAtt("long_name", "mission");
+    missionVar.putAtt("start_lon", netCDF::ncDouble, s.mission.start.lon);
+    missionVar.putAtt("start_lat", netCDF::ncDouble, s.mission.start.lat);
+    missionVar.putAtt("goal_lon", netCDF::ncDouble, s.mission.goal.lon);
+    missionVar.putAtt("goal_lat", netCDF::ncDouble, s.mission.goal.lat);
+    missionVar.putAtt("goal_radius_m", netCDF::ncDouble,
+                      trainer.environment().mission().goalRadius);
+
+    NcVar vehicleVar = nc.addVar("vehicle", netCDF::ncInt);
+    vehicleVar.putAtt("long_name", "vehicle");
+    vehicleVar.putAtt("vmax_mps", netCDF::ncDouble, s.vehicle.vmax);
+    vehicleVar.putAtt("dt_s", netCDF::ncDouble, s.vehicle.dt);
+    vehicleVar.putAtt("turn_deg", netCDF::ncDouble, s.vehicle.turnDegrees);
+    vehicleVar.putAtt("heading_mode", toString(s.vehicle.headingMode));
+    vehicleVar.putAtt("max_steps", netCDF::ncInt, s.environment.maxSteps);
+
+    lonVar.putVar(lon.data());
+    latVar.putVar(lat.data());
+    actionVar.putVar(actionIndex.data());
+    weightVar.putVar(weights.data());
+    std::vector<signed char> greedy(static_cast<size_t>(field.nx()) * field.ny(), kActionFill);
+    std::vector<float> value(greedy.size(), kValueFill);
+    for (int j = 0; j < field.ny(); ++j) {
+      for (int i = 0; i < field.nx(); ++i) {
+        if (!field.waterNode(j, i)) continue;
+        const AgentState st =
+            rasterState(trainer, field.x0() + i * field.dx(), field.y0() + j * field.dy());
+        const size_t k = static_cast<size_t>(j) * field.nx() + i;
+        greedy[k] = static_cast<signed char>(trainer.greedyAction(st));
+        value[k] = static_cast<float>(trainer.stateValue(st));
+      }
+    }
+    greedyVar.putVar(greedy.data());
+    valueVar.putVar(value.data());
+    for (const NcVar& v : {coderVar, learnerVar, missionVar, vehicleVar}) {
+      const int zero = 0;
+      v.putVar(&zero);
+    }
+  } catch (const netCDF::exceptions::NcException& e) {
+    throw SettingsError("cannot write policy file " + file.string() + ": " + e.what());
+  }
+}
+
+namespace {
+
+std::string globalText(const NcFile& nc, const std::string& name, const std::string& path) {
+  const auto atts = nc.getAtts();
+  const auto it = atts.find(name);
+  if (it == atts.end()) throw DataError(path + ": policy file lacks the global attribute " + name);
+  std::string s;
+  it->second.getValues(s);
+  return s;
+}
+
+template <typename T>
+std::vector<T> arrayAttribute(const NcVar& var, const std::string& name, const std::string& path) {
+  const auto atts = var.getAtts();
+  const auto it = atts.find(name);
+  if (it == atts.end()) throw DataError(path + ": policy file lacks " + var.getName() + ":" + name);
+  std::vector<T> values(it->second.getAttLength());
+  it->second.getValues(values.data());
+  return values;
+}
+
+NcVar requireVariable(const NcFile& nc, const std::string& name, const std::string& path) {
+  const NcVar v = nc.getVar(name);
+  if (v.isNull()) throw DataError(path + ": policy file lacks the variable " + name);
+  return v;
+}
+
+}  // namespace
+
+PolicyData readPolicyFile(const std::string& path) {
+  std::unique_ptr<NcFile> nc = openNetcdf(path);
+  PolicyData p;
+  try {
+    const auto atts = nc->getAtts();
+    const auto version = atts.find("oceanrl_policy_version");
+    if (version == atts.end())
+      throw DataError(path + ": not an oceanrl policy file (no oceanrl_policy_version attribute)");
+    int v = 0;
+    version->second.getValues(&v);
+    if (v != kPolicyFileVersion)
+      throw DataError(path + ": policy file version " + std::to_string(v) +
+                      ", but this oceanrl reads version " + std::to_string(kPolicyFileVersion) +
+                      " only; retrain or use the oceanrl that wrote it");
+    const std::string configText = globalText(*nc, "config_json", path);
+    try {
+      p.config = nlohmann::json::parse(configText);
+      p.settings = settingsFromJson(p.config);
+    } catch (const nlohmann::json::exception& e) {
+      throw DataError(path + ": policy file's config_json is not valid JSON: " + e.what());
+    } catch (const SettingsError& e) {
+      throw DataError(path + ": policy file's config_json: " + e.what());
+    }
+    p.sourceFile = globalText(*nc, "source_data_file", path);
+    p.sourceSha256 = globalText(*nc, "source_data_sha256", path);
+    p.history = globalText(*nc, "history", path);
+    if (const auto e = atts.find("episodes_trained"); e != atts.end())
+      e->second.getValues(&p.episodesTrained);
+
+    const NcVar coderVar = requireVariable(*nc, "tile_coder", path);
+    const auto tilings = arrayAttribute<int>(coderVar, "tilings", path);
+    const auto lo = arrayAttribute<double>(coderVar, "lo", path);
+    const auto hi = arrayAttribute<double>(coderVar, "hi", path);
+    const auto tiles = arrayAttribute<int>(coderVar, "tiles", path);
+    const auto wrap = arrayAttribute<int>(coderVar, "wrap", path);
+    const auto lon0 = arrayAttribute<double>(coderVar, "projection_lon0", path);
+    const auto lat0 = arrayAttribute<double>(coderVar, "projection_lat0", path);
+    if (tilings.size() != 1 || lo.empty() || lo.size() > TileCoder::kMaxDims ||
+        hi.size() != lo.size() || tiles.size() != lo.size() || wrap.size() != lo.size() ||
+        lon0.size() != 1 || lat0.size() != 1)
+      throw DataError(path + ": policy file's tile_coder attributes are inconsistent");
+    p.tilings = tilings[0];
+    if (p.tilings < 1 || p.tilings > Trainer::kMaxTilings)
+      throw DataError(path + ": policy file's tile coder has " + std::to_string(p.tilings) +
+                      " tilings; 1 to " + std::to_string(Trainer::kMaxTilings) + " are possible");
+    for (size_t k = 0; k < lo.size(); ++k)
+      p.dimensions.push_back({lo[k], hi[k], tiles[k], wrap[k] != 0});
+    p.projectionLon0 = lon0[0];
+    p.projectionLat0 = lat0[0];
+    TileCoder coder;
+    try {
+      coder = p.makeCoder();
+    } catch (const std::invalid_argument& e) {
+      throw DataError(path + ": policy file's tile coder is unusable: " + e.what());
+    }
+
+    const NcVar w = requireVariable(*nc, "weights", path);
+    const auto sizes = dimensionSizes(w);
+    if (sizes.size() != 2 || w.getType() != netCDF::ncDouble)
+      throw DataError(path + ": policy file's weights must be double (feature, action)");
+    p.numFeatures = static_cast<int>(sizes[0]);
+    p.numActions = static_cast<int>(sizes[1]);
+    if (p.numFeatures != coder.numFeatures() || p.numActions != kNumActions)
+      throw DataError(path + ": policy file's weights are " + std::to_string(sizes[0]) + " x " +
+                      std::to_string(sizes[1]) + ", but its tile coder needs " +
+                      std::to_string(coder.numFeatures()) + " x " + std::to_string(kNumActions));
+    p.weights.resize(sizes[0] * sizes[1]);
+    w.getVar(p.weights.data());
+    for (const double x : p.weights)
+      if (!std::isfinite(x)) throw DataError(path + ": policy file's weights hold NaN or infinity");
+  } catch (const netCDF::exceptions::NcException& e) {
+    throw DataError(path + ": cannot read policy file (" + std::string(e.what()) +
+                    "); the file may be truncated or damaged");
+  }
+  return p;
+}
+
+void requireSameShape(const PolicyData& policy, const TileCoder& coder, int numActions,
+                      const std::string& path) {
+  auto describe = [](int tilings, const std::vector<TileCoder::Dimension>& dims) {
+    std::string s = std::to_string(tilings) + " tilings of ";
+    for (size_t k = 0; k < dims.size(); ++k)
+      s += (k ? "x" : "") + std::to_string(dims[k].tiles) + (dims[k].wrap ? "(wrapping)" : "");
+    return s;
+  };
+  bool same = policy.tilings == coder.numTilings() &&
+              policy.dimensions.size() == coder.dimensions().size() &&
+              policy.numActions == numActions;
+  for (size_t k = 0; same && k < policy.dimensions.size(); ++k)
+    same = policy.dimensions[k].tiles == coder.dimensions()[k].tiles &&
+           policy.dimensions[k].wrap == coder.dimensions()[k].wrap;
+  if (!same)
+    throw SettingsError(
+        path + ": the policy's tile coder (" + describe(policy.tilings, policy.dimensions) +
+        ") does not match this run's (" + describe(coder.numTilings(), coder.dimensions()) +
+        "); use the policy's --tilings/--tiles/--tile-heading/--tile-time");
+}
+
+RolloutResult greedyRolloutOfPolicy(const PolicyData& policy,
+                                    std::shared_ptr<const FlowField> fieldPtr,
+                                    const RunSettings& settings) {
+  const TileCoder coder = policy.makeCoder();
+  const bool tileHeading =
+      settings.learner.tileHeading || settings.vehicle.headingMode == HeadingMode::Incremental;
+  const bool tileTime = settings.learner.tileTime;
+  if (coder.numDimensions() != 2 + int(tileHeading) + int(tileTime))
+    throw SettingsError("the policy's tile coder has " + std::to_string(coder.numDimensions()) +
+                        " dimensions, which the heading mode and tiling settings do not give");
+  SarsaLambda learner(policy.numFeatures, policy.numActions, policy.tilings, 1.0, 1.0, 0.0);
+  learner.setWeights(policy.weights);
+
+  Environment env(fieldPtr, settings);
+  env.setTrackHeading(tileHeading);
+  const FlowField& field = env.field();
+  const LocalProjection trained(policy.projectionLon0, policy.projectionLat0);
+  const bool samePlane = field.projection().lon0() == policy.projectionLon0 &&
+                         field.projection().lat0() == policy.projectionLat0;
+  const int maxSteps = settings.environment.maxSteps;
+
+  auto pointOf = [&](int step, int action) {
+    const AgentState& s = env.state();
+    PathPoint p;
+    p.step = step;
+    p.elapsed = s.elapsed;
+    p.x = s.x;
+    p.y = s.y;
+    p.position = field.projection().toLonLat({s.x, s.y});
+    p.heading = env.heading();
+    p.action = action;
+    p.speedThroughWater = action >= 0 ? env.actionSpeed(action) : 0.0;
+    return p;
+  };
+  auto featuresOf = [&](const AgentState& s, int* out) {
+    double v[TileCoder::kMaxDims] = {};
+    int k = 0;
+    if (samePlane) {
+      v[k++] = s.x;
+      v[k++] = s.y;
+    } else {
+      const Vec2 xy = trained.toXY(field.projection().toLonLat({s.x, s.y}));
+      v[k++] = xy.x;
+      v[k++] = xy.y;
+    }
+    if (tileHeading) v[k++] = s.heading;
+    if (tileTime) v[k++] = s.elapsed;
+    coder.activeFeatures(v, out);
+  };
+
+  env.reset();
+  RolloutResult r;
+  r.path.reserve(static_cast<size_t>(maxSteps) + 1);
+  r.path.push_back(pointOf(0, -1));
+  int f[Trainer::kMaxTilings];
+  double q[SarsaLambda::kLanes];
+  while (r.steps < maxSteps) {
+    featuresOf(env.state(), f);
+    learner.actionValues(f, q);
+    int a = 0;  // first maximum, as Trainer::greedyRollout
+    for (int b = 1; b < kNumActions; ++b)
+      if (q[b] > q[a]) a = b;
+    const StepOutcome out = env.step(a);
+    ++r.steps;
+    r.ret += out.reward;
+    r.path.push_back(pointOf(r.steps, a));
+    if (out.terminal) {
+      r.reachedGoal = out.reachedGoal;
+      break;
+    }
+  }
+  r.travelTime = env.state().elapsed;
+  return r;
+}
+
+}  // namespace oceanrl

@@ -1,0 +1,64 @@
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "rl/Trainer.h"
+
+namespace oceanrl {
+
+// The policy file format this program writes and reads. A file with another version is
+// refused rather than guessed at.
+inline constexpr int kPolicyFileVersion = 1;
+
+// A learned policy as stored in policy.nc: everything needed to act greedily again (the
+// tile coder, the weights, the settings it was trained with) plus where it came from.
+struct PolicyData {
+  RunSettings settings;   // as trained (config_json)
+  nlohmann::json config;  // the stored config JSON itself
+  int tilings = 0;
+  std::vector<TileCoder::Dimension> dimensions;  // x, y [, heading] [, time]
+  int numFeatures = 0;
+  int numActions = 0;
+  std::vector<double> weights;  // weight(feature, action) at feature * numActions + action
+  double projectionLon0 = 0.0;  // the training field's local plane (x, y are metres in it)
+  double projectionLat0 = 0.0;
+  int episodesTrained = 0;
+  std::string sourceFile;    // file name of the training data
+  std::string sourceSha256;  // checksum of that file ("" if it could not be read)
+  std::string history;
+
+  TileCoder makeCoder() const { return TileCoder(tilings, dimensions); }
+};
+
+// Writes a CF-1.8 NetCDF-4 policy file: weights(feature, action), the tile coder, learner,
+// mission and vehicle settings (attributes of scalar variables, and the whole config as the
+// global attribute config_json) and, on the training field's lon/lat grid, greedy_action and
+// value (max over actions) rasters with fill over land, so map viewers show the policy.
+// Greedy action and value are evaluated at elapsed time 0 heading for the goal.
+// sourceSha256 = "" computes it from the field's file. Throws SettingsError naming the file.
+void writePolicyFile(const std::filesystem::path& file, const Trainer& trainer,
+                     const std::string& history, std::string sourceSha256 = "");
+
+// Reads a policy file; throws DataError naming the file for a missing, non-NetCDF, damaged
+// or incomplete file, or one of another oceanrl_policy_version.
+PolicyData readPolicyFile(const std::string& path);
+
+// Throws SettingsError naming `path` unless the policy's tile coder has the shape of `coder`
+// (tilings, dimensions, tiles per dimension, wrapping) and action count `numActions`, so its
+// weights can seed a learner built with `coder`.
+void requireSameShape(const PolicyData& policy, const TileCoder& coder, int numActions,
+                      const std::string& path);
+
+// The greedy path of a stored policy on `field` with `settings` (the policy's own settings,
+// possibly with another data slice or file): no exploration, ties to the lowest action,
+// exactly as Trainer::greedyRollout. On a field with another local plane the positions are
+// mapped through lon/lat into the training plane before tile coding.
+RolloutResult greedyRolloutOfPolicy(const PolicyData& policy,
+                                    std::shared_ptr<const FlowField> field,
+                                    const RunSettings& settings);
+
+}  // namespace oceanrl

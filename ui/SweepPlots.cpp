@@ -1,0 +1,183 @@
+#include "SweepPlots.h"
+
+#include <qcustomplot.h>
+
+#include <QDir>
+#include <QFileInfo>
+#include <algorithm>
+
+#include "PlotExport.h"
+
+namespace oceanrl {
+namespace {
+
+QString parameterLabel(const std::string& name) {
+  if (name == "epsilon") return QStringLiteral("ε");
+  if (name == "alpha") return QStringLiteral("α");
+  if (name == "lambda") return QStringLiteral("λ");
+  if (name == "gamma") return QStringLiteral("γ");
+  return QString::fromStdString(name);
+}
+
+// Distinct, colour-blind-friendly colours (Okabe-Ito), cycled.
+QColor valueColor(int k) {
+  static const QColor kColors[] = {QColor(0, 114, 178),   QColor(213, 94, 0),  QColor(0, 158, 115),
+                                   QColor(204, 121, 167), QColor(230, 159, 0), QColor(86, 180, 233),
+                                   QColor(0, 0, 0),       QColor(240, 228, 66)};
+  return kColors[k % 8];
+}
+
+template <typename T>
+void addUnique(std::vector<T>* v, const T& x) {
+  if (std::find(v->begin(), v->end(), x) == v->end()) v->push_back(x);
+}
+
+}  // namespace
+
+bool writeSweepPlots(const std::vector<SweepCurve>& curves, const QString& basePath,
+                     const QString& title, QString* error, int smoothing) {
+  ui::OffscreenApplication app;
+  if (!app.ok()) {
+    if (error) *error = app.error();
+    return false;
+  }
+  if (curves.empty()) {
+    if (error) *error = QStringLiteral("no finished runs to plot");
+    return false;
+  }
+  const QString dir = QFileInfo(basePath).absolutePath();
+  if (!QDir().mkpath(dir)) {
+    if (error) *error = QStringLiteral("could not create %1").arg(dir);
+    return false;
+  }
+  std::vector<std::string> parameters, conditions;
+  for (const SweepCurve& c : curves) {
+    addUnique(&parameters, c.parameter);
+    addUnique(&conditions, c.condition);
+  }
+  const int columns = static_cast<int>(parameters.size());
+  const int rows = 2 * static_cast<int>(conditions.size());
+
+  QCustomPlot plot;
+  plot.setAutoAddPlottableToLegend(false);
+  plot.plotLayout()->clear();
+  const QFont base = plot.font();
+  QFont titleFont(base.family(), base.pointSize() + 3, QFont::Bold);
+  QFont panelFont(base.family(), base.pointSize() + 1, QFont::Bold);
+  // First line of `title` in bold, the rest (a caption) below it, wrapped at word breaks.
+  const QString headline = title.section(QLatin1Char('\n'), 0, 0);
+  QString caption;
+  int lineLength = 0;
+  for (const QString& word :
+       title.section(QLatin1Char('\n'), 1).split(QLatin1Char(' '), Qt::SkipEmptyParts)) {
+    const int limit = 60 * std::max(1, static_cast<int>(parameters.size()));
+    if (lineLength > 0 && lineLength + word.size() > limit) {
+      caption += QLatin1Char('\n');
+      lineLength = 0;
+    } else if (lineLength > 0) {
+      caption += QLatin1Char(' ');
+    }
+    caption += word;
+    lineLength += static_cast<int>(word.size()) + 1;
+  }
+  plot.plotLayout()->addElement(0, 0, new QCPTextElement(&plot, headline, titleFont));
+  int row = 1;
+  if (!caption.isEmpty())
+    plot.plotLayout()->addElement(row++, 0, new QCPTextElement(&plot, caption, base));
+  auto* grid = new QCPLayoutGrid;
+  plot.plotLayout()->addElement(row, 0, grid);
+  for (int r = 0; r < row; ++r) plot.plotLayout()->setRowStretchFactor(r, 0.01);
+
+  for (int ci = 0; ci < static_cast<int>(conditions.size()); ++ci) {
+    for (int metric = 0; metric < 2; ++metric) {
+      const int row = 2 * ci + metric;
+      for (int pi = 0; pi < columns; ++pi) {
+        auto* cellLayout = new QCPLayoutGrid;
+        grid->addElement(row, pi, cellLayout);
+        const QString panelTitle =
+            QStringLiteral("%1 — %2 vs %3")
+                .arg(QString::fromStdString(conditions[ci]),
+                     metric == 0 ? QStringLiteral("steps") : QStringLiteral("return"),
+                     parameterLabel(parameters[pi]));
+        cellLayout->addElement(0, 0, new QCPTextElement(&plot, panelTitle, panelFont));
+        auto* rect = new QCPAxisRect(&plot);
+        cellLayout->addElement(1, 0, rect);
+        cellLayout->setRowStretchFactor(0, 0.01);
+        rect->axis(QCPAxis::atBottom)->setLabel(QStringLiteral("Episode"));
+        rect->axis(QCPAxis::atLeft)
+            ->setLabel(metric == 0 ? QStringLiteral("Steps per episode")
+                                   : QStringLiteral("Return per episode"));
+        for (QCPAxis* a : {rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft)})
+          a->grid()->setPen(QPen(QColor(225, 225, 225)));
+        auto* legend = new QCPLegend;
+        rect->insetLayout()->addElement(legend, Qt::AlignTop | Qt::AlignRight);
+        legend->setLayer(QStringLiteral("legend"));
+        legend->setBrush(QColor(255, 255, 255, 210));
+        legend->setBorderPen(QPen(QColor(180, 180, 180)));
+        QFont legendFont = base;
+        legendFont.setPointSize(std::max(6, base.pointSize() - 1));
+        legend->setFont(legendFont);
+
+        double lo = 0, hi = 0, maxEpisode = 1;
+        bool any = false;
+        int k = 0;
+        for (const SweepCurve& c : curves) {
+          if (c.condition != conditions[ci] || c.parameter != parameters[pi]) continue;
+          const auto& mean = metric == 0 ? c.meanSteps : c.meanReturn;
+          const auto& sd = metric == 0 ? c.sdSteps : c.sdReturn;
+          const std::vector<double> m = movingAverage(mean, smoothing);
+          const std::vector<double> s = movingAverage(sd, smoothing);
+          QVector<double> x(m.size()), y(m.size()), yLo(m.size()), yHi(m.size());
+          for (size_t e = 0; e < m.size(); ++e) {
+            x[e] = static_cast<double>(e + 1);
+            y[e] = m[e];
+            yLo[e] = m[e] - s[e];
+            yHi[e] = m[e] + s[e];
+            lo = any ? std::min(lo, yLo[e]) : yLo[e];
+            hi = any ? std::max(hi, yHi[e]) : yHi[e];
+            any = true;
+          }
+          maxEpisode = std::max(maxEpisode, static_cast<double>(m.size()));
+          const QColor color = valueColor(k++);
+          QColor band = color;
+          band.setAlpha(45);
+          QCPAxis* xa = rect->axis(QCPAxis::atBottom);
+          QCPAxis* ya = rect->axis(QCPAxis::atLeft);
+          QCPGraph* lower = plot.addGraph(xa, ya);
+          lower->setData(x, yLo, true);
+          lower->setPen(Qt::NoPen);
+          QCPGraph* upper = plot.addGraph(xa, ya);
+          upper->setData(x, yHi, true);
+          upper->setPen(Qt::NoPen);
+          upper->setBrush(band);
+          upper->setChannelFillGraph(lower);
+          QCPGraph* line = plot.addGraph(xa, ya);
+          line->setData(x, y, true);
+          line->setPen(QPen(color, 1.8));
+          line->setName(QStringLiteral("%1 = %2 (%3 seeds)")
+                            .arg(parameterLabel(c.parameter), QString::fromStdString(c.valueText))
+                            .arg(c.seeds));
+          legend->addItem(new QCPPlottableLegendItem(legend, line));
+        }
+        rect->axis(QCPAxis::atBottom)->setRange(0, maxEpisode);
+        if (any) {
+          const double pad = 0.04 * std::max(hi - lo, 1e-9);
+          // Steps: the early episodes of a bad setting reach the step limit; clipping the
+          // axis at zero keeps the band from wandering below where no episode can be.
+          rect->axis(QCPAxis::atLeft)
+              ->setRange(metric == 0 ? std::max(0.0, lo - pad) : lo - pad, hi + pad);
+        }
+      }
+    }
+  }
+  const int width = 560 * columns, height = 400 * rows + 110;
+  plot.resize(width, height);
+  plot.replot(QCustomPlot::rpImmediateRefresh);
+  for (const char* ext : {"png", "svg", "pdf"})
+    if (!ui::savePlot(&plot, QStringLiteral("%1.%2").arg(basePath, QString::fromLatin1(ext)), error,
+                      width, height))
+      return false;
+  return true;
+}
+
+}  // namespace oceanrl
