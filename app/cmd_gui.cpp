@@ -6,10 +6,14 @@
 #include "Commands.h"
 #include "MainWindow.h"
 
+// Resources of the static oceanrl_ui library must be registered by the program.
+static void initResources() { Q_INIT_RESOURCE(resources); }
+
 namespace oceanrl::cli {
 
 int runDesktop(int argc, char** argv) {
   QApplication app(argc, argv);
+  initResources();
   QApplication::setOrganizationName("oceanrl");
   QApplication::setApplicationName("oceanrl");
   QApplication::setApplicationDisplayName("oceanrl");

@@ -24,6 +24,7 @@
 #include <QThread>
 #include <QToolBar>
 #include <QUrl>
+#include <algorithm>
 #include <cmath>
 #include <exception>
 
@@ -288,13 +289,17 @@ void MainWindow::fillDepthChoices() {
   depth_->clear();
   depth_->addItem(tr("Surface"), -1.0);
   if (info_.depthInterpolation) {
-    std::vector<double> depths;
+    // Round depths a user thinks in, down to the deepest level of a z-level file.
+    double deepest = 1e9;
     const bool zLevels = QString::fromStdString(info_.verticalKind).contains("z", Qt::CaseInsensitive);
-    if (zLevels) {
-      for (double d : info_.levels)
-        if (d > 0.0) depths.push_back(d);
-    }
-    if (depths.empty()) depths = {5, 10, 20, 50, 100, 200, 500};
+    if (zLevels && !info_.levels.empty())
+      deepest = *std::max_element(info_.levels.begin(), info_.levels.end());
+    std::vector<double> depths;
+    for (double d : {5.0, 10.0, 20.0, 30.0, 50.0, 75.0, 100.0, 150.0, 200.0, 300.0, 500.0, 1000.0,
+                     2000.0, 3000.0})
+      if (d <= deepest) depths.push_back(d);
+    if (!surface_ && std::find(depths.begin(), depths.end(), depthMetres_) == depths.end())
+      depths.push_back(depthMetres_), std::sort(depths.begin(), depths.end());
     for (double d : depths) depth_->addItem(tr("%1 m").arg(d, 0, 'g', 5), d);
   }
   depth_->setEnabled(depth_->count() > 1);
@@ -597,11 +602,15 @@ void MainWindow::shutdownWorker() {
 }
 
 void MainWindow::scheduleRefresh() {
-  if (!refreshTimer_.isActive()) refreshTimer_.start();
+  if (refreshTimer_.isActive()) return;
+  // At most one redraw per ~33 ms, and no later than 33 ms after the previous one.
+  const qint64 since = sinceRefresh_.isValid() ? sinceRefresh_.elapsed() : 1000;
+  refreshTimer_.start(static_cast<int>(std::max<qint64>(0, 33 - since)));
 }
 
 void MainWindow::refresh() {
   ++refreshes_;
+  sinceRefresh_.start();
   map_->replot(QCustomPlot::rpImmediateRefresh);
   plots_->replot();
 }

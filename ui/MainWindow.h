@@ -1,5 +1,6 @@
 #pragma once
 
+#include <QElapsedTimer>
 #include <QMainWindow>
 #include <QTimer>
 #include <memory>
@@ -134,6 +135,7 @@ class MainWindow : public QMainWindow {
   QAction* showPolicy_;
   QAction* showValue_;
   QTimer refreshTimer_;
+  QElapsedTimer sinceRefresh_;
 
   std::unique_ptr<OceanReader> reader_;
   DatasetInfo info_;

@@ -31,21 +31,73 @@ void arrowPath(QPainterPath* p, QPointF from, QPointF to, double head) {
 
 }  // namespace
 
-// Current direction arrows on a pixel grid across the visible map. Each arrow's length is
-// its speed relative to the field's top speed; they are recomputed at every draw, so the
-// density stays ~kArrowSpacingPx whatever the zoom.
-class VectorFieldItem : public QCPAbstractItem {
+// An item drawn into a cached image of the map area, redrawn in full only when the view
+// (ranges, size) or the content changes; subclasses may add to the cache incrementally.
+// Exports (PNG/PDF/SVG) bypass the cache and draw directly, so vector output stays vector.
+class CachedItem : public QCPAbstractItem {
  public:
-  explicit VectorFieldItem(QCustomPlot* plot) : QCPAbstractItem(plot) { setSelectable(false); }
+  explicit CachedItem(QCustomPlot* plot) : QCPAbstractItem(plot) { setSelectable(false); }
+  double selectTest(const QPointF&, bool, QVariant*) const override { return -1; }
+  void invalidate() { dirty_ = true; }
+
+ protected:
+  virtual void paintAll(QCPPainter* p) = 0;
+  virtual bool hasIncrement() const { return false; }
+  virtual void paintIncrement(QCPPainter*) {}
+
+  void draw(QCPPainter* painter) override {
+    const QRect r = clipRect();
+    if (painter->modes() & (QCPPainter::pmVectorized | QCPPainter::pmNoCaching) || r.isEmpty()) {
+      paintAll(painter);
+      return;
+    }
+    const double dpr = parentPlot()->bufferDevicePixelRatio();
+    const QCPRange xr = parentPlot()->xAxis->range(), yr = parentPlot()->yAxis->range();
+    const bool same = !dirty_ && !cache_.isNull() && r == rect_ && xr == xRange_ && yr == yRange_ &&
+                      dpr == dpr_;
+    if (!same) {
+      cache_ = QImage((QSizeF(r.size()) * dpr).toSize(), QImage::Format_ARGB32_Premultiplied);
+      cache_.setDevicePixelRatio(dpr);
+      cache_.fill(Qt::transparent);
+      QCPPainter cp(&cache_);
+      cp.translate(-r.topLeft());
+      paintAll(&cp);
+      rect_ = r;
+      xRange_ = xr;
+      yRange_ = yr;
+      dpr_ = dpr;
+      dirty_ = false;
+    } else if (hasIncrement()) {
+      QCPPainter cp(&cache_);
+      cp.translate(-r.topLeft());
+      paintIncrement(&cp);
+    }
+    painter->drawImage(r.topLeft(), cache_);
+  }
+
+ private:
+  QImage cache_;
+  QRect rect_;
+  QCPRange xRange_, yRange_;
+  double dpr_ = 1.0;
+  bool dirty_ = true;
+};
+
+// Current direction arrows on a pixel grid across the visible map. Each arrow's length is
+// its speed relative to the field's top speed; the grid is laid in pixels at every view
+// change, so the density stays ~kArrowSpacingPx whatever the zoom.
+class VectorFieldItem : public CachedItem {
+ public:
+  explicit VectorFieldItem(QCustomPlot* plot) : CachedItem(plot) {}
   void setField(std::shared_ptr<const FlowField> f, int t, double maxSpeed) {
     field_ = std::move(f);
     t_ = t;
     maxSpeed_ = maxSpeed;
+    invalidate();
   }
-  double selectTest(const QPointF&, bool, QVariant*) const override { return -1; }
 
  protected:
-  void draw(QCPPainter* painter) override {
+  void paintAll(QCPPainter* painter) override {
     if (!field_ || !(maxSpeed_ > 0.0)) return;
     QCPAxis* xa = parentPlot()->xAxis;
     QCPAxis* ya = parentPlot()->yAxis;
@@ -87,14 +139,16 @@ class VectorFieldItem : public QCPAbstractItem {
 };
 
 // Greedy-action arrows of the learned policy (computed on the worker thread).
-class PolicyArrowsItem : public QCPAbstractItem {
+class PolicyArrowsItem : public CachedItem {
  public:
-  explicit PolicyArrowsItem(QCustomPlot* plot) : QCPAbstractItem(plot) { setSelectable(false); }
-  void setArrows(std::vector<PolicyArrow> a) { arrows_ = std::move(a); }
-  double selectTest(const QPointF&, bool, QVariant*) const override { return -1; }
+  explicit PolicyArrowsItem(QCustomPlot* plot) : CachedItem(plot) {}
+  void setArrows(std::vector<PolicyArrow> a) {
+    arrows_ = std::move(a);
+    invalidate();
+  }
 
  protected:
-  void draw(QCPPainter* painter) override {
+  void paintAll(QCPPainter* painter) override {
     QCPAxis* xa = parentPlot()->xAxis;
     QCPAxis* ya = parentPlot()->yAxis;
     QPainterPath path, stays;
@@ -127,36 +181,48 @@ class PolicyArrowsItem : public QCPAbstractItem {
 };
 
 // End points of past episodes (paper Fig. 5): white = reached the goal, red = did not. The
-// most recent kMaxEndPoints are kept.
-class EndPointsItem : public QCPAbstractItem {
+// most recent kMaxEndPoints are kept. New points are added to the cached image, so a frame
+// costs O(new episodes), not O(all episodes).
+class EndPointsItem : public CachedItem {
  public:
-  explicit EndPointsItem(QCustomPlot* plot) : QCPAbstractItem(plot) { setSelectable(false); }
+  explicit EndPointsItem(QCustomPlot* plot) : CachedItem(plot) {
+    hit_ = sprite(QColor(255, 255, 255));
+    miss_ = sprite(QColor(235, 40, 40));
+  }
   void add(const std::vector<EpisodeStats>& e) {
     for (const EpisodeStats& s : e) points_.push_back({s.end, s.reachedGoal});
-    while (points_.size() > static_cast<size_t>(kMaxEndPoints)) points_.pop_front();
+    if (points_.size() > static_cast<size_t>(kMaxEndPoints)) {
+      // Drop the oldest tenth at once, so the full redraw this needs is rare.
+      const size_t drop = points_.size() - kMaxEndPoints * 9 / 10;
+      points_.erase(points_.begin(), points_.begin() + static_cast<long>(drop));
+      invalidate();
+    }
   }
-  void clear() { points_.clear(); }
-  size_t size() const { return points_.size(); }
-  double selectTest(const QPointF&, bool, QVariant*) const override { return -1; }
+  void clear() {
+    points_.clear();
+    invalidate();
+  }
 
  protected:
-  void draw(QCPPainter* painter) override {
-    if (points_.empty()) return;
-    QCPAxis* xa = parentPlot()->xAxis;
-    QCPAxis* ya = parentPlot()->yAxis;
-    QVector<QPointF> hit, miss;
-    hit.reserve(static_cast<int>(points_.size()));
-    for (const Point& p : points_)
-      (p.reached ? hit : miss)
-          .push_back(QPointF(xa->coordToPixel(p.at.lon), ya->coordToPixel(p.at.lat)));
-    painter->setAntialiasing(true);
-    painter->setPen(QPen(QColor(0, 0, 0, 200), 7.0, Qt::SolidLine, Qt::RoundCap));
-    painter->drawPoints(hit.constData(), hit.size());
-    painter->drawPoints(miss.constData(), miss.size());
-    painter->setPen(QPen(QColor(255, 255, 255), 4.5, Qt::SolidLine, Qt::RoundCap));
-    painter->drawPoints(hit.constData(), hit.size());
-    painter->setPen(QPen(QColor(235, 40, 40), 4.5, Qt::SolidLine, Qt::RoundCap));
-    painter->drawPoints(miss.constData(), miss.size());
+  void paintAll(QCPPainter* painter) override {
+    if (painter->modes() & QCPPainter::pmVectorized) {
+      painter->setAntialiasing(true);
+      for (const Point& p : points_) {
+        painter->setPen(QPen(QColor(0, 0, 0, 200), 1.0));
+        painter->setBrush(p.reached ? QColor(255, 255, 255) : QColor(235, 40, 40));
+        painter->drawEllipse(pixel(p), 3.0, 3.0);
+      }
+    } else {
+      paintRange(painter, 0);
+    }
+    // Only a paint into the screen cache counts as drawn (exports paint separately).
+    if (!(painter->modes() & (QCPPainter::pmVectorized | QCPPainter::pmNoCaching)))
+      drawn_ = points_.size();
+  }
+  bool hasIncrement() const override { return drawn_ < points_.size(); }
+  void paintIncrement(QCPPainter* painter) override {
+    paintRange(painter, drawn_);
+    drawn_ = points_.size();
   }
 
  private:
@@ -164,7 +230,27 @@ class EndPointsItem : public QCPAbstractItem {
     LonLat at;
     bool reached;
   };
+  static QImage sprite(const QColor& fill) {
+    QImage img(9, 9, QImage::Format_ARGB32_Premultiplied);
+    img.fill(Qt::transparent);
+    QPainter p(&img);
+    p.setRenderHint(QPainter::Antialiasing);
+    p.setPen(QPen(QColor(0, 0, 0, 200), 1.2));
+    p.setBrush(fill);
+    p.drawEllipse(QPointF(4.5, 4.5), 3.3, 3.3);
+    return img;
+  }
+  QPointF pixel(const Point& p) const {
+    return QPointF(parentPlot()->xAxis->coordToPixel(p.at.lon),
+                   parentPlot()->yAxis->coordToPixel(p.at.lat));
+  }
+  void paintRange(QCPPainter* painter, size_t from) {
+    for (size_t k = from; k < points_.size(); ++k)
+      painter->drawImage(pixel(points_[k]) - QPointF(4.5, 4.5), points_[k].reached ? hit_ : miss_);
+  }
   std::deque<Point> points_;
+  size_t drawn_ = 0;
+  QImage hit_, miss_;
 };
 
 MapView::MapView(QWidget* parent) : QCustomPlot(parent) {
@@ -185,8 +271,22 @@ MapView::MapView(QWidget* parent) : QCustomPlot(parent) {
           qOverload<const QCPRange&>(&QCPAxis::setRange));
   connect(yAxis, qOverload<const QCPRange&>(&QCPAxis::rangeChanged), yAxis2,
           qOverload<const QCPRange&>(&QCPAxis::setRange));
-  connect(xAxis, qOverload<const QCPRange&>(&QCPAxis::rangeChanged), this,
-          [this](const QCPRange&) { enforceAspect(); });
+  // The true aspect is restored after every layout pass, i.e. on each replot after a resize,
+  // a zoom, a pan or a range set in code, before anything is drawn.
+  connect(this, &QCustomPlot::afterLayout, this, [this] {
+    if (inAspect_ || !field_) return;
+    inAspect_ = true;
+    const QRect r = axisRect()->rect();
+    if (r.width() > 0 && r.height() > 0) {
+      const double now = (yAxis->range().size() / r.height()) / (xAxis->range().size() / r.width());
+      if (std::abs(now / aspectRatio() - 1.0) > 1e-4) {
+        enforceAspect();
+        updateLayout();  // tick labels of the new range may change the margins
+        enforceAspect();
+      }
+    }
+    inAspect_ = false;
+  });
   for (QCPAxis* a : {xAxis, yAxis}) {
     a->grid()->setPen(QPen(QColor(255, 255, 255, 70), 1, Qt::DotLine));
     a->grid()->setLayer("overlay");
@@ -360,12 +460,7 @@ void MapView::fitToField() {
 
 void MapView::resizeEvent(QResizeEvent* event) {
   QCustomPlot::resizeEvent(event);
-  if (userNavigated_) {
-    updateLayout();
-    enforceAspect();
-  } else {
-    fitToField();
-  }
+  if (!userNavigated_) fitToField();  // else the next layout pass restores the aspect
 }
 
 void MapView::setMission(LonLat start, LonLat goal, double goalRadiusMetres) {

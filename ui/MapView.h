@@ -116,6 +116,7 @@ class MapView : public QCustomPlot {
   bool valueMapVisible_ = false;
   bool userNavigated_ = false;
   bool hasOverlay_ = false;
+  bool inAspect_ = false;
   Drag drag_ = Drag::None;
   QPoint pressPos_;
   bool pressed_ = false;

@@ -108,6 +108,11 @@ bool writeTrainingPlots(const std::vector<EpisodeStats>& episodes, const QString
   plots.returnPlot()->resize(900, 520);
   plots.setExpectedEpisodes(static_cast<int>(episodes.size()));
   plots.append(episodes);
+  for (QCustomPlot* p : {plots.stepsPlot(), plots.returnPlot()}) {  // static figure: bolder mean
+    QPen pen = p->graph(1)->pen();
+    pen.setWidthF(2.0);
+    p->graph(1)->setPen(pen);
+  }
   plots.stepsCurve().updateRanges();
   plots.returnCurve().updateRanges();
   const QDir d(dir);

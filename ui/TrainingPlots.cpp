@@ -44,9 +44,11 @@ LearningCurve::LearningCurve(QCustomPlot* plot, const QString& title, const QStr
   QColor light = color;
   light.setAlpha(90);
   raw_->setPen(QPen(light, 1.0));
+  raw_->setAntialiased(false);  // thousands of points: crisp and cheap
   avg_ = plot->addGraph();
   avg_->setName(QObject::tr("moving average (%1)").arg(window));
-  avg_->setPen(QPen(color.darker(130), 2.2));
+  // One pixel wide: a wider antialiased pen on a jagged line costs ~50x more per redraw.
+  avg_->setPen(QPen(color.darker(150), 1.0));
   plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
   QObject::connect(plot, &QCustomPlot::mousePress, plot, [this](QMouseEvent*) { autoRange = false; });
   QObject::connect(plot, &QCustomPlot::mouseWheel, plot, [this](QWheelEvent*) { autoRange = false; });
@@ -64,12 +66,14 @@ void LearningCurve::clear() {
   ma_.clear();
   any_ = false;
   lo_ = hi_ = last_ = 0.0;
+  count_ = 0;
   autoRange = true;
 }
 
 void LearningCurve::append(double episode, double value) {
   raw_->addData(episode, value);
-  avg_->addData(episode, ma_.push(value));
+  const double mean = ma_.push(value);
+  if (count_++ % stride_ == 0) avg_->addData(episode, mean);
   if (!any_) {
     lo_ = hi_ = value;
     any_ = true;

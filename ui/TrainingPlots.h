@@ -1,6 +1,7 @@
 #pragma once
 
 #include <QWidget>
+#include <algorithm>
 #include <deque>
 #include <qcustomplot.h>
 #include <vector>
@@ -32,7 +33,12 @@ class LearningCurve {
                 const QColor& color, int window = 50);
   void clear();
   void append(double episode, double value);
-  void setExpectedEpisodes(int n) { expected_ = n; }
+  // Also sets the stride of the average line: at most ~2000 of its points are drawn (a wide
+  // antialiased line is costly per vertex; the per-episode line keeps every point).
+  void setExpectedEpisodes(int n) {
+    expected_ = n;
+    stride_ = std::max(1, n / 2000);
+  }
   void updateRanges();  // fit the axes to the data (unless the user zoomed)
   QCustomPlot* plot() const { return plot_; }
   QCPGraph* raw() const { return raw_; }
@@ -47,6 +53,8 @@ class LearningCurve {
   double lo_ = 0.0, hi_ = 0.0, last_ = 0.0;
   bool any_ = false;
   int expected_ = 0;
+  int stride_ = 1;
+  long count_ = 0;
 };
 
 // The two live plots of the paper: steps per episode and return per episode.

@@ -1,0 +1,15 @@
+// Entry of the UI tests: one QApplication (offscreen unless a platform is set) for all tests.
+#include <QApplication>
+#include <QSettings>
+#include <gtest/gtest.h>
+
+int main(int argc, char** argv) {
+  if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+  QApplication app(argc, argv);
+  // Never touch the user's own settings.
+  QApplication::setOrganizationName("oceanrl-tests");
+  QApplication::setApplicationName("oceanrl-ui-tests");
+  QSettings().clear();
+  ::testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}

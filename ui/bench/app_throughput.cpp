@@ -1,0 +1,166 @@
+// Training speed inside the app against headless training on the same settings, the rate of
+// snapshots and redraws, and the longest stall of the GUI event loop while training.
+//
+//   oceanrl_app_throughput [--episodes N] [--max-steps N] [--rounds N]
+//
+// Runs offscreen unless QT_QPA_PLATFORM is set. Prints one line per figure.
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QSignalSpy>
+#include <QTest>
+#include <QTimer>
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <time.h>
+
+#include <QThread>
+
+#include "MainWindow.h"
+#include "TrainingWorker.h"
+#include "MapView.h"
+#include "TrainingPanel.h"
+#include "TrainingPlots.h"
+#include <QSpinBox>
+
+using namespace oceanrl;
+
+static double threadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec + ts.tv_nsec * 1e-9;
+}
+
+int main(int argc, char** argv) {
+  int episodes = 20000, maxSteps = 3000, rounds = 3;
+  for (int k = 1; k + 1 < argc; k += 2) {
+    if (!std::strcmp(argv[k], "--episodes")) episodes = std::atoi(argv[k + 1]);
+    else if (!std::strcmp(argv[k], "--max-steps")) maxSteps = std::atoi(argv[k + 1]);
+    else if (!std::strcmp(argv[k], "--rounds")) rounds = std::max(1, std::atoi(argv[k + 1]));
+    else {
+      std::fprintf(stderr, "usage: %s [--episodes N] [--max-steps N] [--rounds N]\n", argv[0]);
+      return 2;
+    }
+  }
+  if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("oceanrl-bench");
+  QApplication::setApplicationName("oceanrl-bench");
+
+  ui::MainWindow window;
+  window.setQuietErrors(true);
+  window.resize(1600, 1000);
+  const QString data = ui::MainWindow::bundledDataPath();
+  if (data.isEmpty() || !window.openFile(data)) {
+    std::fprintf(stderr, "cannot open the bundled data: %s\n", window.lastError().toStdString().c_str());
+    return 1;
+  }
+  window.show();
+  QTest::qWaitForWindowExposed(&window);
+  window.panel()->episodesBox()->setValue(episodes);
+  window.panel()->maxStepsBox()->setValue(maxSteps);
+  RunSettings s = window.panel()->settings();
+  s.mission = window.mission();
+
+  // Rounds alternate headless and app runs; the best of each is reported, which filters out
+  // other processes competing for the cores.
+  double bestHeadless = 0, bestApp = 0, steps = 0, headlessSteps = 0;
+  double bestWorker = 0;
+  double snapshotRate = 0, redrawRate = 0, guiLoad = 0;
+  qint64 maxGap = 0;
+  bool same = true;
+  for (int round = 0; round < rounds; ++round) {
+    {  // Headless: the same Trainer loop the command line runs, on this thread.
+      Trainer trainer(window.field(), s);
+      const auto t0 = std::chrono::steady_clock::now();
+      trainer.run();
+      const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      headlessSteps = static_cast<double>(trainer.totalSteps());
+      bestHeadless = std::max(bestHeadless, headlessSteps / secs);
+    }
+    {  // The worker thread alone, snapshots consumed but nothing drawn.
+      QThread thread;
+      ui::TrainingWorker worker(window.field(), s);
+      worker.moveToThread(&thread);
+      bool finished = false;
+      QObject ctx;
+      QObject::connect(&worker, &ui::TrainingWorker::snapshot, &ctx,
+                       [&](const ui::TrainingSnapshot&) { worker.acknowledgeSnapshot(); });
+      QObject::connect(&worker, &ui::TrainingWorker::finished, &ctx, [&](bool) { finished = true; });
+      QObject::connect(&thread, &QThread::started, &worker, &ui::TrainingWorker::run);
+      QElapsedTimer w;
+      w.start();
+      thread.start();
+      while (!finished) QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents, 50);
+      bestWorker = std::max(bestWorker, headlessSteps / (w.elapsed() / 1000.0));
+      thread.quit();
+      thread.wait();
+    }
+    // In the app: the worker thread, live plots and paths, the window redrawing.
+    QSignalSpy done(&window, &ui::MainWindow::trainingFinished);
+    const int snapshots0 = window.snapshotsReceived(), refreshes0 = window.refreshes();
+    QElapsedTimer wall;
+    wall.start();
+    const double cpu0 = threadCpuSeconds();
+    if (!window.startTraining()) {
+      std::fprintf(stderr, "cannot start: %s\n", window.lastError().toStdString().c_str());
+      return 1;
+    }
+    QElapsedTimer tick;
+    tick.start();
+    qint64 last = 0, gap = 0;
+    QTimer probe;
+    probe.setInterval(5);
+    probe.setTimerType(Qt::PreciseTimer);
+    QObject::connect(&probe, &QTimer::timeout, [&] {
+      const qint64 now = tick.nsecsElapsed();
+      gap = std::max(gap, now - last);
+      last = now;
+    });
+    probe.start();
+    while (done.count() == 0 && wall.elapsed() < 600000)
+      QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents, 50);
+    const double secs = wall.elapsed() / 1000.0;
+    const double guiCpu = threadCpuSeconds() - cpu0;
+    probe.stop();
+    steps = 0;
+    for (const EpisodeStats& e : window.history()) steps += e.steps;
+    same = same && steps == headlessSteps;
+    if (steps / secs > bestApp) {
+      bestApp = steps / secs;
+      snapshotRate = (window.snapshotsReceived() - snapshots0) / secs;
+      redrawRate = (window.refreshes() - refreshes0) / secs;
+      guiLoad = guiCpu / secs;
+    }
+    maxGap = std::max(maxGap, gap);
+    std::printf("round %d: headless %.0f steps/s, app %.0f steps/s, max gap %.1f ms\n", round + 1,
+                bestHeadless, steps / secs, gap / 1e6);
+  }
+  std::printf("settings:            %d episodes, step limit %d, bundled SCB field, %d rounds\n",
+              episodes, maxSteps, rounds);
+  std::printf("headless steps/s:    %.0f  (%.0f steps per run)\n", bestHeadless, headlessSteps);
+  std::printf("worker alone steps/s: %.0f  (thread, no window)\n", bestWorker);
+  std::printf("app steps/s:         %.0f  (wall time from Start to the finished signal)\n", bestApp);
+  std::printf("app / headless:      %.1f %%\n", 100.0 * bestApp / bestHeadless);
+  std::printf("same results:        %s\n", same ? "yes" : "NO");
+  std::printf("snapshots per s:     %.1f\n", snapshotRate);
+  std::printf("redraws per s:       %.1f\n", redrawRate);
+  std::printf("GUI thread CPU:      %.0f %% of one core while training\n", 100.0 * guiLoad);
+  std::printf("max event-loop gap:  %.1f ms (longest wait between 5 ms timer ticks, all rounds)\n",
+              maxGap / 1e6);
+  const double appSteps = steps;
+
+  // Cost of one redraw of each view with the whole run on it.
+  QElapsedTimer t;
+  t.start();
+  window.map()->replot(QCustomPlot::rpImmediateRefresh);
+  const double mapMs = t.nsecsElapsed() / 1e6;
+  t.restart();
+  window.plots()->stepsPlot()->replot(QCustomPlot::rpImmediateRefresh);
+  window.plots()->returnPlot()->replot(QCustomPlot::rpImmediateRefresh);
+  const double plotsMs = t.nsecsElapsed() / 1e6;
+  std::printf("redraw after run:    map %.1f ms, plots %.1f ms\n", mapMs, plotsMs);
+  return same && appSteps > 0 ? 0 : 1;
+}
