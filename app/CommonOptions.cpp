@@ -22,7 +22,7 @@ const std::set<std::string>& runValueOptions() {
                                        "obstacle",     "episodes",
                                        "epsilon",      "alpha",
                                        "lambda",       "gamma",
-                                       "seed",         "initial-value",
+                                       "seed",         "initial-value", "epsilon-final", "alpha-final",
                                        "tilings",      "tiles",
                                        "time-tiles",   "config"};
   return k;
@@ -85,6 +85,8 @@ void applyRunOptions(const Args& a, RunSettings* s) {
   s->learner.tiles = a.integer("tiles", s->learner.tiles);
   s->learner.timeTiles = a.integer("time-tiles", s->learner.timeTiles);
   s->learner.initialValue = a.number("initial-value", s->learner.initialValue);
+  s->learner.epsilonFinal = a.number("epsilon-final", s->learner.epsilonFinal);
+  s->learner.alphaFinal = a.number("alpha-final", s->learner.alphaFinal);
   if (a.has("tile-heading")) s->learner.tileHeading = true;
   if (a.has("tile-time")) s->learner.tileTime = true;
 }
@@ -121,6 +123,7 @@ std::string runOptionsHelp() {
       "  --seed S                (default %llu)\n"
       "  --tilings N --tiles M   tile coding: N tilings of MxM (default %d of %dx%d)\n"
       "  --initial-value Q       initial action value (default 0; 100 is optimistic)\n"
+      "  --epsilon-final E --alpha-final A   anneal linearly to these by the last episode\n"
       "  --tile-heading          add heading as a tile-coding dimension\n"
       "  --tile-time --time-tiles K   add elapsed time as a dimension (K tiles)\n"
       "  --config FILE.json      settings from a run's config.json (flags override it)\n",

@@ -114,7 +114,9 @@ json settingsToJson(const RunSettings& s) {
                   {"tile_heading", s.learner.tileHeading},
                   {"tile_time", s.learner.tileTime},
                   {"time_tiles", s.learner.timeTiles},
-                  {"initial_value", s.learner.initialValue}};
+                  {"initial_value", s.learner.initialValue},
+                  {"epsilon_final", s.learner.epsilonFinal},
+                  {"alpha_final", s.learner.alphaFinal}};
   return j;
 }
 
@@ -178,6 +180,8 @@ RunSettings settingsFromJson(const json& j, const RunSettings& base) {
     r.boolean("tile_time", &s.learner.tileTime);
     r.integer("time_tiles", &s.learner.timeTiles);
     r.number("initial_value", &s.learner.initialValue);
+    r.number("epsilon_final", &s.learner.epsilonFinal);
+    r.number("alpha_final", &s.learner.alphaFinal);
     r.finish();
   }
   for (const auto& item : j.items()) {

@@ -28,6 +28,8 @@ class SarsaLambda {
   int numActions() const { return numActions_; }
   int numWeights() const { return static_cast<int>(blocks_.size()) * numActions_; }
   int activePerState() const { return active_; }
+  // Changes alpha from the next update on (annealing between episodes).
+  void setAlpha(double alpha) { stepPerWeight_ = alpha / active_; }
 
   double weight(int i) const {
     const Block& b = blocks_[i / numActions_];

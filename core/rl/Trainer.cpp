@@ -49,9 +49,17 @@ PathPoint Trainer::pointOf(const Environment& env, int step, int action) const {
   return p;
 }
 
+void Trainer::applySchedule() {
+  const LearnerSettings& l = settings_.learner;
+  const double progress = l.episodes > 1 ? std::min(1.0, episodes_ / (l.episodes - 1.0)) : 1.0;
+  if (l.epsilonFinal >= 0.0) epsilon_ = l.epsilon + (l.epsilonFinal - l.epsilon) * progress;
+  if (l.alphaFinal > 0.0) learner_.setAlpha(l.alpha + (l.alphaFinal - l.alpha) * progress);
+}
+
 EpisodeStats Trainer::runEpisode(std::vector<PathPoint>* path) {
   int f[kMaxTilings], f2[kMaxTilings];
   double q[kNumActions];
+  applySchedule();
   env_.reset();
   learner_.resetTraces();
   if (path) {

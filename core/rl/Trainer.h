@@ -60,6 +60,8 @@ class Trainer {
   SarsaLambda& learner() { return learner_; }
   int episodesDone() const { return episodes_; }
   std::int64_t totalSteps() const { return totalSteps_; }
+  // Exploration rate of the last episode run (annealed if the settings ask for it).
+  double epsilon() const { return epsilon_; }
 
   // One epsilon-greedy learning episode from the start. With `path`, the visited points
   // are written there (cleared first; its capacity is reserved once).
@@ -110,6 +112,8 @@ class Trainer {
     return best;
   }
   PathPoint pointOf(const Environment& env, int step, int action) const;
+  // Epsilon and alpha of the coming episode (LearnerSettings annealing).
+  void applySchedule();
 
   RunSettings settings_;
   Environment env_;

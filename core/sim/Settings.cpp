@@ -23,6 +23,9 @@ std::vector<std::string> RunSettings::validate() const {
   inUnit("epsilon", learner.epsilon);
   inUnit("lambda", learner.lambda);
   inUnit("gamma", learner.gamma);
+  if (learner.epsilonFinal >= 0.0) inUnit("final epsilon", learner.epsilonFinal);
+  if (learner.alphaFinal >= 0.0 && !(learner.alphaFinal > 0.0))
+    p.push_back("final alpha must be > 0, got " + num(learner.alphaFinal));
   if (!(learner.alpha > 0.0) || !std::isfinite(learner.alpha))
     p.push_back("alpha must be > 0, got " + num(learner.alpha));
   if (learner.episodes <= 0) p.push_back("episodes must be > 0, got " + num(learner.episodes));

@@ -62,6 +62,10 @@ struct LearnerSettings {
   // Initial q for every state and action. 0 as in the paper; the goal reward (100) makes
   // it optimistic, which explores every action systematically and converges faster.
   double initialValue = 0.0;
+  // Annealing: epsilon and alpha move linearly from the values above (first episode) to
+  // these (last episode). Negative = no annealing (the paper's constant values).
+  double epsilonFinal = -1.0;
+  double alphaFinal = -1.0;
 };
 
 struct RunSettings {

@@ -186,6 +186,26 @@ TEST(Trainer, SameSeedGivesIdenticalEpisodes) {
   EXPECT_NE(a.first, c.first);
 }
 
+TEST(Trainer, AnnealsEpsilonLinearlyToTheFinalValue) {
+  auto f = corridor();
+  RunSettings s = corridorSettings(*f);
+  s.learner.episodes = 5;
+  s.learner.epsilon = 0.4;
+  s.learner.epsilonFinal = 0.0;
+  s.learner.alphaFinal = 0.01;
+  Trainer t(f, s);
+  std::vector<double> eps;
+  t.run([&](const EpisodeStats&) { eps.push_back(t.epsilon()); });
+  ASSERT_EQ(eps.size(), 5u);
+  EXPECT_DOUBLE_EQ(eps.front(), 0.4);
+  EXPECT_DOUBLE_EQ(eps[2], 0.2);
+  EXPECT_DOUBLE_EQ(eps.back(), 0.0);
+  s.learner.epsilonFinal = -1;  // no annealing: the paper's constant rate
+  Trainer constant(f, s);
+  constant.run();
+  EXPECT_DOUBLE_EQ(constant.epsilon(), 0.4);
+}
+
 TEST(Trainer, CancelStopsBetweenEpisodes) {
   auto f = corridor();
   RunSettings s = corridorSettings(*f);
