@@ -18,7 +18,7 @@ constexpr const char* kSections[] = {"data", "mission", "vehicle", "environment"
 std::string slug(const std::string& text) {
   std::string out;
   for (const char c : text)
-    if (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-') out += c;
+    if (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '_') out += c;
   return out.empty() ? "x" : out;
 }
 
@@ -72,11 +72,11 @@ SweepPlan SweepPlan::fromJson(const json& config) {
 
   if (config.contains("seeds")) {
     const json& s = config["seeds"];
-    if (s.is_number_unsigned() && s.get<int>() >= 1) {
+    if (s.is_number_integer() && s.get<long long>() >= 1) {
       for (int k = 1; k <= s.get<int>(); ++k) plan.seeds_.push_back(static_cast<std::uint64_t>(k));
     } else if (s.is_array() && !s.empty()) {
       for (const json& v : s) {
-        if (!v.is_number_unsigned())
+        if (!v.is_number_integer() || v.get<long long>() < 0)
           throw SettingsError("sweep: seeds must be non-negative whole numbers");
         plan.seeds_.push_back(v.get<std::uint64_t>());
       }
