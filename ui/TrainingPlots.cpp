@@ -60,6 +60,16 @@ LearningCurve::LearningCurve(QCustomPlot* plot, const QString& title, const QStr
   updateRanges();
 }
 
+void LearningCurve::setExpectedEpisodes(int n) {
+  expected_ = n;
+  stride_ = std::max(1, n / 2000);
+  const int window = std::max(50, n / 200);
+  if (window != ma_.window()) {
+    ma_ = MovingAverage(window);
+    avg_->setName(QObject::tr("moving average (%1)").arg(window));
+  }
+}
+
 void LearningCurve::clear() {
   raw_->data()->clear();
   avg_->data()->clear();

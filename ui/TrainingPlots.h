@@ -33,12 +33,10 @@ class LearningCurve {
                 const QColor& color, int window = 50);
   void clear();
   void append(double episode, double value);
-  // Also sets the stride of the average line: at most ~2000 of its points are drawn (a wide
-  // antialiased line is costly per vertex; the per-episode line keeps every point).
-  void setExpectedEpisodes(int n) {
-    expected_ = n;
-    stride_ = std::max(1, n / 2000);
-  }
+  // Sizes the average to the run: a window of max(50, n/200) episodes (so it stays a readable
+  // trend over long runs), and at most ~2000 drawn points of it (the per-episode line keeps
+  // every point). Call before appending.
+  void setExpectedEpisodes(int n);
   void updateRanges();  // fit the axes to the data (unless the user zoomed)
   QCustomPlot* plot() const { return plot_; }
   QCPGraph* raw() const { return raw_; }
