@@ -111,9 +111,14 @@ int runTrain(int argc, char** argv) {
     out.commit();
     if (!quiet) {
       const RolloutResult& g = run.greedy();
-      std::fprintf(stderr, "greedy policy: %s in %d steps (%.1f h)\nwrote %s\n",
+      std::fprintf(stderr, "greedy policy: %s in %d steps (%.1f h)\n",
                    g.reachedGoal ? "reaches the goal" : "does not reach the goal", g.steps,
-                   g.travelTime / 3600.0, out.target().string().c_str());
+                   g.travelTime / 3600.0);
+      if (run.optimalSteps() > 0)
+        std::fprintf(stderr, "time-optimal path: %d steps (%.1f h); optimality gap %s\n",
+                     run.optimalSteps(), run.optimal().travelTime / 3600.0,
+                     g.reachedGoal ? std::to_string(run.optimalityGap()).c_str() : "n/a");
+      std::fprintf(stderr, "wrote %s\n", out.target().string().c_str());
     }
     return 0;
   } catch (...) {

@@ -33,6 +33,16 @@ void TrainingRun::train(const std::function<void(const TrainingRun&)>& progress,
   seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (cancel && cancel->load()) return;
   greedy_ = trainer_.greedyRollout();
+  if (!haveOptimal_) setOptimal(planTimeOptimal(trainer_.environment()));
+}
+
+int TrainingRun::optimalSteps() const {
+  return optimal_.reachable ? oceanrl::optimalSteps(optimal_.travelTime, settings().vehicle.dt) : -1;
+}
+
+double TrainingRun::optimalityGap() const {
+  const int best = optimalSteps();
+  return greedy_.reachedGoal && best > 0 ? static_cast<double>(greedy_.steps) / best : 0.0;
 }
 
 double TrainingRun::stepsPerSecond() const {
@@ -95,6 +105,13 @@ nlohmann::json TrainingRun::summary() const {
                  {"steps", greedy_.steps},
                  {"return", greedy_.ret},
                  {"travel_time_s", greedy_.travelTime}};
+  if (haveOptimal_) {
+    j["optimal_reachable"] = optimal_.reachable;
+    j["optimal_travel_time_s"] = optimal_.reachable ? nlohmann::json(optimal_.travelTime) : nullptr;
+    j["optimal_steps"] = optimal_.reachable ? nlohmann::json(optimalSteps()) : nullptr;
+    // Greedy steps / optimal steps; null when the greedy policy does not reach the goal.
+    j["optimality_gap"] = optimalityGap() > 0 ? nlohmann::json(optimalityGap()) : nullptr;
+  }
   j["mission"] = {{"start", {s.mission.start.lon, s.mission.start.lat}},
                   {"goal", {s.mission.goal.lon, s.mission.goal.lat}},
                   {"distance_m", m.distance},
@@ -104,7 +121,7 @@ nlohmann::json TrainingRun::summary() const {
 }
 
 void TrainingRun::writeRunFolder(const OutputFolder& out, const RunExportOptions& options) const {
-  writeEpisodesCsv(out.file("episodes.csv"), episodes_);
+  writeEpisodesCsv(out.file("episodes.csv"), episodes_, optimalSteps());
   const RunSettings& s = settings();
   // greedy_path.csv/.geojson/.kml and waypoints.csv, written the same way by `evaluate`.
   writePathExports(out.file(""), greedy_, *field_, s, options);

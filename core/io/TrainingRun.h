@@ -9,6 +9,7 @@
 
 #include "io/MissionExport.h"
 #include "io/RunFolder.h"
+#include "plan/OptimalPlanner.h"
 #include "rl/Trainer.h"
 
 namespace oceanrl {
@@ -22,8 +23,9 @@ class TrainingRun {
  public:
   TrainingRun(std::shared_ptr<const FlowField> field, const RunSettings& settings);
 
-  // Runs the remaining episodes (progress after each), then the greedy rollout. Returns
-  // early, without the rollout, when `cancel` becomes true.
+  // Runs the remaining episodes (progress after each), then the greedy rollout and, unless
+  // given by setOptimal(), the time-optimal plan for the same mission. Returns early,
+  // without the rollout, when `cancel` becomes true.
   void train(const std::function<void(const TrainingRun&)>& progress = {},
              const std::atomic<bool>* cancel = nullptr);
 
@@ -33,6 +35,12 @@ class TrainingRun {
   const FlowField& field() const { return *field_; }
   const std::vector<EpisodeStats>& episodes() const { return episodes_; }
   const RolloutResult& greedy() const { return greedy_; }
+  // The time-optimal baseline; runs that share a field and mission can share one plan.
+  void setOptimal(const OptimalPath& plan) { optimal_ = plan; haveOptimal_ = true; }
+  const OptimalPath& optimal() const { return optimal_; }
+  int optimalSteps() const;
+  // Greedy steps / optimal steps; 0 when either did not reach the goal.
+  double optimalityGap() const;
   double trainingSeconds() const { return seconds_; }
   double stepsPerSecond() const;
   double meanStepsLast(int n) const;
@@ -48,6 +56,8 @@ class TrainingRun {
   Trainer trainer_;
   std::vector<EpisodeStats> episodes_;
   RolloutResult greedy_;
+  OptimalPath optimal_;
+  bool haveOptimal_ = false;
   double seconds_ = 0.0;
 };
 
