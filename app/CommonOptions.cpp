@@ -7,24 +7,27 @@
 
 #include "ocean/OceanReader.h"
 #include "sim/Environment.h"
+#include "sim/Presets.h"
 
 namespace oceanrl::cli {
 namespace fs = std::filesystem;
 
 const std::set<std::string>& runValueOptions() {
-  static const std::set<std::string> k{"data",         "depth",
-                                       "time-index",   "past-last-time",
-                                       "start",        "goal",
-                                       "goal-radius",  "goal-radius-fraction",
-                                       "vmax",         "dt",
-                                       "turn",         "substeps",
-                                       "heading-mode", "max-steps",
-                                       "obstacle",     "episodes",
-                                       "epsilon",      "alpha",
-                                       "lambda",       "gamma",
-                                       "seed",         "initial-value", "epsilon-final", "alpha-final",
-                                       "tilings",      "tiles",
-                                       "time-tiles",   "config"};
+  static const std::set<std::string> k{"data",          "depth",
+                                       "time-index",    "past-last-time",
+                                       "start",         "goal",
+                                       "goal-radius",   "goal-radius-fraction",
+                                       "vmax",          "dt",
+                                       "turn",          "substeps",
+                                       "heading-mode",  "max-steps",
+                                       "obstacle",      "episodes",
+                                       "epsilon",       "alpha",
+                                       "lambda",        "gamma",
+                                       "seed",          "initial-value",
+                                       "epsilon-final", "alpha-final",
+                                       "preset",        "tilings",
+                                       "tiles",         "time-tiles",
+                                       "config"};
   return k;
 }
 
@@ -55,6 +58,15 @@ void applyDataOptions(const Args& a, RunSettings* s) {
 }
 
 void applyRunOptions(const Args& a, RunSettings* s) {
+  if (auto name = a.value("preset")) {
+    if (a.has("config"))
+      throw UsageError("give either --preset or --config (a config file holds every setting)");
+    if (!applyPreset(*name, s)) {
+      std::string known;
+      for (const Preset& p : presets()) known += (known.empty() ? "" : ", ") + p.name;
+      throw UsageError("unknown preset '" + *name + "' (known: " + known + ")");
+    }
+  }
   if (auto p = a.lonLat("start")) s->mission.start = *p;
   if (auto p = a.lonLat("goal")) s->mission.goal = *p;
   s->mission.goalRadiusMetres = a.number("goal-radius", s->mission.goalRadiusMetres);
@@ -126,6 +138,7 @@ std::string runOptionsHelp() {
       "  --epsilon-final E --alpha-final A   anneal linearly to these by the last episode\n"
       "  --tile-heading          add heading as a tile-coding dimension\n"
       "  --tile-time --time-tiles K   add elapsed time as a dimension (K tiles)\n"
+      "  --preset NAME           paper (the defaults) | best (near time-optimal, slower)\n"
       "  --config FILE.json      settings from a run's config.json (flags override it)\n",
       d.mission.start.lon, d.mission.start.lat, d.mission.goal.lon, d.mission.goal.lat,
       d.vehicle.vmax, d.vehicle.dt, d.vehicle.turnDegrees, d.vehicle.rk4Substeps,

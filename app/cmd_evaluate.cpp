@@ -13,6 +13,7 @@
 #include "io/TrainingRun.h"
 #include "ocean/CfTime.h"
 #include "ocean/OceanReader.h"
+#include "plan/OptimalPlanner.h"
 #include "sim/Environment.h"
 
 namespace oceanrl::cli {
@@ -32,7 +33,93 @@ const char* kHelp =
     "  --past-last-time R      hold | loop\n"
     "  --max-steps N           step limit of the rollout (default: the policy's)\n"
     "  --waypoint-spacing M    metres between waypoints in waypoints.csv (default 1000)\n"
-    "  --out DIR --overwrite --quiet\n";
+    "  --out DIR --overwrite --quiet\n\n"
+    "Across hours and files: --all-hours replays the policy from every model hour of the\n"
+    "file (each hour fixed, or as the start hour with --time-varying) and writes\n"
+    "DIR/hours.csv, a table of success, steps, optimal steps and optimality gap per hour;\n"
+    "--data A.nc,B.nc evaluates several files into the same table.\n";
+
+struct Optimum {
+  int steps = -1;
+  double travelTime = 0.0;
+};
+
+// The time-optimal baseline for the mission of `settings` on `field` (steps -1: unreachable).
+Optimum optimumFor(const std::shared_ptr<const FlowField>& field, const RunSettings& settings) {
+  const Environment env(field, settings);
+  const OptimalPath plan = planTimeOptimal(env);
+  Optimum o;
+  if (plan.reachable) {
+    o.steps = optimalSteps(plan.travelTime, settings.vehicle.dt);
+    o.travelTime = plan.travelTime;
+  }
+  return o;
+}
+
+std::vector<std::string> splitList(const std::string& text) {
+  std::vector<std::string> parts;
+  size_t start = 0;
+  while (start <= text.size()) {
+    const size_t comma = text.find(',', start);
+    const std::string part =
+        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    if (!part.empty()) parts.push_back(part);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return parts;
+}
+
+// --all-hours: one row per file and model hour.
+int evaluateAllHours(const PolicyData& policy, const RunSettings& base,
+                     const std::vector<std::string>& files, OutputFolder& out, bool quiet) {
+  std::string csv =
+      "file,time_index,time,reached_goal,steps,optimal_steps,optimality_gap,travel_time_s,"
+      "optimal_travel_time_s,note\n";
+  if (!quiet)
+    std::printf("%-44s %5s %-20s %7s %6s %8s %6s\n", "file", "hour", "time", "reached", "steps",
+                "optimal", "gap");
+  int rows = 0, reached = 0;
+  for (const std::string& file : files) {
+    RunSettings s = base;
+    s.data.path = resolveDataPath(file);
+    const auto field = loadField(s);
+    const std::string name = fs::path(file).filename().string();
+    for (int t = 0; t < field->nt(); ++t) {
+      s.data.timeIndex = t;
+      char line[512];
+      try {
+        const RolloutResult r = greedyRolloutOfPolicy(policy, field, s);
+        const Optimum o = optimumFor(field, s);
+        const double gap = r.reachedGoal && o.steps > 0 ? double(r.steps) / o.steps : 0.0;
+        std::snprintf(line, sizeof line, "%s,%d,%s,%d,%d,%d,%s,%.1f,%.1f,\n", name.c_str(), t,
+                      isoUtc(field->times()[t]).c_str(), r.reachedGoal ? 1 : 0, r.steps, o.steps,
+                      gap > 0 ? std::to_string(gap).c_str() : "", r.travelTime, o.travelTime);
+        if (!quiet)
+          std::printf("%-44s %5d %-20s %7s %6d %8d %6s\n", name.c_str(), t,
+                      isoUtc(field->times()[t]).c_str(), r.reachedGoal ? "yes" : "no", r.steps,
+                      o.steps, gap > 0 ? std::to_string(gap).substr(0, 5).c_str() : "n/a");
+        reached += r.reachedGoal;
+      } catch (const SettingsError& e) {
+        // The mission does not fit this file (outside its region, on its land): say so.
+        std::string note = e.what();
+        for (char& c : note)
+          if (c == ',' || c == '"') c = ';';
+        std::snprintf(line, sizeof line, "%s,%d,%s,0,,,,,,%s\n", name.c_str(), t,
+                      isoUtc(field->times()[t]).c_str(), note.c_str());
+        if (!quiet) std::printf("%-44s %5d  %s\n", name.c_str(), t, e.what());
+      }
+      csv += line;
+      ++rows;
+    }
+  }
+  writeTextFile(out.file("hours.csv"), csv);
+  out.commit();
+  if (!quiet)
+    std::fprintf(stderr, "reached the goal from %d of %d hours\nwrote %s\n", reached, rows,
+                 (out.target() / "hours.csv").string().c_str());
+  return 0;
+}
 
 }  // namespace
 
@@ -41,7 +128,7 @@ int runEvaluate(int argc, char** argv) {
     const Args args(argc, argv, 2,
                     {"policy", "out", "data", "time-index", "depth", "past-last-time", "max-steps",
                      "waypoint-spacing"},
-                    {"time-varying", "surface", "overwrite", "quiet", "help"});
+                    {"time-varying", "surface", "overwrite", "quiet", "help", "all-hours"});
     if (args.has("help")) {
       std::printf("%s", kHelp);
       return 0;
@@ -59,7 +146,14 @@ int runEvaluate(int argc, char** argv) {
     const PolicyData policy = readPolicyFile(policyPath);
     RunSettings settings = policy.settings;
     const bool dataGiven = args.has("data");
+    std::vector<std::string> files;
+    if (dataGiven) files = splitList(*args.value("data"));
+    if (files.size() > 1 && !args.has("all-hours"))
+      throw UsageError("several --data files go with --all-hours");
+    if (args.has("all-hours") && args.has("time-index"))
+      throw UsageError("--all-hours runs every hour; leave out --time-index");
     applyDataOptions(args, &settings);
+    if (!files.empty()) settings.data.path = files.front();
     if (args.has("time-index")) settings.data.timeVarying = false;
     settings.environment.maxSteps = args.integer("max-steps", settings.environment.maxSteps);
     const auto problems = settings.validate();
@@ -75,6 +169,10 @@ int runEvaluate(int argc, char** argv) {
           fs::exists(besidePolicy, ec) ? besidePolicy.string() : resolveDataPath(policy.sourceFile);
     }
     OutputFolder out(outDir, args.has("overwrite"));
+    if (args.has("all-hours")) {
+      if (files.empty()) files.push_back(settings.data.path);
+      return evaluateAllHours(policy, settings, files, out, args.has("quiet"));
+    }
     const auto field = loadField(settings);
     std::string dataSha;
     try {
@@ -82,6 +180,9 @@ int runEvaluate(int argc, char** argv) {
     } catch (const DataError&) {
     }
     const RolloutResult rollout = greedyRolloutOfPolicy(policy, field, settings);
+    const Optimum optimum = optimumFor(field, settings);
+    const double gap =
+        rollout.reachedGoal && optimum.steps > 0 ? double(rollout.steps) / optimum.steps : 0.0;
 
     writePathExports(out.file(""), rollout, *field, settings, exportOptions);
     nlohmann::json config = settingsToJson(settings);
@@ -100,6 +201,11 @@ int runEvaluate(int argc, char** argv) {
                          {"steps", rollout.steps},
                          {"return", rollout.ret},
                          {"travel_time_s", rollout.travelTime}};
+    summary["optimal_reachable"] = optimum.steps > 0;
+    summary["optimal_steps"] = optimum.steps > 0 ? nlohmann::json(optimum.steps) : nullptr;
+    summary["optimal_travel_time_s"] =
+        optimum.steps > 0 ? nlohmann::json(optimum.travelTime) : nullptr;
+    summary["optimality_gap"] = gap > 0 ? nlohmann::json(gap) : nullptr;
     summary["mission"] = {{"start", {settings.mission.start.lon, settings.mission.start.lat}},
                           {"goal", {settings.mission.goal.lon, settings.mission.goal.lat}},
                           {"distance_m", mission.distance},
@@ -110,10 +216,11 @@ int runEvaluate(int argc, char** argv) {
     out.commit();
     if (!args.has("quiet"))
       std::fprintf(
-          stderr, "greedy policy: %s in %d steps (%.1f h)%s\nwrote %s\n",
+          stderr, "greedy policy: %s in %d steps (%.1f h)%s\noptimal: %d steps, gap %s\nwrote %s\n",
           rollout.reachedGoal ? "reaches the goal" : "does not reach the goal", rollout.steps,
           rollout.travelTime / 3600.0,
           summary["same_data_file"].get<bool>() ? "" : " on another data file than trained on",
+          optimum.steps, gap > 0 ? std::to_string(gap).c_str() : "n/a",
           out.target().string().c_str());
     return 0;
   } catch (...) {

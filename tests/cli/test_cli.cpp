@@ -151,6 +151,47 @@ TEST(CliTrain, ExistingResultsAreNotOverwrittenByAccident) {
   EXPECT_NE(readFile(out + "/episodes.csv"), before);
 }
 
+TEST(CliTrain, SummaryReportsTheOptimalityGap) {
+  TempDir tmp("gap");
+  const auto r = runCli(quick("--out " + tmp / "run"));
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const auto s = nlohmann::json::parse(readFile(tmp / "run/summary.json"));
+  // The default SCB mission: 49.3 ks at 1 m/s = 165 decisions of 300 s (see the planner tests).
+  EXPECT_EQ(s["optimal_steps"], 165);
+  EXPECT_NEAR(s["optimal_travel_time_s"].get<double>(), 49334.5, 150.0);
+  if (s["greedy"]["reached_goal"].get<bool>())
+    EXPECT_DOUBLE_EQ(s["optimality_gap"].get<double>(), s["greedy"]["steps"].get<double>() / 165.0);
+  else
+    EXPECT_TRUE(s["optimality_gap"].is_null());
+}
+
+TEST(CliTrain, PresetsSetTheLearnerAndUnknownOnesAreNamed) {
+  TempDir tmp("preset");
+  auto r = runCli(quick("--preset best --episodes 20 --out " + tmp / "best"));
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const auto c = nlohmann::json::parse(readFile(tmp / "best/config.json"));
+  EXPECT_EQ(c["learner"]["tiles"], 40);
+  EXPECT_EQ(c["learner"]["episodes"], 20);  // flags override the preset
+  EXPECT_DOUBLE_EQ(c["learner"]["gamma"].get<double>(), 0.99);
+  r = runCli(quick("--preset fastest --out " + tmp / "x"));
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.output.find("unknown preset 'fastest' (known: paper, best)"), std::string::npos)
+      << r.output;
+}
+
+TEST(CliEvaluate, TableOfEveryHourWithGap) {
+  TempDir tmp("hours");
+  ASSERT_EQ(runCli(quick("--out " + tmp / "run")).exitCode, 0);
+  const auto r = runCli("evaluate --quiet --all-hours --policy " + tmp / "run/policy.nc" +
+                        " --out " + tmp / "eval");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const std::string csv = readFile(tmp / "eval/hours.csv");
+  EXPECT_EQ(csv.rfind("file,time_index,time,reached_goal,steps,optimal_steps,optimality_gap", 0),
+            0u);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 26);  // header + 25 model hours
+  EXPECT_NE(csv.find("2022-01-02T19:00:00Z"), std::string::npos);
+}
+
 TEST(CliInfo, BadInputs) {
   auto r = runCli("info /nonexistent.nc");
   EXPECT_EQ(r.exitCode, 1);

@@ -1,0 +1,38 @@
+#include "sim/Presets.h"
+
+namespace oceanrl {
+
+const std::vector<Preset>& presets() {
+  static const std::vector<Preset> k{
+      {"paper",
+       "Padrao et al.: 2000 episodes, epsilon 0.15, alpha 0.7, lambda 0.9, 8 tilings of 8x8"},
+      {"best",
+       "near time-optimal: 8 tilings of 40x40, gamma 0.99, optimistic q = 100, epsilon 0.1 -> 0 "
+       "and alpha 0.3 -> 0.02 over 30000 episodes"}};
+  return k;
+}
+
+bool applyPreset(const std::string& name, RunSettings* s) {
+  if (name == "paper") {
+    s->learner = LearnerSettings{};
+    return true;
+  }
+  if (name == "best") {
+    LearnerSettings& l = s->learner;
+    l = LearnerSettings{};
+    l.episodes = 30000;
+    l.tilings = 8;
+    l.tiles = 40;
+    l.gamma = 0.99;
+    l.lambda = 0.9;
+    l.initialValue = 100.0;
+    l.epsilon = 0.1;
+    l.epsilonFinal = 0.0;
+    l.alpha = 0.3;
+    l.alphaFinal = 0.02;
+    return true;
+  }
+  return false;
+}
+
+}  // namespace oceanrl
