@@ -71,6 +71,15 @@ double sampleSd(const std::vector<double>& v, double mean) {
 
 }  // namespace
 
+namespace {
+
+int optimalStepsOf(const nlohmann::json& summary) {
+  const auto it = summary.find("optimal_steps");
+  return it != summary.end() && it->is_number_integer() ? it->get<int>() : -1;
+}
+
+}  // namespace
+
 SweepRecord recordOf(const SweepRunResult& result, const SweepPlan& plan) {
   const SweepPoint& p = plan.points()[result.spec.point];
   SweepRecord r;
@@ -94,6 +103,7 @@ SweepRecord recordOf(const SweepRunResult& result, const SweepPlan& plan) {
   r.greedyReached = result.greedy.reachedGoal;
   r.greedySteps = result.greedy.steps;
   r.greedyTravelTime = result.greedy.travelTime;
+  r.optimalSteps = optimalStepsOf(result.summary);
   return r;
 }
 
@@ -118,6 +128,7 @@ std::vector<SweepRecord> readSweepRecords(const fs::path& dir, const SweepPlan& 
       r.greedyReached = g.at("reached_goal").get<bool>();
       r.greedySteps = g.at("steps").get<int>();
       r.greedyTravelTime = g.at("travel_time_s").get<double>();
+      r.optimalSteps = optimalStepsOf(summary);
     } catch (const std::exception& e) {
       throw DataError((runDir / "summary.json").string() + ": " + e.what());
     }
@@ -193,14 +204,18 @@ std::string cell(const std::string& s) {
 void writeSummaryCsv(const fs::path& file, const std::vector<SweepRecord>& records) {
   std::string s =
       "run,point,condition,depth_m,parameter,value,seed,episodes,final_mean_steps,"
-      "final_success_rate,greedy_reached_goal,greedy_steps,greedy_travel_time_s\n";
+      "final_success_rate,greedy_reached_goal,greedy_steps,greedy_travel_time_s,optimal_steps,"
+      "optimality_gap\n";
   char buf[512];
   for (const SweepRecord& r : records) {
-    std::snprintf(buf, sizeof buf, "%s,%s,%s,%g,%s,%s,%llu,%zu,%.4f,%.4f,%d,%d,%.1f\n",
+    char gap[32] = "";
+    if (r.optimalityGap() > 0) std::snprintf(gap, sizeof gap, "%.4f", r.optimalityGap());
+    std::snprintf(buf, sizeof buf, "%s,%s,%s,%g,%s,%s,%llu,%zu,%.4f,%.4f,%d,%d,%.1f,%d,%s\n",
                   cell(r.runName).c_str(), cell(r.pointName).c_str(), cell(r.condition).c_str(),
                   r.depthMetres, cell(r.parameter).c_str(), cell(r.valueText).c_str(),
                   static_cast<unsigned long long>(r.seed), r.steps.size(), finalMeanSteps(r),
-                  finalSuccessRate(r), r.greedyReached ? 1 : 0, r.greedySteps, r.greedyTravelTime);
+                  finalSuccessRate(r), r.greedyReached ? 1 : 0, r.greedySteps, r.greedyTravelTime,
+                  r.optimalSteps, gap);
     s += buf;
   }
   writeTextFile(file, s);

@@ -24,6 +24,12 @@ struct SweepRecord {
   bool greedyReached = false;
   int greedySteps = 0;
   double greedyTravelTime = 0.0;
+  int optimalSteps = -1;  // time-optimal steps for the run's mission; -1 unknown/unreachable
+  // Greedy steps / optimal steps; 0 when the greedy path misses the goal or no plan exists.
+  double optimalityGap() const {
+    return greedyReached && optimalSteps > 0 ? static_cast<double>(greedySteps) / optimalSteps
+                                             : 0.0;
+  }
 };
 
 // Mean and spread over the seeds of one point, per episode.
@@ -50,7 +56,8 @@ std::vector<SweepCurve> aggregateCurves(const std::vector<SweepRecord>& records)
 
 // summary.csv, one row per run:
 //   run,point,condition,depth_m,parameter,value,seed,episodes,final_mean_steps,
-//   final_success_rate,greedy_reached_goal,greedy_steps,greedy_travel_time_s
+//   final_success_rate,greedy_reached_goal,greedy_steps,greedy_travel_time_s,optimal_steps,
+//   optimality_gap (empty when the greedy path misses the goal)
 // (timings are left out so the tables of a serial and a parallel study are identical).
 void writeSummaryCsv(const std::filesystem::path& file, const std::vector<SweepRecord>& records);
 // curves.csv, tidy long format, one row per point and episode:

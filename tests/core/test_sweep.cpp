@@ -141,7 +141,8 @@ TEST(SweepRunner, SummaryMatchesTheIndividualRuns) {
     std::vector<std::string> cells;
     std::stringstream ss(line);
     for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
-    ASSERT_EQ(cells.size(), 13u) << line;
+    if (!line.empty() && line.back() == ',') cells.push_back("");  // empty optimality_gap
+    ASSERT_EQ(cells.size(), 15u) << line;
     EXPECT_EQ(cells[0], spec.name);
     const auto run = readJsonFile((o.outDir / "runs" / spec.name / "summary.json").string());
     const auto info = readJsonFile((o.outDir / "runs" / spec.name / "sweep_run.json").string());
@@ -151,6 +152,11 @@ TEST(SweepRunner, SummaryMatchesTheIndividualRuns) {
     EXPECT_NEAR(std::stod(cells[9]), run["success_rate_last_100"].get<double>(), 1e-4);
     EXPECT_EQ(std::stoi(cells[10]), run["greedy"]["reached_goal"].get<bool>() ? 1 : 0);
     EXPECT_EQ(std::stoi(cells[11]), run["greedy"]["steps"].get<int>());
+    EXPECT_EQ(std::stoi(cells[13]), run["optimal_steps"].get<int>());
+    if (run["optimality_gap"].is_null())
+      EXPECT_EQ(cells[14], "");
+    else
+      EXPECT_NEAR(std::stod(cells[14]), run["optimality_gap"].get<double>(), 1e-4);
   }
   // Curves: the mean over seeds of each episode.
   const auto curves = aggregateCurves(records);
