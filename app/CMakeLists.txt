@@ -7,3 +7,4 @@ target_compile_definitions(oceanrl PRIVATE OCEANRL_VERSION="${PROJECT_VERSION}"
   OCEANRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 install(TARGETS oceanrl RUNTIME DESTINATION bin)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/ DESTINATION share/oceanrl/data)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/sweeps/ DESTINATION share/oceanrl/sweeps)
