@@ -341,14 +341,7 @@ NativeSlice GridReader::readNative(const SliceRequest& request) const {
 }
 
 FlowField GridReader::read(const SliceRequest& request) const {
-  const NativeSlice slice = readNative(request);
-  try {
-    FlowField field = buildFlowField(slice);
-    field.setOrigin(detail::makeOrigin(info_, request));
-    return field;
-  } catch (const DataError& e) {
-    throw DataError(path_ + ": " + e.what());
-  }
+  return detail::flowFieldOfSlice(readNative(request), info_, request, path_);
 }
 
 }  // namespace oceanrl

@@ -75,6 +75,17 @@ FieldOrigin makeOrigin(const DatasetInfo& info, const SliceRequest& request) {
   return o;
 }
 
+FlowField flowFieldOfSlice(const NativeSlice& slice, const DatasetInfo& info,
+                           const SliceRequest& request, const std::string& path) {
+  try {
+    FlowField field = buildFlowField(slice);
+    field.setOrigin(makeOrigin(info, request));
+    return field;
+  } catch (const DataError& e) {
+    throw DataError(path + ": " + e.what());
+  }
+}
+
 double interpolateInDepth(const double* depths, const double* values, int n, double target) {
   if (n <= 0) return std::nan("");
   if (target <= depths[0]) return values[0];

@@ -8,6 +8,7 @@
 
 #include "ocean/FlowField.h"
 #include "ocean/OceanReader.h"
+#include "ocean/Resample.h"
 
 namespace oceanrl::detail {
 
@@ -25,6 +26,11 @@ void checkIncreasing(const std::vector<double>& times, const std::string& path);
 std::string verticalLabel(const SliceRequest& request);
 
 FieldOrigin makeOrigin(const DatasetInfo& info, const SliceRequest& request);
+
+// The FlowField of a native slice (regular or resampled), with its origin; DataError messages
+// are prefixed with the file's path. Both readers' read() end here.
+FlowField flowFieldOfSlice(const NativeSlice& slice, const DatasetInfo& info,
+                           const SliceRequest& request, const std::string& path);
 
 // Value at depth `target` (m, positive down) from values at increasing depths. Shallower than
 // the first level: the first level's value. Deeper than the last level, or next to a level
