@@ -28,11 +28,14 @@
 #include <cmath>
 #include <exception>
 
+#include "DataPaths.h"
+#include "ExperimentsPanel.h"
 #include "MapView.h"
 #include "PlotExport.h"
 #include "TrainingPanel.h"
 #include "TrainingPlots.h"
 #include "ocean/CfTime.h"
+#include "rl/TileCoder.h"
 #include "sim/Environment.h"
 
 namespace oceanrl::ui {
@@ -47,25 +50,7 @@ QString lonLatText(LonLat p) {
 
 }  // namespace
 
-QString MainWindow::bundledDataPath() {
-  QStringList dirs;
-  const QString exeDir = QCoreApplication::instance() ? QCoreApplication::applicationDirPath()
-                                                      : QString();
-  if (!exeDir.isEmpty()) {
-    dirs << exeDir + "/data" << exeDir + "/../share/oceanrl/data";
-    QDir up(exeDir);
-    for (int k = 0; k < 4 && up.cdUp(); ++k) dirs << up.filePath("data");
-  }
-#ifdef OCEANRL_SOURCE_DIR
-  dirs << QStringLiteral(OCEANRL_SOURCE_DIR "/data");
-#endif
-  dirs << QDir::currentPath() + "/data";
-  for (const QString& d : dirs) {
-    const QFileInfo f(QDir(d).filePath(kBundledFile));
-    if (f.isFile()) return f.canonicalFilePath();
-  }
-  return QString();
-}
+QString MainWindow::bundledDataPath() { return findDataFile(kBundledFile); }
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setWindowTitle(QStringLiteral("oceanrl"));
@@ -73,6 +58,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   map_ = new MapView(this);
   panel_ = new TrainingPanel;
   plots_ = new TrainingPlots;
+  experiments_ = new ExperimentsPanel;
+  planner_ = new BaselinePlanner(this);
+  connect(planner_, &BaselinePlanner::planned, this, &MainWindow::onBaselinePlanned);
   refreshTimer_.setSingleShot(true);
   refreshTimer_.setInterval(33);
   connect(&refreshTimer_, &QTimer::timeout, this, &MainWindow::refresh);
@@ -91,7 +79,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   resize(1500, 950);
 }
 
-MainWindow::~MainWindow() { shutdownWorker(); }
+MainWindow::~MainWindow() {
+  shutdownWorker();
+  experiments_->shutdown();
+}
 
 void MainWindow::buildActions() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
@@ -119,6 +110,30 @@ void MainWindow::buildActions() {
     if (!p.isEmpty() && !exportLearningCurve(p, &error)) showError(tr("Export failed"), error);
   });
   file->addSeparator();
+  savePolicy_ = file->addAction(tr("Save &policy…"), this, [this] {
+    const QString start = QDir(path_.isEmpty() ? QDir::currentPath() : QFileInfo(path_).absolutePath())
+                              .filePath("policy.nc");
+    const QString p = QFileDialog::getSaveFileName(this, tr("Save policy"), start,
+                                                   tr("Policy files (*.nc)"));
+    if (p.isEmpty()) return;
+    QString error;
+    if (!savePolicy(QFileInfo(p).suffix().isEmpty() ? p + ".nc" : p, &error))
+      showError(tr("Cannot save the policy"), error);
+  });
+  savePolicy_->setToolTip(tr("Write the learned policy as policy.nc (replay it with Load policy "
+                             "or `oceanrl evaluate --policy`)"));
+  file->addAction(tr("&Load policy…"), this, [this] {
+    const QString p = QFileDialog::getOpenFileName(
+        this, tr("Load policy"), path_.isEmpty() ? QDir::currentPath() : QFileInfo(path_).absolutePath(),
+        tr("Policy files (*.nc);;All files (*)"));
+    if (!p.isEmpty()) loadPolicy(p);
+  });
+  continueFromPolicy_ = file->addAction(tr("Start from the loaded policy"));
+  continueFromPolicy_->setCheckable(true);
+  continueFromPolicy_->setEnabled(false);
+  continueFromPolicy_->setToolTip(
+      tr("Start training from the loaded policy's weights instead of a fresh learner"));
+  file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
   quit->setShortcut(QKeySequence::Quit);
 
@@ -141,6 +156,12 @@ void MainWindow::buildActions() {
     map_->setValueMapVisible(on);
     updateOverlayRequest();
   });
+  showOptimal_ = view->addAction(tr("&Time-optimal path"));
+  showOptimal_->setCheckable(true);
+  showOptimal_->setChecked(true);
+  showOptimal_->setToolTip(tr("The fastest path at full speed for this mission (the baseline of "
+                              "the optimality gap)"));
+  connect(showOptimal_, &QAction::toggled, map_, &MapView::setOptimalPathVisible);
   view->addSeparator();
   QAction* fit = view->addAction(tr("&Fit map"), map_, [this] { map_->fitToField(); });
   fit->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_0));
@@ -171,12 +192,15 @@ void MainWindow::buildActions() {
   connect(time_, &QSlider::valueChanged, this, [this](int v) {
     map_->setTimeIndex(v);
     updateTimeLabel();
+    // A run keeps the hour it started with, and so does its baseline.
+    if (!isTraining() && field_) requestBaseline(currentRunSettings());
   });
   bar->addSeparator();
   bar->addAction(fit);
   bar->addAction(showCurrents_);
   bar->addAction(showPolicy_);
   bar->addAction(showValue_);
+  bar->addAction(showOptimal_);
 }
 
 void MainWindow::buildLayout() {
@@ -196,7 +220,17 @@ void MainWindow::buildLayout() {
   bottom->setWidget(plots_);
   bottom->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
   addDockWidget(Qt::BottomDockWidgetArea, bottom);
+  auto* studies = new QDockWidget(tr("Experiments"), this);
+  studies->setObjectName("experimentsDock");
+  studies->setWidget(experiments_);
+  studies->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+  addDockWidget(Qt::BottomDockWidgetArea, studies);
+  tabifyDockWidget(bottom, studies);
+  bottom->raise();
   resizeDocks({bottom}, {290}, Qt::Vertical);
+  connect(experiments_, &ExperimentsPanel::statusChanged, this, [this](const QString& t) {
+    statusBar()->showMessage(tr("Experiments: %1").arg(t), 10000);
+  });
   hoverLabel_ = new QLabel;
   hoverLabel_->setMinimumWidth(520);
   dataLabel_ = new QLabel;
@@ -211,6 +245,11 @@ void MainWindow::showError(const QString& title, const QString& text) {
   auto* box = new QMessageBox(QMessageBox::Warning, title, text, QMessageBox::Ok, this);
   box->setAttribute(Qt::WA_DeleteOnClose);
   box->open();
+}
+
+void MainWindow::setQuietErrors(bool quiet) {
+  quietErrors_ = quiet;
+  experiments_->setQuietErrors(quiet);
 }
 
 void MainWindow::showStatus(const QString& text) { statusBar()->showMessage(text, 10000); }
@@ -262,6 +301,7 @@ bool MainWindow::loadSlice(bool surface, double depthMetres) {
   }
   if (isTraining()) shutdownWorker();
   resetResults();
+  baseline_.reset();
   field_ = field;
   surface_ = surface;
   depthMetres_ = depthMetres;
@@ -361,6 +401,99 @@ void MainWindow::applyMission(const MissionSettings& m) {
   panel_->setMission(m);
   map_->setMission(m.start, m.goal, goalRadiusMetres(m));
   map_->setMissionVisible(field_ != nullptr);
+  if (field_ && !isTraining()) requestBaseline(currentRunSettings());
+}
+
+RunSettings MainWindow::currentRunSettings() const {
+  RunSettings s = panel_->settings();
+  s.mission = mission_;
+  s.data.path = path_.toStdString();
+  s.data.surface = surface_;
+  s.data.depthMetres = depthMetres_;
+  s.data.timeIndex = time_->value();
+  return s;
+}
+
+void MainWindow::requestBaseline(const RunSettings& settings) {
+  if (!field_) return;
+  const OptimalBaseline* have = baseline_ ? &*baseline_ : nullptr;
+  // Nothing to plan again when mission, vehicle and current rule are those planned.
+  if (have && !baselinePending()) {
+    const RunSettings& a = have->settings;
+    const bool same =
+        a.mission.start.lon == settings.mission.start.lon &&
+        a.mission.start.lat == settings.mission.start.lat &&
+        a.mission.goal.lon == settings.mission.goal.lon &&
+        a.mission.goal.lat == settings.mission.goal.lat &&
+        a.mission.goalRadiusMetres == settings.mission.goalRadiusMetres &&
+        a.mission.goalRadiusFraction == settings.mission.goalRadiusFraction &&
+        a.vehicle.vmax == settings.vehicle.vmax && a.vehicle.dt == settings.vehicle.dt &&
+        a.data.timeIndex == settings.data.timeIndex &&
+        a.data.timeVarying == settings.data.timeVarying &&
+        a.data.pastLastTime == settings.data.pastLastTime;
+    if (same) return;
+  }
+  baseline_.reset();
+  map_->setOptimalPath({});
+  plots_->setOptimalSteps(-1);
+  planner_->request(field_, settings);
+  updateResultText();
+  scheduleRefresh();
+}
+
+bool MainWindow::baselinePending() const {
+  return planner_->lastRequest() > 0 &&
+         (!baseline_ || baseline_->request != planner_->lastRequest());
+}
+
+void MainWindow::onBaselinePlanned(const OptimalBaseline& b) {
+  baseline_ = b;
+  map_->setOptimalPath(b.path);
+  plots_->setOptimalSteps(b.steps);
+  updateResultText();
+  scheduleRefresh();
+  emit baselineReady();
+}
+
+std::optional<double> MainWindow::optimalityGap() const {
+  if (!lastGreedy_ || !lastGreedy_->reachedGoal || !baseline_ || baseline_->steps <= 0)
+    return std::nullopt;
+  return static_cast<double>(lastGreedy_->steps) / baseline_->steps;
+}
+
+void MainWindow::updateResultText() {
+  QStringList lines;
+  if (lastGreedy_) {
+    const RolloutResult& r = *lastGreedy_;
+    lines << (r.reachedGoal ? tr("Greedy policy reaches the goal in %1 steps (%2 h of travel).")
+                                  .arg(r.steps)
+                                  .arg(r.travelTime / 3600.0, 0, 'f', 1)
+                            : tr("Greedy policy does not reach the goal within %1 steps.")
+                                  .arg(r.steps));
+  }
+  if (baseline_) {
+    if (!baseline_->error.isEmpty())
+      lines << tr("No time-optimal path: %1").arg(baseline_->error);
+    else if (!baseline_->reachable)
+      lines << tr("No time-optimal path: the goal cannot be reached at full speed.");
+    else
+      lines << tr("Time-optimal path: %1 steps (%2 h).")
+                   .arg(baseline_->steps)
+                   .arg(baseline_->travelTime / 3600.0, 0, 'f', 1);
+  } else if (baselinePending()) {
+    lines << tr("Planning the time-optimal path…");
+  }
+  if (lastGreedy_ && baseline_ && baseline_->steps > 0) {
+    if (const auto gap = optimalityGap())
+      lines << tr("Optimality gap: %1 (greedy %2 / optimal %3 steps).")
+                   .arg(*gap, 0, 'f', 3)
+                   .arg(lastGreedy_->steps)
+                   .arg(baseline_->steps);
+    else
+      lines << tr("Optimality gap: n/a (the greedy path does not reach the goal).");
+  }
+  resultText_ = lines.join('\n');
+  panel_->setResultText(resultText_);
 }
 
 bool MainWindow::setStart(LonLat p) {
@@ -460,12 +593,7 @@ bool MainWindow::startTraining() {
     showError(tr("Cannot train"), tr("Open a current field first"));
     return false;
   }
-  RunSettings s = panel_->settings();
-  s.mission = mission_;
-  s.data.path = path_.toStdString();
-  s.data.surface = surface_;
-  s.data.depthMetres = depthMetres_;
-  s.data.timeIndex = time_->value();
+  RunSettings s = currentRunSettings();
   const auto problems = s.validate();
   if (!problems.empty()) {
     QStringList all;
@@ -479,11 +607,26 @@ bool MainWindow::startTraining() {
     showError(tr("Invalid mission"), QString::fromStdString(e.what()));
     return false;
   }
+  std::vector<double> initialWeights;
+  if (continuesFromPolicy()) {
+    try {
+      requireSameShape(*loadedPolicy_, makeTileCoder(*field_, s), kNumActions,
+                       loadedPolicyPath_.toStdString());
+    } catch (const std::exception& e) {
+      showError(tr("Cannot start from the loaded policy"),
+                tr("%1\nChange the tile settings back, or untick File > Start from the loaded "
+                   "policy.")
+                    .arg(QString::fromStdString(e.what())));
+      return false;
+    }
+    initialWeights = loadedPolicy_->weights;
+  }
   resetResults();
+  requestBaseline(s);
   plots_->setExpectedEpisodes(s.learner.episodes);
   thread_ = new QThread(this);
   thread_->setObjectName("TrainingWorker");
-  worker_ = new TrainingWorker(field_, s);
+  worker_ = new TrainingWorker(field_, s, std::move(initialWeights));
   worker_->moveToThread(thread_);
   connect(thread_, &QThread::started, worker_, &TrainingWorker::run);
   connect(worker_, &TrainingWorker::snapshot, this, &MainWindow::onSnapshot);
@@ -495,13 +638,22 @@ bool MainWindow::startTraining() {
     showStatus(tr("Paused after %1 episodes").arg(done));
   });
   connect(worker_, &TrainingWorker::finished, this, &MainWindow::onWorkerFinished);
+  connect(worker_, &TrainingWorker::policySaved, this,
+          [this](const QString& path, const QString& error) {
+            if (error.isEmpty()) showStatus(tr("Saved the policy to %1").arg(path));
+            else showError(tr("Cannot save the policy"), error);
+          });
   updateOverlayRequest();
   stopping_ = false;
   panel_->setRunState(TrainingPanel::RunState::Running);
   panel_->setProgress(0, s.learner.episodes, 0, 0);
   map_->setMarkersEditable(false);
   thread_->start();
-  showStatus(tr("Training %1 episodes…").arg(s.learner.episodes));
+  showStatus(initialWeights.empty()
+                 ? tr("Training %1 episodes…").arg(s.learner.episodes)
+                 : tr("Training %1 episodes from the policy %2…")
+                       .arg(s.learner.episodes)
+                       .arg(QFileInfo(loadedPolicyPath_).fileName()));
   return true;
 }
 
@@ -534,7 +686,8 @@ void MainWindow::resetResults() {
   plots_->clear();
   map_->clearTrainingResults();
   panel_->setProgress(0, panel_->settings().learner.episodes, 0, 0);
-  panel_->setResultText(QString());
+  lastGreedy_.reset();
+  updateResultText();
   map_->replot();
 }
 
@@ -560,13 +713,8 @@ void MainWindow::onOverlay(const PolicyOverlay& o) {
 
 void MainWindow::onGreedyPath(const RolloutResult& r) {
   map_->setGreedyPath(r.path);
-  const QString text =
-      r.reachedGoal
-          ? tr("Greedy policy reaches the goal in %1 steps (%2 h of travel).")
-                .arg(r.steps)
-                .arg(r.travelTime / 3600.0, 0, 'f', 1)
-          : tr("Greedy policy does not reach the goal within %1 steps.").arg(r.steps);
-  panel_->setResultText(text);
+  lastGreedy_ = r;
+  updateResultText();
   scheduleRefresh();
 }
 
@@ -575,14 +723,21 @@ void MainWindow::onWorkerFinished(bool completed) {
     thread_->quit();
     thread_->wait();
   }
+  if (worker_) trainer_ = worker_->takeTrainer();
   delete worker_;
   worker_ = nullptr;
   delete thread_;
   thread_ = nullptr;
   panel_->setRunState(TrainingPanel::RunState::Idle);
   map_->setMarkersEditable(true);
-  showStatus(completed ? tr("Training finished: %1 episodes").arg(history_.size())
-                       : tr("Training stopped after %1 episodes").arg(history_.size()));
+  QString gap;
+  if (lastGreedy_ && baseline_ && baseline_->steps > 0) {
+    const auto g = optimalityGap();
+    gap = g ? tr("; optimality gap %1").arg(*g, 0, 'f', 3) : tr("; optimality gap n/a");
+  }
+  showStatus((completed ? tr("Training finished: %1 episodes").arg(history_.size())
+                        : tr("Training stopped after %1 episodes").arg(history_.size())) +
+             gap);
   refresh();
   emit trainingFinished(completed);
 }
@@ -593,6 +748,7 @@ void MainWindow::shutdownWorker() {
   worker_->requestResume();
   thread_->quit();
   thread_->wait();
+  trainer_ = worker_->takeTrainer();
   delete worker_;
   worker_ = nullptr;
   delete thread_;
@@ -628,7 +784,101 @@ bool MainWindow::exportReturnPlot(const QString& path, QString* error) {
 }
 
 bool MainWindow::exportLearningCurve(const QString& path, QString* error) {
-  return writeLearningCurveCsv(history_, path, error);
+  const int best = baseline_ && baseline_->steps > 0 ? baseline_->steps : -1;
+  return writeLearningCurveCsv(history_, path, error, best);
+}
+
+bool MainWindow::continuesFromPolicy() const {
+  return loadedPolicy_ && continueFromPolicy_->isChecked();
+}
+
+void MainWindow::setContinueFromPolicy(bool on) { continueFromPolicy_->setChecked(on); }
+
+bool MainWindow::savePolicy(const QString& path, QString* error) {
+  auto fail = [&](const QString& why) {
+    if (error) *error = why;
+    lastError_ = why;
+    return false;
+  };
+  if (worker_) {
+    worker_->requestPolicySave(path);  // written on the worker thread, between episodes
+    showStatus(tr("Saving the policy to %1…").arg(path));
+    return true;
+  }
+  if (!trainer_) return fail(tr("There is no learned policy to save yet: train first"));
+  try {
+    writePolicyFile(path.toStdString(), *trainer_,
+                    "oceanrl app: " + std::to_string(trainer_->episodesDone()) +
+                        " episodes trained on " + trainer_->environment().field().origin().path);
+  } catch (const std::exception& e) {
+    return fail(QString::fromStdString(e.what()));
+  }
+  showStatus(tr("Saved the policy to %1").arg(path));
+  return true;
+}
+
+bool MainWindow::loadPolicy(const QString& path) {
+  if (isTraining()) {
+    showError(tr("Cannot load the policy"), tr("Stop training before loading a policy"));
+    return false;
+  }
+  if (!field_) {
+    showError(tr("Cannot load the policy"), tr("Open a current field first"));
+    return false;
+  }
+  // Everything that can fail happens before any state changes.
+  auto policy = std::make_shared<PolicyData>();
+  RunSettings s;
+  RolloutResult replay;
+  try {
+    *policy = readPolicyFile(path.toStdString());
+    s = policy->settings;
+    // The current field, slice and hour; the policy's own mission, vehicle and learner.
+    s.data.path = path_.toStdString();
+    s.data.surface = surface_;
+    s.data.depthMetres = depthMetres_;
+    s.data.timeIndex = time_->value();
+    for (const auto& [what, p] :
+         {std::pair{tr("start"), s.mission.start}, std::pair{tr("goal"), s.mission.goal}}) {
+      const QString why = landCheck(p);
+      if (!why.isEmpty())
+        throw SettingsError(tr("the policy's %1 does not fit this field: %2")
+                                .arg(what, why)
+                                .toStdString());
+    }
+    replay = greedyRolloutOfPolicy(*policy, field_, s);
+  } catch (const std::exception& e) {
+    showError(tr("Cannot load the policy"),
+              tr("%1: %2").arg(QFileInfo(path).fileName(), QString::fromStdString(e.what())));
+    return false;
+  }
+  bool shapeFits = true;
+  try {
+    requireSameShape(*policy, makeTileCoder(*field_, s), kNumActions, path.toStdString());
+  } catch (const std::exception&) {
+    shapeFits = false;
+  }
+  resetResults();
+  loadedPolicy_ = policy;
+  loadedPolicyPath_ = QFileInfo(path).absoluteFilePath();
+  panel_->setSettings(s);
+  applyMission(s.mission);
+  map_->setGreedyPath(replay.path);
+  lastGreedy_ = replay;
+  continueFromPolicy_->setEnabled(shapeFits);
+  continueFromPolicy_->setChecked(shapeFits);
+  updateResultText();
+  showStatus(tr("Loaded %1 (%2 episodes on %3): greedy path %4 in %5 steps%6")
+                 .arg(QFileInfo(path).fileName())
+                 .arg(policy->episodesTrained)
+                 .arg(QString::fromStdString(policy->sourceFile))
+                 .arg(replay.reachedGoal ? tr("reaches the goal") : tr("misses the goal"))
+                 .arg(replay.steps)
+                 .arg(shapeFits ? tr("; Start continues training from it")
+                                : tr("; its tile coder does not fit this field, so training "
+                                     "starts fresh")));
+  scheduleRefresh();
+  return true;
 }
 
 void MainWindow::exportDialog(const QString& title,
@@ -770,6 +1020,7 @@ void MainWindow::saveSettings() const {
 
 void MainWindow::closeEvent(QCloseEvent* event) {
   shutdownWorker();
+  experiments_->shutdown();
   saveSettings();
   event->accept();
 }

@@ -4,9 +4,12 @@
 #include <QMainWindow>
 #include <QTimer>
 #include <memory>
+#include <optional>
 #include <vector>
 
+#include "BaselinePlanner.h"
 #include "TrainingWorker.h"
+#include "io/PolicyFile.h"
 #include "ocean/FlowField.h"
 #include "ocean/OceanReader.h"
 #include "rl/Trainer.h"
@@ -21,17 +24,26 @@ class QThread;
 
 namespace oceanrl::ui {
 
+class ExperimentsPanel;
 class MapView;
 class TrainingPanel;
 class TrainingPlots;
 
 // The desktop app: a NetCDF current field on the map (depth and hour chosen in the toolbar),
-// the mission set on the map, the training panel on the left and the live learning curves
-// below. Training runs in a TrainingWorker on its own QThread; its snapshots are applied
-// here and the views are redrawn by one coalescing timer at most ~30 times a second.
+// the mission set on the map, the training panel on the left and, below, the live learning
+// curves and the Experiments panel (parameter studies). Training runs in a TrainingWorker
+// on its own QThread; its snapshots are applied here and the views are redrawn by one
+// coalescing timer at most ~30 times a second. The time-optimal path of the mission is
+// planned by a BaselinePlanner thread whenever the field, hour or mission changes and when
+// a run starts; it is drawn on the map and as the optimal step count on the steps plot, and
+// the optimality gap (greedy steps / optimal steps) is shown when training ends. Policies
+// are saved (File > Save policy, policy.nc) and loaded, replayed greedily on the current
+// field and hour, and can seed the next run.
 //
 // Threading: GUI thread only. The worker is created, controlled (through its atomic flags)
-// and destroyed here; it is stopped and joined before the window closes.
+// and destroyed here; it is stopped and joined before the window closes, as are the
+// planner and a running study. After a run the window keeps its Trainer (handed over by
+// the joined worker) for Save policy.
 class MainWindow : public QMainWindow {
   Q_OBJECT
 
@@ -68,6 +80,33 @@ class MainWindow : public QMainWindow {
   bool exportReturnPlot(const QString& path, QString* error = nullptr);
   bool exportLearningCurve(const QString& path, QString* error = nullptr);
 
+  // Writes the learned policy: the last finished run's on this thread, or the running
+  // one's on the worker thread (reported in the status bar when written). False with
+  // *error when there is nothing to save or the file cannot be written.
+  bool savePolicy(const QString& path, QString* error = nullptr);
+  // Reads a policy.nc, takes its mission and settings, replays it greedily on the current
+  // field and hour (path on the map, steps and travel time in the panel) and offers it as
+  // the start of the next run. A damaged file, another version or a mission that does not
+  // fit this field is reported and changes nothing. Returns whether it was loaded.
+  bool loadPolicy(const QString& path);
+  // The policy loaded last (null if none, or after another file was opened).
+  const PolicyData* loadedPolicy() const { return loadedPolicy_.get(); }
+  // Whether Start continues from the loaded policy's weights (File menu; on after a load).
+  bool continuesFromPolicy() const;
+  void setContinueFromPolicy(bool on);
+
+  // The greedy rollout shown (end of a run, or a loaded policy's replay).
+  const std::optional<RolloutResult>& lastGreedy() const { return lastGreedy_; }
+  // The time-optimal baseline of the mission shown, once planned.
+  const std::optional<OptimalBaseline>& baseline() const { return baseline_; }
+  bool baselinePending() const;
+  // Greedy steps / optimal steps; nullopt when either is not known or the greedy path
+  // does not reach the goal ("n/a").
+  std::optional<double> optimalityGap() const;
+  QString resultText() const { return resultText_; }
+  ExperimentsPanel* experiments() const { return experiments_; }
+  QAction* optimalPathAction() const { return showOptimal_; }
+
   MapView* map() const { return map_; }
   TrainingPanel* panel() const { return panel_; }
   TrainingPlots* plots() const { return plots_; }
@@ -82,7 +121,7 @@ class MainWindow : public QMainWindow {
   int refreshes() const { return refreshes_; }
 
   // Errors go to the status bar only (no dialog): for tests and scripted use.
-  void setQuietErrors(bool quiet) { quietErrors_ = quiet; }
+  void setQuietErrors(bool quiet);
   // Don't read or write QSettings (tests that must not touch the user's settings).
   void loadSettings();
   void saveSettings() const;
@@ -90,6 +129,7 @@ class MainWindow : public QMainWindow {
  signals:
   void trainingFinished(bool completed);
   void fileLoaded(const QString& path);
+  void baselineReady();  // a time-optimal plan for the mission shown has arrived
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -119,6 +159,10 @@ class MainWindow : public QMainWindow {
   void updateOverlayRequest();
   void addRecentFile(const QString& path);
   void rebuildRecentMenu();
+  RunSettings currentRunSettings() const;  // panel + mission + data slice and hour
+  void requestBaseline(const RunSettings& settings);
+  void onBaselinePlanned(const OptimalBaseline& b);
+  void updateResultText();
   void exportDialog(const QString& title, bool (MainWindow::*fn)(const QString&, QString*),
                     const QString& baseName);
 
@@ -134,6 +178,11 @@ class MainWindow : public QMainWindow {
   QAction* showCurrents_;
   QAction* showPolicy_;
   QAction* showValue_;
+  QAction* showOptimal_;
+  QAction* savePolicy_;
+  QAction* continueFromPolicy_;
+  ExperimentsPanel* experiments_;
+  BaselinePlanner* planner_;
   QTimer refreshTimer_;
   QElapsedTimer sinceRefresh_;
 
@@ -149,6 +198,12 @@ class MainWindow : public QMainWindow {
   QThread* thread_ = nullptr;
   TrainingWorker* worker_ = nullptr;
   std::vector<EpisodeStats> history_;
+  std::unique_ptr<Trainer> trainer_;  // the last finished run's, for Save policy
+  std::shared_ptr<const PolicyData> loadedPolicy_;
+  QString loadedPolicyPath_;
+  std::optional<RolloutResult> lastGreedy_;
+  std::optional<OptimalBaseline> baseline_;
+  QString resultText_;
   int snapshots_ = 0;
   int refreshes_ = 0;
   bool quietErrors_ = false;

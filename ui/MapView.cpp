@@ -333,6 +333,12 @@ MapView::MapView(QWidget* parent) : QCustomPlot(parent) {
   policyArrows_ = new PolicyArrowsItem(this);
   policyArrows_->setVisible(false);
 
+  // Created first, so drawn under the learned paths; dashed, in a colour the speed map never
+  // uses.
+  optimalPath_ = new QCPCurve(xAxis, yAxis);
+  optimalPath_->setPen(QPen(QColor(0, 229, 255), 2.5, Qt::DashLine));
+  optimalPath_->setName(QStringLiteral("Time-optimal path"));
+  optimalPath_->setSelectable(QCP::stNone);
   currentPath_ = new QCPCurve(xAxis, yAxis);
   currentPath_->setPen(QPen(QColor(255, 159, 28), 2.0));
   currentPath_->setName(QStringLiteral("Latest episode"));
@@ -341,6 +347,14 @@ MapView::MapView(QWidget* parent) : QCustomPlot(parent) {
   greedyPath_->setPen(QPen(QColor(255, 0, 110), 3.0));
   greedyPath_->setName(QStringLiteral("Greedy path"));
   greedyPath_->setSelectable(QCP::stNone);
+
+  // Legend: the paths only (not the colour maps), shown while at least one is drawn.
+  legend->clearItems();
+  legend->setBrush(QColor(255, 255, 255, 225));
+  legend->setBorderPen(QPen(QColor(150, 150, 150)));
+  legend->setSelectableParts(QCPLegend::spNone);
+  axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
+  legend->setVisible(false);
 
   goalCircle_ = new QCPItemEllipse(this);
   goalCircle_->setPen(QPen(QColor(220, 20, 30), 2.0, Qt::DashLine));
@@ -395,6 +409,7 @@ QColor MapView::speedColor(double fraction) const {
 
 void MapView::setField(std::shared_ptr<const FlowField> field, int timeIndex) {
   field_ = std::move(field);
+  optimalPath_->data()->clear();
   timeIndex_ = std::clamp(timeIndex, 0, field_ ? field_->nt() - 1 : 0);
   speedScaleMax_ = field_ ? field_->maxSpeed() : 1.0;
   if (!(speedScaleMax_ > 0.0)) speedScaleMax_ = 1.0;
@@ -500,7 +515,9 @@ void MapView::setCurrentPath(const std::vector<PathPoint>& path) {
     x.push_back(path[k].position.lon);
     y.push_back(path[k].position.lat);
   }
+  const bool wasEmpty = currentPath_->data()->isEmpty();
   currentPath_->setData(t, x, y, true);
+  if (wasEmpty != path.empty()) updateLegend();
 }
 
 void MapView::setGreedyPath(const std::vector<PathPoint>& path) {
@@ -511,6 +528,33 @@ void MapView::setGreedyPath(const std::vector<PathPoint>& path) {
     y.push_back(path[k].position.lat);
   }
   greedyPath_->setData(t, x, y, true);
+  updateLegend();
+}
+
+void MapView::setOptimalPath(const std::vector<PlanPoint>& path) {
+  QVector<double> t, x, y;
+  for (size_t k = 0; k < path.size(); ++k) {
+    t.push_back(static_cast<double>(k));
+    x.push_back(path[k].lon);
+    y.push_back(path[k].lat);
+  }
+  optimalPath_->setData(t, x, y, true);
+  updateLegend();
+}
+
+void MapView::setOptimalPathVisible(bool on) {
+  optimalPathVisible_ = on;
+  optimalPath_->setVisible(on);
+  updateLegend();
+  replot(rpQueuedReplot);
+}
+
+void MapView::updateLegend() {
+  // Only the paths that are drawn are listed.
+  legend->clearItems();
+  for (QCPCurve* c : {optimalPath_, greedyPath_, currentPath_})
+    if (c->visible() && !c->data()->isEmpty()) c->addToLegend();
+  legend->setVisible(legend->itemCount() > 0);
 }
 
 void MapView::addEndPoints(const std::vector<EpisodeStats>& episodes) { endPoints_->add(episodes); }
@@ -518,6 +562,7 @@ void MapView::addEndPoints(const std::vector<EpisodeStats>& episodes) { endPoint
 void MapView::clearTrainingResults() {
   currentPath_->data()->clear();
   greedyPath_->data()->clear();
+  updateLegend();
   endPoints_->clear();
   policyArrows_->setArrows({});
   hasOverlay_ = false;

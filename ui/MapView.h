@@ -9,6 +9,7 @@
 
 #include "TrainingWorker.h"
 #include "ocean/FlowField.h"
+#include "plan/OptimalPlanner.h"
 #include "rl/Trainer.h"
 
 namespace oceanrl::ui {
@@ -22,7 +23,8 @@ class EndPointsItem;
 // axes kept at the true aspect (1 deg of longitude is cos(lat) deg of latitude on screen),
 // wheel zoom and drag pan, the mission (start, goal, dashed goal circle) and training
 // overlays (latest episode path, end points of past episodes, greedy path, greedy action
-// arrows, value function).
+// arrows, value function) and the time-optimal path of the mission; a legend in the top left
+// corner names the paths that are drawn.
 //
 // Mouse: left click = set start, right click = set goal, drag a marker to move it, drag
 // elsewhere to pan, wheel to zoom; fitToField() restores the full view. The view only proposes positions
@@ -48,6 +50,11 @@ class MapView : public QCustomPlot {
 
   void setCurrentPath(const std::vector<PathPoint>& path);
   void setGreedyPath(const std::vector<PathPoint>& path);
+  // The time-optimal baseline of the mission (kept by clearTrainingResults; cleared by
+  // setField and by an empty path).
+  void setOptimalPath(const std::vector<PlanPoint>& path);
+  void setOptimalPathVisible(bool on);
+  bool optimalPathVisible() const { return optimalPathVisible_; }
   void addEndPoints(const std::vector<EpisodeStats>& episodes);
   void clearTrainingResults();
   void setPolicyOverlay(const PolicyOverlay& overlay);
@@ -73,6 +80,11 @@ class MapView : public QCustomPlot {
   // The plot's axis rectangle (the map area) in widget pixels.
   QRect mapRect() const;
 
+  // The path layers (for exports and tests): lon as key, lat as value.
+  const QCPCurve* currentPathCurve() const { return currentPath_; }
+  const QCPCurve* greedyPathCurve() const { return greedyPath_; }
+  const QCPCurve* optimalPathCurve() const { return optimalPath_; }
+
  signals:
   void startPicked(oceanrl::LonLat p);
   void goalPicked(oceanrl::LonLat p);
@@ -91,6 +103,7 @@ class MapView : public QCustomPlot {
   void enforceAspect();
   void updateMissionItems();
   double aspectRatio() const;
+  void updateLegend();
 
   std::shared_ptr<const FlowField> field_;
   int timeIndex_ = 0;
@@ -104,6 +117,7 @@ class MapView : public QCustomPlot {
   EndPointsItem* endPoints_ = nullptr;
   QCPCurve* currentPath_ = nullptr;
   QCPCurve* greedyPath_ = nullptr;
+  QCPCurve* optimalPath_ = nullptr;
   QCPItemTracer* startMarker_ = nullptr;
   QCPItemTracer* goalMarker_ = nullptr;
   QCPItemText* startLabel_ = nullptr;
@@ -114,6 +128,7 @@ class MapView : public QCustomPlot {
   bool missionVisible_ = false;
   bool editable_ = true;
   bool valueMapVisible_ = false;
+  bool optimalPathVisible_ = true;
   bool userNavigated_ = false;
   bool hasOverlay_ = false;
   bool inAspect_ = false;

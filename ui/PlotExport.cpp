@@ -5,11 +5,13 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QSvgGenerator>
-#include <QTextStream>
 #include <cstdlib>
+#include <exception>
+#include <filesystem>
 #include <qcustomplot.h>
 
 #include "TrainingPlots.h"
+#include "io/RunFolder.h"
 
 namespace oceanrl {
 namespace ui {
@@ -69,21 +71,11 @@ bool savePlot(QCustomPlot* plot, const QString& path, QString* error, int width,
 }
 
 bool writeLearningCurveCsv(const std::vector<EpisodeStats>& episodes, const QString& path,
-                           QString* error) {
-  QFile f(path);
-  if (!f.open(QIODevice::WriteOnly | QIODevice::Truncate | QIODevice::Text)) {
-    if (error) *error = QStringLiteral("could not write %1: %2").arg(path, f.errorString());
-    return false;
-  }
-  QTextStream out(&f);
-  out.setRealNumberPrecision(10);
-  out << "episode,steps,return,reached_goal,end_lon,end_lat\n";
-  for (const EpisodeStats& e : episodes)
-    out << e.episode << ',' << e.steps << ',' << e.ret << ',' << (e.reachedGoal ? 1 : 0) << ','
-        << e.end.lon << ',' << e.end.lat << '\n';
-  out.flush();
-  if (f.error() != QFile::NoError) {
-    if (error) *error = QStringLiteral("could not write %1: %2").arg(path, f.errorString());
+                           QString* error, int optimalSteps) {
+  try {
+    writeEpisodesCsv(std::filesystem::path(path.toStdString()), episodes, optimalSteps);
+  } catch (const std::exception& e) {
+    if (error) *error = QString::fromStdString(e.what());
     return false;
   }
   return true;

@@ -29,9 +29,11 @@ namespace ui {
 bool savePlot(QCustomPlot* plot, const QString& path, QString* error, int width = 0,
               int height = 0, double scale = 1.0);
 
-// episode,steps,return,reached_goal,end_lon,end_lat (the columns of a run's episodes.csv).
+// The run's episodes.csv, written by the same code as `oceanrl train` (io/RunFolder.h):
+// episode,steps,return,reached_goal,end_lon,end_lat,optimality_gap. The gap column is
+// steps / optimalSteps for episodes that reach the goal, empty when optimalSteps <= 0.
 bool writeLearningCurveCsv(const std::vector<EpisodeStats>& episodes, const QString& path,
-                           QString* error);
+                           QString* error, int optimalSteps = -1);
 
 // Makes sure a QApplication exists for offscreen drawing: if none does, sets
 // QT_QPA_PLATFORM=offscreen (unless the variable is already set) and creates one that lives

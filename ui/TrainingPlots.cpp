@@ -49,6 +49,11 @@ LearningCurve::LearningCurve(QCustomPlot* plot, const QString& title, const QStr
   avg_->setName(QObject::tr("moving average (%1)").arg(window));
   // One pixel wide: a wider antialiased pen on a jagged line costs ~50x more per redraw.
   avg_->setPen(QPen(color.darker(150), 1.0));
+  // Two points across the x range, moved with it; a graph so the legend names it.
+  ref_ = plot->addGraph();
+  ref_->setPen(QPen(QColor(20, 20, 20), 1.5, Qt::DashLine));
+  ref_->setVisible(false);
+  ref_->removeFromLegend();
   plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
   QObject::connect(plot, &QCustomPlot::mousePress, plot, [this](QMouseEvent*) { autoRange = false; });
   QObject::connect(plot, &QCustomPlot::mouseWheel, plot, [this](QWheelEvent*) { autoRange = false; });
@@ -68,6 +73,27 @@ void LearningCurve::setExpectedEpisodes(int n) {
     ma_ = MovingAverage(window);
     avg_->setName(QObject::tr("moving average (%1)").arg(window));
   }
+}
+
+void LearningCurve::setReference(double value, const QString& label) {
+  reference_ = value;
+  hasReference_ = true;
+  ref_->setName(label);
+  ref_->setVisible(true);
+  if (!plot_->legend->hasItemWithPlottable(ref_)) ref_->addToLegend();
+  placeReference(std::max({last_, static_cast<double>(expected_), 1.0}) * 1.01);
+}
+
+void LearningCurve::clearReference() {
+  hasReference_ = false;
+  ref_->data()->clear();
+  ref_->setVisible(false);
+  ref_->removeFromLegend();
+}
+
+void LearningCurve::placeReference(double xMax) {
+  if (!hasReference_) return;
+  ref_->setData(QVector<double>{0.0, xMax}, QVector<double>{reference_, reference_}, true);
 }
 
 void LearningCurve::clear() {
@@ -98,12 +124,20 @@ void LearningCurve::updateRanges() {
   if (!autoRange) return;
   const double xMax = std::max({last_, static_cast<double>(expected_), 1.0});
   plot_->xAxis->setRange(0.0, xMax * 1.01);
+  placeReference(xMax * 1.01);
+  double lo = lo_, hi = hi_;
   if (!any_) {
-    plot_->yAxis->setRange(0.0, 1.0);
-    return;
+    if (!hasReference_) {
+      plot_->yAxis->setRange(0.0, 1.0);
+      return;
+    }
+    lo = hi = reference_;
+  } else if (hasReference_) {
+    lo = std::min(lo, reference_);
+    hi = std::max(hi, reference_);
   }
-  const double pad = std::max(1e-9, (hi_ - lo_) * 0.05);
-  plot_->yAxis->setRange(lo_ - pad, hi_ + (hi_ > lo_ ? pad : 1.0));
+  const double pad = std::max(1e-9, (hi - lo) * 0.05);
+  plot_->yAxis->setRange(lo - pad, hi + (hi > lo ? pad : 1.0));
 }
 
 TrainingPlots::TrainingPlots(QWidget* parent)
@@ -134,6 +168,17 @@ void TrainingPlots::append(const std::vector<EpisodeStats>& episodes) {
     steps_.append(e.episode, e.steps);
     return_.append(e.episode, e.ret);
   }
+}
+
+void TrainingPlots::setOptimalSteps(int steps) {
+  if (steps > 0)
+    steps_.setReference(steps, tr("time-optimal (%1 steps)").arg(steps));
+  else
+    steps_.clearReference();
+}
+
+int TrainingPlots::optimalSteps() const {
+  return steps_.hasReference() ? static_cast<int>(steps_.referenceValue()) : -1;
 }
 
 void TrainingPlots::replot() {

@@ -38,6 +38,13 @@ class LearningCurve {
   // every point). Call before appending.
   void setExpectedEpisodes(int n);
   void updateRanges();  // fit the axes to the data (unless the user zoomed)
+  // A dashed horizontal reference line at `value` named `label` in the legend (kept by
+  // clear()); the fitted y range includes it. clearReference() removes it.
+  void setReference(double value, const QString& label);
+  void clearReference();
+  bool hasReference() const { return hasReference_; }
+  double referenceValue() const { return reference_; }
+  QCPGraph* referenceGraph() const { return ref_; }
   QCustomPlot* plot() const { return plot_; }
   QCPGraph* raw() const { return raw_; }
   QCPGraph* average() const { return avg_; }
@@ -47,7 +54,11 @@ class LearningCurve {
   QCustomPlot* plot_;
   QCPGraph* raw_;
   QCPGraph* avg_;
+  QCPGraph* ref_;
   MovingAverage ma_;
+  double reference_ = 0.0;
+  bool hasReference_ = false;
+  void placeReference(double xMax);
   double lo_ = 0.0, hi_ = 0.0, last_ = 0.0;
   bool any_ = false;
   int expected_ = 0;
@@ -55,7 +66,8 @@ class LearningCurve {
   long count_ = 0;
 };
 
-// The two live plots of the paper: steps per episode and return per episode.
+// The two live plots of the paper: steps per episode and return per episode, the steps plot
+// with the time-optimal step count of the mission as a dashed line when it is known.
 // Threading: GUI thread only; fed with copies of EpisodeStats from TrainingSnapshot.
 class TrainingPlots : public QWidget {
   Q_OBJECT
@@ -67,6 +79,9 @@ class TrainingPlots : public QWidget {
   void setExpectedEpisodes(int n);
   void append(const std::vector<EpisodeStats>& episodes);
   void replot();  // fit ranges and redraw now
+  // The time-optimal decision steps of the mission; <= 0 removes the line.
+  void setOptimalSteps(int steps);
+  int optimalSteps() const;
 
   QCustomPlot* stepsPlot() const { return steps_.plot(); }
   QCustomPlot* returnPlot() const { return return_.plot(); }

@@ -6,6 +6,8 @@
 #include <limits>
 #include <thread>
 
+#include "io/PolicyFile.h"
+
 namespace oceanrl::ui {
 namespace {
 
@@ -26,9 +28,40 @@ struct TypeRegistration {
 }  // namespace
 
 TrainingWorker::TrainingWorker(std::shared_ptr<const FlowField> field, const RunSettings& settings,
-                               QObject* parent)
-    : QObject(parent), field_(std::move(field)), settings_(settings) {
+                               std::vector<double> initialWeights, QObject* parent)
+    : QObject(parent),
+      field_(std::move(field)),
+      settings_(settings),
+      initialWeights_(std::move(initialWeights)) {
   static const TypeRegistration registration;
+}
+
+TrainingWorker::~TrainingWorker() = default;
+
+void TrainingWorker::requestPolicySave(const QString& path) {
+  {
+    std::lock_guard<std::mutex> lock(saveMutex_);
+    savePath_ = path;
+  }
+  saveWanted_.store(true);
+}
+
+void TrainingWorker::savePolicyIfAsked() {
+  if (!saveWanted_.exchange(false)) return;
+  QString path;
+  {
+    std::lock_guard<std::mutex> lock(saveMutex_);
+    path = savePath_;
+  }
+  QString error;
+  try {
+    writePolicyFile(path.toStdString(), *trainer_,
+                    "oceanrl app: " + std::to_string(trainer_->episodesDone()) +
+                        " episodes trained on " + field_->origin().path);
+  } catch (const std::exception& e) {
+    error = QString::fromStdString(e.what());
+  }
+  emit policySaved(path, error);
 }
 
 PolicyOverlay TrainingWorker::sampleOverlay(const Trainer& trainer, int maxCells,
@@ -85,10 +118,19 @@ PolicyOverlay TrainingWorker::sampleOverlay(const Trainer& trainer, int maxCells
 }
 
 void TrainingWorker::run() {
-  std::unique_ptr<Trainer> trainer;
+  std::unique_ptr<Trainer>& trainer = trainer_;  // savePolicyIfAsked() reads it too
+  trainer.reset();
   try {
     trainer = std::make_unique<Trainer>(field_, settings_);
+    if (!initialWeights_.empty()) {
+      if (static_cast<int>(initialWeights_.size()) != trainer->learner().numWeights())
+        throw SettingsError("the policy has " + std::to_string(initialWeights_.size()) +
+                            " weights, this run's tile coder needs " +
+                            std::to_string(trainer->learner().numWeights()));
+      trainer->learner().setWeights(initialWeights_);
+    }
   } catch (const std::exception& e) {
+    trainer.reset();
     emit failed(QString::fromStdString(e.what()));
     emit finished(false);
     return;
@@ -140,11 +182,14 @@ void TrainingWorker::run() {
       emitSnapshot(now, true);
       trainedSeconds = elapsedTraining(now);
       emit paused(trainer->episodesDone());
-      while (paused_.load() && !stop_.load())
+      while (paused_.load() && !stop_.load()) {
+        savePolicyIfAsked();
         std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      }
       segmentStart = Clock::now();
       continue;
     }
+    if (saveWanted_.load(std::memory_order_relaxed)) savePolicyIfAsked();
     const bool record = recordNext && pathsWanted_.load(std::memory_order_relaxed);
     const EpisodeStats stats = trainer->runEpisode(record ? &path : nullptr);
     if (record) {
@@ -171,6 +216,7 @@ void TrainingWorker::run() {
   emitSnapshot(Clock::now(), true);
   emit overlay(sampleOverlay(*trainer));
   emit greedyPath(trainer->greedyRollout());
+  savePolicyIfAsked();
   emit finished(completed);
 }
 

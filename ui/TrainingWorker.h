@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <vector>
 
 #include "ocean/FlowField.h"
@@ -49,15 +50,23 @@ struct PolicyOverlay {
 // Threading contract: construct on the GUI thread, then moveToThread() a QThread and connect
 // QThread::started to run(). run() creates the Trainer on the worker thread and loops
 // runEpisode() without returning to the event loop, so the control methods requestPause(),
-// requestResume(), requestStop(), setOverlaysWanted() and acknowledgeSnapshot() are plain
-// methods on std::atomic flags, callable from any thread, not slots. All signals carry value
-// types and reach the GUI through queued connections. The FlowField is shared read-only.
+// requestResume(), requestStop(), setOverlaysWanted(), acknowledgeSnapshot() and
+// requestPolicySave() are plain methods on std::atomic flags (and a mutex for the file
+// name), callable from any thread, not slots. All signals carry value types and reach the
+// GUI through queued connections. The FlowField is shared read-only.
+//
+// The Trainer belongs to the worker thread while run() runs (policy files asked for with
+// requestPolicySave() are written there, between episodes or while paused). Once run() has
+// returned and the thread has been joined, takeTrainer() hands it to the caller's thread.
 class TrainingWorker : public QObject {
   Q_OBJECT
 
  public:
+  // `initialWeights` (empty = a fresh learner) seed the Trainer's learner, as
+  // `oceanrl train --init-policy`; their count must match the settings' tile coder.
   TrainingWorker(std::shared_ptr<const FlowField> field, const RunSettings& settings,
-                 QObject* parent = nullptr);
+                 std::vector<double> initialWeights = {}, QObject* parent = nullptr);
+  ~TrainingWorker() override;
 
   // Snapshot period in milliseconds (default 33, i.e. ~30 updates per second).
   void setSnapshotIntervalMs(int ms) { intervalMs_.store(ms); }
@@ -71,6 +80,12 @@ class TrainingWorker : public QObject {
   void requestResume() { paused_.store(false); }
   void requestStop() { stop_.store(true); }
   bool isPaused() const { return paused_.load(); }
+  // Writes the learner as it is now to `path` (policy.nc, io/PolicyFile.h) on the worker
+  // thread before the next episode (or while paused); policySaved() reports the outcome.
+  void requestPolicySave(const QString& path);
+
+  // After finished() and QThread::wait(): the trained Trainer (null if it failed to start).
+  std::unique_ptr<Trainer> takeTrainer() { return std::move(trainer_); }
   // The GUI calls this after handling a snapshot; at most two are in flight, the worker
   // keeps accumulating episodes meanwhile, so a slow GUI never slows training.
   void acknowledgeSnapshot() { inFlight_.fetch_sub(1); }
@@ -90,11 +105,19 @@ class TrainingWorker : public QObject {
   // After the last episode (or a stop): the greedy rollout of the learned policy.
   void greedyPath(const oceanrl::RolloutResult& r);
   void failed(const QString& message);
+  // A requestPolicySave() was handled: `error` is empty on success.
+  void policySaved(const QString& path, const QString& error);
   void finished(bool completed);  // completed = all episodes ran
 
  private:
   std::shared_ptr<const FlowField> field_;
   RunSettings settings_;
+  std::vector<double> initialWeights_;
+  std::unique_ptr<Trainer> trainer_;
+  void savePolicyIfAsked();
+  std::mutex saveMutex_;
+  QString savePath_;                 // guarded by saveMutex_
+  std::atomic<bool> saveWanted_{false};
   std::atomic<int> intervalMs_{33};
   std::atomic<int> overlayIntervalMs_{400};
   std::atomic<bool> pathsWanted_{true};

@@ -241,7 +241,9 @@ TEST_F(MainWindowTest, ExportsMapAndPlotsAsPngSvgPdfAndTheCurveAsCsv) {
   ASSERT_TRUE(f.open(QIODevice::ReadOnly | QIODevice::Text));
   const QStringList lines = QString::fromUtf8(f.readAll()).trimmed().split('\n');
   ASSERT_EQ(lines.size(), 16);
-  EXPECT_EQ(lines[0], "episode,steps,return,reached_goal,end_lon,end_lat");
+  // The core's episodes.csv, as `oceanrl train` writes it, with the optimality gap column.
+  EXPECT_EQ(lines[0], "episode,steps,return,reached_goal,end_lon,end_lat,optimality_gap");
+  EXPECT_EQ(lines[1].count(','), 6);
   EXPECT_TRUE(lines[1].startsWith(QStringLiteral("1,%1,").arg(window->history()[0].steps)));
 
   // The run-folder reader used by `oceanrl render` reads it back.

@@ -1,0 +1,235 @@
+// The time-optimal baseline and policy files in the app: the plan for the bundled SCB
+// mission drawn on the map and on the steps plot (compared with a direct core call), the
+// optimality gap at the end of training, and Save policy -> Load policy giving the trained
+// greedy path bit for bit; a damaged policy file is refused and changes nothing.
+#include <gtest/gtest.h>
+
+#include <QAction>
+#include <QFile>
+#include <QSignalSpy>
+#include <QSlider>
+#include <QSpinBox>
+#include <QTemporaryDir>
+
+#include "MainWindow.h"
+#include "MapView.h"
+#include "TrainingPanel.h"
+#include "TrainingPlots.h"
+#include "UiTestSupport.h"
+#include "io/PolicyFile.h"
+#include "plan/OptimalPlanner.h"
+#include "sim/Environment.h"
+
+namespace oceanrl::ui {
+namespace {
+
+class AppBaselineTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    window = std::make_unique<MainWindow>();
+    window->setQuietErrors(true);
+    window->resize(1400, 900);
+    ASSERT_TRUE(window->openFile(QString::fromStdString(test::bundledPath())))
+        << window->lastError().toStdString();
+    window->show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(window.get()));
+    ASSERT_TRUE(waitForBaseline());
+  }
+  void TearDown() override { window.reset(); }
+
+  bool waitForBaseline() {
+    return test::waitFor([&] { return !window->baselinePending() && window->baseline(); });
+  }
+  bool train(int episodes, int maxSteps = 400) {
+    window->panel()->episodesBox()->setValue(episodes);
+    window->panel()->maxStepsBox()->setValue(maxSteps);
+    QSignalSpy done(window.get(), &MainWindow::trainingFinished);
+    if (!window->startTraining()) return false;
+    return (done.count() == 1 || done.wait(30000)) && waitForBaseline();
+  }
+  RunSettings windowSettings() const {
+    RunSettings s = window->panel()->settings();
+    s.mission = window->mission();
+    s.data.timeIndex = window->timeSlider()->value();
+    return s;
+  }
+
+  std::unique_ptr<MainWindow> window;
+};
+
+TEST_F(AppBaselineTest, OptimalPathOfTheBundledMissionIsDrawnOnTheMapAndTheStepsPlot) {
+  const Environment env(window->field(), windowSettings());
+  const OptimalPath direct = planTimeOptimal(env, PlannerOptions{});
+  ASSERT_TRUE(direct.reachable);
+  const int steps = optimalSteps(direct.travelTime, windowSettings().vehicle.dt);
+  ASSERT_GT(steps, 0);
+
+  const OptimalBaseline& b = *window->baseline();
+  EXPECT_TRUE(b.reachable);
+  EXPECT_DOUBLE_EQ(b.travelTime, direct.travelTime);
+  EXPECT_EQ(b.steps, steps);
+  // The map layer holds every point of the plan, in lon/lat.
+  const QCPCurve* layer = window->map()->optimalPathCurve();
+  ASSERT_EQ(layer->dataCount(), static_cast<int>(direct.path.size()));
+  for (int k = 0; k < layer->dataCount(); ++k) {
+    EXPECT_DOUBLE_EQ(layer->data()->at(k)->key, direct.path[k].lon);
+    EXPECT_DOUBLE_EQ(layer->data()->at(k)->value, direct.path[k].lat);
+  }
+  EXPECT_TRUE(layer->visible());
+  EXPECT_TRUE(window->map()->legend->hasItemWithPlottable(layer));
+  // The steps plot: a dashed horizontal line at the optimal step count, named in the legend.
+  EXPECT_EQ(window->plots()->optimalSteps(), steps);
+  const QCPGraph* line = window->plots()->stepsCurve().referenceGraph();
+  ASSERT_EQ(line->dataCount(), 2);
+  EXPECT_DOUBLE_EQ(line->data()->at(0)->value, steps);
+  EXPECT_DOUBLE_EQ(line->data()->at(1)->value, steps);
+  EXPECT_EQ(line->pen().style(), Qt::DashLine);
+  EXPECT_TRUE(window->plots()->stepsPlot()->legend->hasItemWithPlottable(line));
+  EXPECT_TRUE(window->resultText().contains(QString::number(steps)))
+      << window->resultText().toStdString();
+
+  // The toggle hides the layer; a new goal plans again.
+  window->optimalPathAction()->setChecked(false);
+  EXPECT_FALSE(layer->visible());
+  window->optimalPathAction()->setChecked(true);
+  ASSERT_TRUE(window->setGoal({-118.25, 33.50}));
+  EXPECT_TRUE(window->baselinePending());
+  ASSERT_TRUE(waitForBaseline());
+  EXPECT_NE(window->baseline()->travelTime, direct.travelTime);
+}
+
+TEST_F(AppBaselineTest, TrainingEndShowsTheOptimalityGap) {
+  ASSERT_TRUE(train(40));
+  ASSERT_TRUE(window->lastGreedy());
+  const RolloutResult& g = *window->lastGreedy();
+  const int best = window->baseline()->steps;
+  if (g.reachedGoal) {
+    ASSERT_TRUE(window->optimalityGap());
+    EXPECT_DOUBLE_EQ(*window->optimalityGap(), static_cast<double>(g.steps) / best);
+    EXPECT_TRUE(window->resultText().contains("Optimality gap: " +
+                                              QString::number(*window->optimalityGap(), 'f', 3)));
+  } else {
+    EXPECT_FALSE(window->optimalityGap());
+    EXPECT_TRUE(window->resultText().contains("Optimality gap: n/a"));
+  }
+  // A greedy path that misses the goal (1 episode, 30 steps) gives n/a.
+  ASSERT_TRUE(train(1, 30));
+  ASSERT_FALSE(window->lastGreedy()->reachedGoal);
+  EXPECT_FALSE(window->optimalityGap());
+  EXPECT_TRUE(window->resultText().contains("Optimality gap: n/a"))
+      << window->resultText().toStdString();
+}
+
+TEST_F(AppBaselineTest, SavedPolicyLoadsBackToTheSameGreedyPathAndContinuesTraining) {
+  window->panel()->seedBox()->setValue(5);
+  ASSERT_TRUE(train(60));
+  const RolloutResult trained = *window->lastGreedy();
+  // The trainer that saved it, headless, gives the same path too.
+  Trainer headless(window->field(), [&] {
+    RunSettings s = windowSettings();
+    s.data.path = window->currentFile().toStdString();
+    return s;
+  }());
+  for (int k = 0; k < 60; ++k) headless.runEpisode();
+  const RolloutResult reference = headless.greedyRollout();
+  ASSERT_EQ(reference.path.size(), trained.path.size());
+
+  QTemporaryDir dir;
+  const QString file = dir.filePath("policy.nc");
+  QString error;
+  ASSERT_TRUE(window->savePolicy(file, &error)) << error.toStdString();
+  ASSERT_GT(QFileInfo(file).size(), 1000);
+
+  // A fresh window (other settings, other mission) loads it.
+  window.reset();
+  window = std::make_unique<MainWindow>();
+  window->setQuietErrors(true);
+  ASSERT_TRUE(window->openFile(QString::fromStdString(test::bundledPath())));
+  window->panel()->seedBox()->setValue(99);
+  ASSERT_TRUE(window->setStart({-118.60, 33.30}));
+  ASSERT_TRUE(window->loadPolicy(file)) << window->lastError().toStdString();
+  EXPECT_EQ(window->panel()->settings().learner.seed, 5u);
+  EXPECT_DOUBLE_EQ(window->mission().start.lon, MissionSettings{}.start.lon);
+  ASSERT_TRUE(window->lastGreedy());
+  const RolloutResult& replay = *window->lastGreedy();
+  EXPECT_EQ(replay.steps, trained.steps);
+  EXPECT_EQ(replay.reachedGoal, trained.reachedGoal);
+  EXPECT_DOUBLE_EQ(replay.travelTime, trained.travelTime);
+  ASSERT_EQ(replay.path.size(), trained.path.size());
+  const QCPCurve* layer = window->map()->greedyPathCurve();
+  ASSERT_EQ(layer->dataCount(), static_cast<int>(trained.path.size()));
+  for (size_t k = 0; k < trained.path.size(); ++k) {
+    ASSERT_EQ(replay.path[k].x, trained.path[k].x) << k;  // bit for bit
+    ASSERT_EQ(replay.path[k].y, trained.path[k].y) << k;
+    ASSERT_EQ(replay.path[k].action, reference.path[k].action) << k;
+    ASSERT_EQ(layer->data()->at(static_cast<int>(k))->key, trained.path[k].position.lon);
+  }
+  EXPECT_TRUE(window->resultText().contains(QString::number(trained.steps)));
+
+  // Start continues from the policy: the first episode is the headless trainer's with the
+  // same weights.
+  ASSERT_TRUE(window->continuesFromPolicy());
+  window->panel()->episodesBox()->setValue(1);
+  QSignalSpy done(window.get(), &MainWindow::trainingFinished);
+  ASSERT_TRUE(window->startTraining());
+  ASSERT_TRUE(done.count() == 1 || done.wait(20000));
+  ASSERT_EQ(window->history().size(), 1u);
+  RunSettings s = window->loadedPolicy()->settings;
+  s.learner.episodes = 1;
+  Trainer seeded(window->field(), s);
+  seeded.learner().setWeights(window->loadedPolicy()->weights);
+  const EpisodeStats first = seeded.runEpisode();
+  EXPECT_EQ(window->history()[0].steps, first.steps);
+  EXPECT_DOUBLE_EQ(window->history()[0].ret, first.ret);
+  Trainer fresh(window->field(), s);
+  EXPECT_NE(fresh.runEpisode().steps, first.steps);  // so the weights did matter
+}
+
+TEST_F(AppBaselineTest, ADamagedPolicyIsRefusedAndChangesNothing) {
+  ASSERT_TRUE(train(20));
+  QTemporaryDir dir;
+  const QString good = dir.filePath("policy.nc");
+  ASSERT_TRUE(window->savePolicy(good));
+  QFile in(good);
+  ASSERT_TRUE(in.open(QIODevice::ReadOnly));
+  const QByteArray bytes = in.readAll();
+  const QString truncated = dir.filePath("truncated.nc");
+  QFile out(truncated);
+  ASSERT_TRUE(out.open(QIODevice::WriteOnly));
+  out.write(bytes.left(bytes.size() / 3));
+  out.close();
+  const QString text = dir.filePath("text.nc");
+  QFile t(text);
+  ASSERT_TRUE(t.open(QIODevice::WriteOnly));
+  t.write("not a policy at all");
+  t.close();
+
+  const MissionSettings mission = window->mission();
+  const RunSettings settings = window->panel()->settings();
+  const RolloutResult greedy = *window->lastGreedy();
+  const int greedyPoints = window->map()->greedyPathCurve()->dataCount();
+  for (const QString& bad : {truncated, text, dir.filePath("missing.nc")}) {
+    window->setQuietErrors(true);
+    EXPECT_FALSE(window->loadPolicy(bad)) << bad.toStdString();
+    EXPECT_TRUE(window->lastError().contains(QFileInfo(bad).fileName()))
+        << window->lastError().toStdString();
+    EXPECT_EQ(window->loadedPolicy(), nullptr);
+    EXPECT_DOUBLE_EQ(window->mission().start.lon, mission.start.lon);
+    EXPECT_DOUBLE_EQ(window->mission().goal.lat, mission.goal.lat);
+    EXPECT_EQ(window->panel()->settings().learner.seed, settings.learner.seed);
+    EXPECT_EQ(window->panel()->settings().learner.episodes, settings.learner.episodes);
+    ASSERT_TRUE(window->lastGreedy());
+    EXPECT_EQ(window->lastGreedy()->steps, greedy.steps);
+    EXPECT_EQ(window->map()->greedyPathCurve()->dataCount(), greedyPoints);
+    EXPECT_EQ(window->history().size(), 20u);
+  }
+  // Nothing to save in a fresh window.
+  MainWindow fresh;
+  fresh.setQuietErrors(true);
+  QString error;
+  EXPECT_FALSE(fresh.savePolicy(dir.filePath("none.nc"), &error));
+  EXPECT_TRUE(error.contains("train")) << error.toStdString();
+}
+
+}  // namespace
+}  // namespace oceanrl::ui

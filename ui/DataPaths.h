@@ -1,0 +1,25 @@
+#pragma once
+
+#include <QString>
+#include <QStringList>
+
+namespace oceanrl::ui {
+
+// Where the app looks for bundled files, in order: next to the executable, the install's
+// share/oceanrl, up to four folders above the executable (a build tree), the source tree
+// and the current directory. Threading: any thread once the QCoreApplication exists.
+QStringList dataDirectories();    // .../data
+QStringList presetDirectories();  // .../resources/sweeps and share/oceanrl/sweeps
+
+// The first data directory holding a file named `fileName`; empty if none does.
+QString findDataFile(const QString& fileName);
+
+// A data path of a config or study: as given when it exists, else relative to `baseDir`
+// (the study file's folder), else the bundled file of the same name; as given otherwise
+// (the reader then reports the missing file by the name the user wrote).
+QString resolveDataFile(const QString& path, const QString& baseDir);
+
+// The bundled sweep studies (*.json in presetDirectories(), first of each name wins).
+QStringList bundledPresets();
+
+}  // namespace oceanrl::ui
