@@ -133,12 +133,11 @@ ExperimentsPanel::ExperimentsPanel(QWidget* parent) : QWidget(parent) {
       tr("Optimality gap: greedy steps / time-optimal steps (n/a when the greedy path misses the "
          "goal)"));
 
+  // Three columns: the study and its controls, the table of runs, the curves.
   auto* left = new QWidget;
-  auto* leftLayout = new QVBoxLayout(left);
-  leftLayout->setContentsMargins(0, 0, 0, 0);
-  leftLayout->addLayout(form);
-  leftLayout->addWidget(table_, 1);
-
+  left->setLayout(form);
+  left->setMinimumWidth(380);
+  left->setMaximumWidth(520);
   panelBox_ = new QComboBox;
   panelBox_->setToolTip(tr("Which condition and parameter the plot shows"));
   curves_ = new QCustomPlot;
@@ -155,9 +154,11 @@ ExperimentsPanel::ExperimentsPanel(QWidget* parent) : QWidget(parent) {
 
   auto* split = new QSplitter(Qt::Horizontal);
   split->addWidget(left);
+  split->addWidget(table_);
   split->addWidget(right);
-  split->setStretchFactor(0, 3);
-  split->setStretchFactor(1, 2);
+  split->setStretchFactor(0, 0);
+  split->setStretchFactor(1, 3);
+  split->setStretchFactor(2, 2);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
   layout->addWidget(split);
