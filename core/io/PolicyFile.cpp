@@ -73,6 +73,7 @@ void writePolicyFile(const fs::path& file, const Trainer& trainer, const std::st
   nlohmann::json config = settingsToJson(s);
   config["version"] = 1;
   try {
+    const auto netcdfLock = lockNetcdf();
     NcFile nc(file.string(), NcFile::replace, NcFile::nc4);
     nc.putAtt("Conventions", "CF-1.8");
     nc.putAtt("title", "oceanrl SARSA(lambda) AUV navigation policy");
@@ -247,6 +248,7 @@ NcVar requireVariable(const NcFile& nc, const std::string& name, const std::stri
 }  // namespace
 
 PolicyData readPolicyFile(const std::string& path) {
+  const auto netcdfLock = lockNetcdf();
   std::unique_ptr<NcFile> nc = openNetcdf(path);
   PolicyData p;
   try {

@@ -100,6 +100,7 @@ bool looksLikeTime(const netCDF::NcFile& file, const std::string& dimName) {
 }  // namespace
 
 GridReader::GridReader(const std::string& path) : path_(path) {
+  const auto netcdfLock = lockNetcdf();
   auto file = openNetcdf(path);
   info_.path = path;
   info_.family = "regular grid";
@@ -263,6 +264,7 @@ NativeSlice GridReader::readNative(const SliceRequest& request) const {
     throw DataError(path_ + ": depth " + detail::verticalLabel(request) +
                     " is below the deepest level (" + std::to_string(depths_.back()) + " m)");
   const auto timeIndices = detail::selectTimes(request, nt_, path_);
+  const auto netcdfLock = lockNetcdf();
   auto file = openNetcdf(path_);
   try {
     const netCDF::NcVar u = file->getVar(uName_), v = file->getVar(vName_);

@@ -46,6 +46,11 @@ void checkClassicFileComplete(const netCDF::NcFile& file, const std::string& pat
 
 }  // namespace
 
+std::unique_lock<std::recursive_mutex> lockNetcdf() {
+  static std::recursive_mutex mutex;
+  return std::unique_lock<std::recursive_mutex>(mutex);
+}
+
 std::unique_ptr<netCDF::NcFile> openNetcdf(const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code ec;

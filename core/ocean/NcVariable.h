@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <mutex>
 #include <netcdf>
 #include <optional>
 #include <string>
@@ -13,6 +14,12 @@ namespace oceanrl {
 
 // Opens `path` read-only; DataError for a missing, non-NetCDF or damaged file.
 std::unique_ptr<netCDF::NcFile> openNetcdf(const std::string& path);
+
+// netCDF-C and Debian's HDF5 are not thread-safe: every use of a file (open, reads or
+// writes, close) holds this process-wide lock, so sweeps and the app's worker threads can
+// load fields and write policies concurrently. Declare the lock before the NcFile so the
+// file closes under it.
+std::unique_lock<std::recursive_mutex> lockNetcdf();
 
 // The variable with the first matching name, else the first whose standard_name matches.
 std::optional<netCDF::NcVar> findVariable(const netCDF::NcFile& file,

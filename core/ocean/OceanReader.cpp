@@ -9,6 +9,7 @@ namespace oceanrl {
 std::unique_ptr<OceanReader> openOceanFile(const std::string& path) {
   bool roms = false;
   {
+    const auto netcdfLock = lockNetcdf();
     auto file = openNetcdf(path);
     try {
       roms = hasDimension(*file, "xi_rho") && hasDimension(*file, "eta_rho") &&

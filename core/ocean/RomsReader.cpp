@@ -24,6 +24,7 @@ size_t dimSize(const netCDF::NcFile& file, const std::string& name) {
 }  // namespace
 
 RomsReader::RomsReader(const std::string& path) : path_(path) {
+  const auto netcdfLock = lockNetcdf();
   auto file = openNetcdf(path);
   info_.path = path;
   info_.family = "ROMS native (C-grid)";
@@ -262,6 +263,7 @@ NativeSlice RomsReader::readNative(const SliceRequest& request) const {
       throw DataError(path_ + ": depth must be positive down (metres)");
   }
   const auto timeIndices = detail::selectTimes(request, nt_, path_);
+  const auto netcdfLock = lockNetcdf();
   auto file = openNetcdf(path_);
   try {
     const netCDF::NcVar u = file->getVar(uName_), v = file->getVar(vName_);
