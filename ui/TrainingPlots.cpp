@@ -131,7 +131,9 @@ void LearningCurve::updateRanges() {
       plot_->yAxis->setRange(0.0, 1.0);
       return;
     }
-    lo = hi = reference_;
+    // Before the first episode: the reference line in the lower half of a range from zero.
+    lo = std::min(0.0, reference_);
+    hi = std::max(0.0, 2.0 * reference_);
   } else if (hasReference_) {
     lo = std::min(lo, reference_);
     hi = std::max(hi, reference_);
