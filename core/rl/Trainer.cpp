@@ -57,7 +57,9 @@ void Trainer::applySchedule() {
 }
 
 EpisodeStats Trainer::runEpisode(std::vector<PathPoint>* path) {
-  int f[kMaxTilings], f2[kMaxTilings];
+  int bufferA[kMaxTilings], bufferB[kMaxTilings];
+  int* f = bufferA;   // features of s
+  int* f2 = bufferB;  // features of s'
   double q[kNumActions];
   applySchedule();
   env_.reset();
@@ -87,7 +89,7 @@ EpisodeStats Trainer::runEpisode(std::vector<PathPoint>* path) {
     const int a2 = chooseAction(q);
     learner_.update(f, a, out.reward, q[a2]);
     if (stats.steps >= maxSteps_) break;
-    std::copy(f2, f2 + coder_.numTilings(), f);
+    std::swap(f, f2);
     a = a2;
   }
   learner_.resetTraces();
