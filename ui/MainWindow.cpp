@@ -496,41 +496,27 @@ void MainWindow::updateResultText() {
   panel_->setResultText(resultText_);
 }
 
-bool MainWindow::setStart(LonLat p) {
-  if (isTraining()) {
-    showStatus(tr("Stop training to change the mission"));
-    return false;
-  }
-  const QString why = landCheck(p);
-  if (!why.isEmpty()) {
-    lastError_ = tr("Start refused: %1").arg(why);
-    showStatus(lastError_);
-    applyMission(mission_);
-    return false;
-  }
-  MissionSettings m = mission_;
-  m.start = p;
-  applyMission(m);
-  showStatus(tr("Start set to %1").arg(lonLatText(p)));
-  return true;
-}
+bool MainWindow::setStart(LonLat p) { return setMissionPoint(true, p); }
 
-bool MainWindow::setGoal(LonLat p) {
+bool MainWindow::setGoal(LonLat p) { return setMissionPoint(false, p); }
+
+bool MainWindow::setMissionPoint(bool start, LonLat p) {
   if (isTraining()) {
     showStatus(tr("Stop training to change the mission"));
     return false;
   }
+  const QString what = start ? tr("Start") : tr("Goal");
   const QString why = landCheck(p);
   if (!why.isEmpty()) {
-    lastError_ = tr("Goal refused: %1").arg(why);
+    lastError_ = tr("%1 refused: %2").arg(what, why);
     showStatus(lastError_);
     applyMission(mission_);
     return false;
   }
   MissionSettings m = mission_;
-  m.goal = p;
+  (start ? m.start : m.goal) = p;
   applyMission(m);
-  showStatus(tr("Goal set to %1").arg(lonLatText(p)));
+  showStatus(tr("%1 set to %2").arg(what, lonLatText(p)));
   return true;
 }
 

@@ -137,6 +137,8 @@ class MainWindow : public QMainWindow {
   void dropEvent(QDropEvent* event) override;
 
  private:
+  // setStart / setGoal: refused during training or on land (status-bar message).
+  bool setMissionPoint(bool start, LonLat p);
   void buildActions();
   void buildLayout();
   void showError(const QString& title, const QString& text);
