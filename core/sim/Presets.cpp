@@ -8,7 +8,7 @@ const std::vector<Preset>& presets() {
        "Padrao et al.: 2000 episodes, epsilon 0.15, alpha 0.7, lambda 0.9, 8 tilings of 8x8"},
       {"best",
        "near time-optimal: 8 tilings of 40x40, gamma 0.99, optimistic q = 100, epsilon 0.1 -> 0 "
-       "and alpha 0.3 -> 0.02 over 30000 episodes"}};
+       "and alpha 0.4 -> 0.02 over 30000 episodes"}};
   return k;
 }
 
@@ -28,7 +28,7 @@ bool applyPreset(const std::string& name, RunSettings* s) {
     l.initialValue = 100.0;
     l.epsilon = 0.1;
     l.epsilonFinal = 0.0;
-    l.alpha = 0.3;
+    l.alpha = 0.4;
     l.alphaFinal = 0.02;
     return true;
   }
