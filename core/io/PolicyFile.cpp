@@ -367,19 +367,6 @@ RolloutResult greedyRolloutOfPolicy(const PolicyData& policy,
                          field.projection().lat0() == policy.projectionLat0;
   const int maxSteps = settings.environment.maxSteps;
 
-  auto pointOf = [&](int step, int action) {
-    const AgentState& s = env.state();
-    PathPoint p;
-    p.step = step;
-    p.elapsed = s.elapsed;
-    p.x = s.x;
-    p.y = s.y;
-    p.position = field.projection().toLonLat({s.x, s.y});
-    p.heading = env.heading();
-    p.action = action;
-    p.speedThroughWater = action >= 0 ? env.actionSpeed(action) : 0.0;
-    return p;
-  };
   auto featuresOf = [&](const AgentState& s, int* out) {
     double v[TileCoder::kMaxDims] = {};
     int k = 0;
@@ -399,7 +386,7 @@ RolloutResult greedyRolloutOfPolicy(const PolicyData& policy,
   env.reset();
   RolloutResult r;
   r.path.reserve(static_cast<size_t>(maxSteps) + 1);
-  r.path.push_back(pointOf(0, -1));
+  r.path.push_back(pathPointOf(env, 0, -1));
   int f[Trainer::kMaxTilings];
   double q[SarsaLambda::kLanes];
   while (r.steps < maxSteps) {
@@ -411,7 +398,7 @@ RolloutResult greedyRolloutOfPolicy(const PolicyData& policy,
     const StepOutcome out = env.step(a);
     ++r.steps;
     r.ret += out.reward;
-    r.path.push_back(pointOf(r.steps, a));
+    r.path.push_back(pathPointOf(env, r.steps, a));
     if (out.terminal) {
       r.reachedGoal = out.reachedGoal;
       break;

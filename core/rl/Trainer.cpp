@@ -35,7 +35,7 @@ Trainer::Trainer(std::shared_ptr<const FlowField> field, const RunSettings& sett
   env_.setTrackHeading(tileHeading_);
 }
 
-PathPoint Trainer::pointOf(const Environment& env, int step, int action) const {
+PathPoint pathPointOf(const Environment& env, int step, int action) {
   const AgentState& s = env.state();
   PathPoint p;
   p.step = step;
@@ -67,7 +67,7 @@ EpisodeStats Trainer::runEpisode(std::vector<PathPoint>* path) {
   if (path) {
     path->clear();
     if (path->capacity() < static_cast<size_t>(maxSteps_) + 1) path->reserve(maxSteps_ + 1);
-    path->push_back(pointOf(env_, 0, -1));
+    path->push_back(pathPointOf(env_, 0, -1));
   }
   features(env_.state(), f);
   learner_.actionValues(f, q);
@@ -78,7 +78,7 @@ EpisodeStats Trainer::runEpisode(std::vector<PathPoint>* path) {
     const StepOutcome out = env_.step(a);
     ++stats.steps;
     stats.ret += out.reward;
-    if (path) path->push_back(pointOf(env_, stats.steps, a));
+    if (path) path->push_back(pathPointOf(env_, stats.steps, a));
     if (out.terminal) {
       learner_.updateTerminal(f, a, out.reward);
       stats.reachedGoal = out.reachedGoal;
@@ -114,7 +114,7 @@ RolloutResult Trainer::greedyRollout() const {
   env.reset();
   RolloutResult r;
   r.path.reserve(maxSteps_ + 1);
-  r.path.push_back(pointOf(env, 0, -1));
+  r.path.push_back(pathPointOf(env, 0, -1));
   int f[kMaxTilings];
   double q[kNumActions];
   while (r.steps < maxSteps_) {
@@ -124,7 +124,7 @@ RolloutResult Trainer::greedyRollout() const {
     const StepOutcome out = env.step(a);
     ++r.steps;
     r.ret += out.reward;
-    r.path.push_back(pointOf(env, r.steps, a));
+    r.path.push_back(pathPointOf(env, r.steps, a));
     if (out.terminal) {
       r.reachedGoal = out.reachedGoal;
       break;

@@ -111,7 +111,6 @@ class Trainer {
       if (q[a] > q[best]) best = a;
     return best;
   }
-  PathPoint pointOf(const Environment& env, int step, int action) const;
   // Epsilon and alpha of the coming episode (LearnerSettings annealing).
   void applySchedule();
 
@@ -127,6 +126,9 @@ class Trainer {
   int episodes_ = 0;
   std::int64_t totalSteps_ = 0;
 };
+
+// The state of `env` after `step` steps, reached by `action` (-1 at the start), as a path point.
+PathPoint pathPointOf(const Environment& env, int step, int action);
 
 // The tile coder a run uses: (x, y) over the field's region, plus heading (incremental
 // heading mode or tileHeading) and elapsed time (tileTime) when asked for.
