@@ -1,10 +1,15 @@
 // Entry of the UI tests: one QApplication (offscreen unless a platform is set) for all tests.
 #include <QApplication>
 #include <QSettings>
+#include <QTemporaryDir>
 #include <gtest/gtest.h>
 
 int main(int argc, char** argv) {
   if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+  // Each test process gets its own settings folder: ctest runs tests in parallel, and one
+  // process clearing shared settings would break another's persistence test.
+  QTemporaryDir configHome;
+  qputenv("XDG_CONFIG_HOME", configHome.path().toLocal8Bit());
   QApplication app(argc, argv);
   // Never touch the user's own settings.
   QApplication::setOrganizationName("oceanrl-tests");
