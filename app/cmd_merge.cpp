@@ -53,11 +53,10 @@ int mergeSweepFolder(const std::string& dirText, bool partial, bool plots, int s
   }
   if (records.empty()) throw SettingsError(dirText + ": no finished runs to merge");
   const std::vector<SweepCurve> curves = aggregateCurves(records);
-  // Tables are written beside, then renamed, so a reader never sees half a table.
-  writeSummaryCsv(dir / ".summary.csv.tmp", records);
-  writeCurvesCsv(dir / ".curves.csv.tmp", curves);
-  fs::rename(dir / ".summary.csv.tmp", dir / "summary.csv");
-  fs::rename(dir / ".curves.csv.tmp", dir / "curves.csv");
+  // Each table is written whole beside, then renamed (io/AtomicFile.h): a reader never sees
+  // half a table, and a failed merge keeps the previous one.
+  writeSummaryCsv(dir / "summary.csv", records);
+  writeCurvesCsv(dir / "curves.csv", curves);
   if (plots) {
     const std::string caption = plan.config().value("caption", std::string());
     const QString title = QString::fromStdString(plan.config().value("title", plan.name()) +

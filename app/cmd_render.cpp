@@ -3,6 +3,7 @@
 #include <QFileInfo>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 
 #include "Commands.h"
 #include "CommonOptions.h"
@@ -17,20 +18,21 @@ namespace {
 
 const char* kHelp =
     "usage: oceanrl render --out MAP.png [--data FILE.nc] [--run DIR] [--depth M | --surface]\n"
-    "                      [--time-index N] [--width PX] [--height PX]\n\n"
+    "                      [--time-index N] [--width PX] [--height PX] [--overwrite]\n\n"
     "Draws the app's map without a display: current speed with a colour bar, direction\n"
     "arrows, land, and, with --run, the run's episode end points (episodes.csv: white reached\n"
     "the goal, red did not), its greedy path (greedy_path.csv) and mission (config.json).\n"
     "The format follows the suffix of --out: .png, .svg or .pdf.\n"
     "--data defaults to the run's data file, else the bundled Southern California Bight file.\n"
-    "--width/--height default to 1400 x 1000 pixels.\n";
+    "--width/--height default to 1400 x 1000 pixels.\n"
+    "An existing --out file is replaced only with --overwrite.\n";
 
 }  // namespace
 
 int runRender(int argc, char** argv) {
   try {
     const Args args(argc, argv, 2, {"data", "out", "run", "depth", "time-index", "width", "height"},
-                    {"surface", "help"});
+                    {"surface", "overwrite", "help"});
     if (args.has("help")) {
       std::printf("%s", kHelp);
       return 0;
@@ -40,6 +42,14 @@ int runRender(int argc, char** argv) {
     if (args.has("surface") && args.has("depth"))
       throw UsageError("give either --surface or --depth, not both");
     const std::string out = args.require("out");
+    {
+      std::error_code ec;
+      const auto status = std::filesystem::status(out, ec);
+      if (std::filesystem::is_directory(status))
+        throw SettingsError("--out " + out + " is a folder; give an image file name");
+      if (std::filesystem::exists(status) && !args.has("overwrite"))
+        throw SettingsError(out + " already exists; choose another --out or pass --overwrite");
+    }
     const int width = args.integer("width", 1400), height = args.integer("height", 1000);
     if (width < 200 || height < 150 || width > 20000 || height > 20000)
       throw UsageError("--width and --height must be between 200x150 and 20000x20000 pixels");
@@ -71,9 +81,9 @@ int runRender(int argc, char** argv) {
     int timeIndex = args.integer("time-index", run.settings ? s.data.timeIndex : 0);
     const std::shared_ptr<const FlowField> field = loadField(s);
     if (timeIndex < 0 || timeIndex >= field->nt())
-      throw UsageError("--time-index " + std::to_string(timeIndex) + " is out of range: the file has " +
-                       std::to_string(field->nt()) + " time(s), 0 to " +
-                       std::to_string(field->nt() - 1));
+      throw UsageError("--time-index " + std::to_string(timeIndex) +
+                       " is out of range: the file has " + std::to_string(field->nt()) +
+                       " time(s), 0 to " + std::to_string(field->nt() - 1));
 
     ui::MapView map;
     map.resize(width, height);

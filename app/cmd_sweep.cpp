@@ -145,8 +145,8 @@ int runSweep(int argc, char** argv) {
     gRunner = nullptr;
     if (gInterrupted.load()) {
       std::fprintf(stderr,
-                   "oceanrl sweep: interrupted; finished runs are kept in %s/runs "
-                   "(continue with --resume)\n",
+                   "oceanrl sweep: interrupted; finished runs are kept in %s/runs: run the same "
+                   "command with --resume to add the rest\n",
                    outDir.c_str());
       return 130;
     }

@@ -7,6 +7,7 @@ packages=(
   build-essential cmake pkg-config
   qt6-base-dev qt6-svg-dev libqcustomplot-dev   # desktop app, plots, SVG export
   libnetcdf-c++4-dev netcdf-bin                 # NetCDF reading and writing (ncdump for checks)
+  libhdf5-dev                                   # HDF5 under netCDF-4 (its error printing is silenced)
   libeigen3-dev nlohmann-json3-dev              # numerics, JSON run files
   libgtest-dev libbenchmark-dev                 # tests and benchmarks
   xvfb xauth                                    # the app on machines without a display

@@ -554,10 +554,8 @@ void ExperimentsPanel::onStudyDone(std::vector<SweepRunResult> results, QString 
   try {
     finalCurves_ = aggregateCurves(records);
     const fs::path out(dir.toStdString());
-    writeSummaryCsv(out / ".summary.csv.tmp", records);
-    writeCurvesCsv(out / ".curves.csv.tmp", finalCurves_);
-    fs::rename(out / ".summary.csv.tmp", out / "summary.csv");
-    fs::rename(out / ".curves.csv.tmp", out / "curves.csv");
+    writeSummaryCsv(out / "summary.csv", records);  // each written whole, then renamed
+    writeCurvesCsv(out / "curves.csv", finalCurves_);
   } catch (const std::exception& e) {
     setState(State::Failed);
     showError(tr("Cannot write the study tables"), QString::fromStdString(e.what()));

@@ -1,21 +1,42 @@
 #include "PlotExport.h"
 
+#include <qcustomplot.h>
+
 #include <QApplication>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
 #include <QSvgGenerator>
+#include <algorithm>
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
-#include <qcustomplot.h>
+#include <fstream>
+#include <string>
 
 #include "TrainingPlots.h"
+#include "io/AtomicFile.h"
 #include "io/RunFolder.h"
 
 namespace oceanrl {
 namespace ui {
 namespace {
+
+// Qt's image writers do not report a write that failed when the file is flushed at close
+// (a full disk): a complete file ends with its format's trailer.
+bool completeImage(const std::filesystem::path& file, const QString& suffix) {
+  std::ifstream in(file, std::ios::binary | std::ios::ate);
+  const std::streamoff size = in.tellg();
+  if (!in || size < 16) return false;
+  const std::streamoff n = std::min<std::streamoff>(size, 64);
+  std::string tail(static_cast<size_t>(n), '\0');
+  in.seekg(size - n);
+  in.read(tail.data(), n);
+  if (!in) return false;
+  if (suffix == "png") return tail.compare(tail.size() - 8, 4, "IEND") == 0;
+  if (suffix == "pdf") return tail.find("%%EOF") != std::string::npos;
+  return tail.find("</svg>") != std::string::npos;
+}
 
 int gArgc = 1;
 char gArgv0[] = "oceanrl";
@@ -39,35 +60,44 @@ OffscreenApplication::~OffscreenApplication() = default;
 bool savePlot(QCustomPlot* plot, const QString& path, QString* error, int width, int height,
               double scale) {
   const QString suffix = QFileInfo(path).suffix().toLower();
+  if (suffix != "png" && suffix != "pdf" && suffix != "svg") {
+    if (error)
+      *error = QStringLiteral("unknown image format '%1': use .png, .svg or .pdf").arg(suffix);
+    return false;
+  }
   const int w = width > 0 ? width : plot->width();
   const int h = height > 0 ? height : plot->height();
-  bool ok = false;
-  if (suffix == "png") {
-    ok = plot->savePng(path, w, h, scale);
-  } else if (suffix == "pdf") {
-    ok = plot->savePdf(path, w, h);
-  } else if (suffix == "svg") {
-    QFile probe(path);
-    if (probe.open(QIODevice::WriteOnly)) {
-      probe.close();
+  // Drawn into a temporary file beside `path` and renamed over it (io/AtomicFile.h): a
+  // failed export never leaves half an image or destroys the previous one.
+  auto draw = [&](const std::filesystem::path& tmpPath) {
+    const QString tmp = QString::fromStdString(tmpPath.string());
+    if (suffix == "png") return plot->savePng(tmp, w, h, scale) && completeImage(tmpPath, suffix);
+    if (suffix == "pdf") return plot->savePdf(tmp, w, h) && completeImage(tmpPath, suffix);
+    QFile probe(tmp);
+    if (!probe.open(QIODevice::WriteOnly)) return false;
+    probe.close();
+    bool drawn = false;
+    {
       QSvgGenerator gen;
-      gen.setFileName(path);
+      gen.setFileName(tmp);
       gen.setSize(QSize(w, h));
       gen.setViewBox(QRect(0, 0, w, h));
       gen.setTitle(QStringLiteral("oceanrl"));
       QCPPainter painter;
       if (painter.begin(&gen)) {
         plot->toPainter(&painter, w, h);
-        painter.end();
-        ok = true;
+        drawn = painter.end();
       }
-    }
-  } else {
-    if (error) *error = QStringLiteral("unknown image format '%1': use .png, .svg or .pdf").arg(suffix);
+    }  // the generator closes its file here
+    return drawn && completeImage(tmpPath, suffix);
+  };
+  try {
+    writeFileAtomically(std::filesystem::path(path.toStdString()), draw);
+  } catch (const std::exception& e) {
+    if (error) *error = QString::fromStdString(e.what());
     return false;
   }
-  if (!ok && error) *error = QStringLiteral("could not write %1").arg(path);
-  return ok;
+  return true;
 }
 
 bool writeLearningCurveCsv(const std::vector<EpisodeStats>& episodes, const QString& path,

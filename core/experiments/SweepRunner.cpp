@@ -3,6 +3,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <exception>
 #include <fstream>
 #include <thread>
@@ -12,6 +14,10 @@
 #include "io/TrainingRun.h"
 #include "ocean/OceanReader.h"
 #include "sim/Environment.h"
+
+#ifndef OCEANRL_VERSION
+#define OCEANRL_VERSION "0.1.0"
+#endif
 
 namespace oceanrl {
 namespace fs = std::filesystem;
@@ -57,6 +63,12 @@ SweepRunResult SweepRunner::runOne(const SweepRunSpec& spec) {
   SweepRunResult result;
   result.spec = spec;
   const SweepPoint& point = plan_.points()[spec.point];
+  // The run folder is claimed before training, so a second process running the same run
+  // is refused at once instead of replacing this one's results at the end.
+  std::unique_ptr<OutputFolder> out;
+  if (!options_.outDir.empty())
+    out = std::make_unique<OutputFolder>(options_.outDir / "runs" / spec.name,
+                                         options_.overwriteRuns);
   TrainingRun run(fieldFor(spec.settings), spec.settings);
   const int total = spec.settings.learner.episodes;
   const int every = std::max(1, total / std::max(1, options_.progressUpdates));
@@ -86,21 +98,20 @@ SweepRunResult SweepRunner::runOne(const SweepRunSpec& spec) {
     report(run, false);
     return result;
   }
-  if (!options_.outDir.empty()) {
-    OutputFolder out(options_.outDir / "runs" / spec.name, options_.overwriteRuns);
-    run.writeRunFolder(out);
-    writeJson(out.file("sweep_run.json"), {{"study", plan_.name()},
-                                           {"run", spec.index},
-                                           {"run_name", spec.name},
-                                           {"point", point.index},
-                                           {"point_name", point.name},
-                                           {"condition", point.condition},
-                                           {"section", point.section},
-                                           {"parameter", point.parameter},
-                                           {"value", point.value},
-                                           {"seed", spec.seed},
-                                           {"depth_m", depthOf(spec.settings)}});
-    out.commit();
+  if (out) {
+    run.writeRunFolder(*out);
+    writeJson(out->file("sweep_run.json"), {{"study", plan_.name()},
+                                            {"run", spec.index},
+                                            {"run_name", spec.name},
+                                            {"point", point.index},
+                                            {"point_name", point.name},
+                                            {"condition", point.condition},
+                                            {"section", point.section},
+                                            {"parameter", point.parameter},
+                                            {"value", point.value},
+                                            {"seed", spec.seed},
+                                            {"depth_m", depthOf(spec.settings)}});
+    out->commit();
   }
   result.episodes = run.episodes();
   result.greedy = run.greedy();
@@ -118,14 +129,17 @@ std::vector<SweepRunResult> SweepRunner::run(const std::vector<int>& runIndices)
   for (const int i : todo)
     if (i < 0 || i >= static_cast<int>(plan_.runs().size()))
       throw SettingsError("sweep: no run " + std::to_string(i));
-  if (!options_.outDir.empty() && !options_.overwriteRuns) {
-    // Refuse before training rather than after: a finished run is never silently replaced.
+  if (!options_.outDir.empty()) {
+    // Refuse before training rather than after: a finished run is never silently replaced,
+    // and --overwrite replaces only run folders oceanrl wrote.
     for (const int i : todo) {
       const fs::path dir = options_.outDir / "runs" / plan_.runs()[i].name;
       std::error_code ec;
-      if (fs::exists(dir, ec) && !fs::is_empty(dir, ec))
+      if (!fs::exists(dir, ec) || fs::is_empty(dir, ec)) continue;
+      if (!options_.overwriteRuns)
         throw SettingsError("run folder " + dir.string() +
                             " already holds results; pass --overwrite to run it again");
+      requireReplaceable(dir);
     }
   }
 
@@ -164,26 +178,61 @@ std::vector<SweepRunResult> SweepRunner::run(const std::vector<int>& runIndices)
   return results;
 }
 
-void prepareSweepFolder(const fs::path& dir, const SweepPlan& plan) {
+void prepareSweepFolder(const fs::path& dirGiven, const SweepPlan& plan) {
+  const fs::path dir = normaliseFolderPath(dirGiven);
   std::error_code ec;
-  fs::create_directories(dir / "runs", ec);
-  if (ec) throw SettingsError("cannot create sweep folder " + dir.string() + ": " + ec.message());
   const fs::path file = dir / "sweep.json";
   const std::string text = plan.config().dump(2) + "\n";
-  if (fs::exists(file, ec)) {
-    std::ifstream in(file);
-    std::string existing((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (existing == text) return;
-    throw SettingsError(dir.string() +
-                        " holds another study (its sweep.json differs); "
-                        "choose another --out");
+  auto readText = [](const fs::path& f) {
+    std::ifstream in(f, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  auto requireSameStudy = [&] {
+    if (readText(file) != text)
+      throw SettingsError(dir.string() +
+                          " holds another study (its sweep.json differs); "
+                          "choose another --out");
+  };
+  if (fs::exists(dir, ec)) {
+    if (!fs::is_directory(dir, ec))
+      throw SettingsError("output " + dir.string() + " exists and is not a folder");
+    // A study goes only into a new or empty folder or one of its own studies: never among
+    // a user's files.
+    if (!fs::is_empty(dir, ec) && !fs::exists(file, ec) && !fs::exists(dir / kFolderMarker, ec))
+      throw SettingsError(dir.string() +
+                          " already holds files and is not an oceanrl study folder; choose "
+                          "another --out");
   }
-  // Written under a private name, then renamed: processes starting together never see half
-  // a file, and the last rename of identical content wins harmlessly.
-  const fs::path tmp = dir / (".sweep.json." + std::to_string(::getpid()));
+  if (fs::exists(file, ec)) requireSameStudy();
+  // The marker first: a folder this creates is recognised as a study even if the disk fills
+  // up before sweep.json is written; if the marker itself fails, the new folder goes again.
+  const bool created = fs::create_directories(dir, ec);
+  if (ec) throw SettingsError("cannot create sweep folder " + dir.string() + ": " + ec.message());
+  if (!fs::exists(dir / kFolderMarker, ec)) {
+    try {
+      writeJson(dir / kFolderMarker, {{"kind", "study"}, {"oceanrl_version", OCEANRL_VERSION}});
+    } catch (...) {
+      if (created) fs::remove(dir, ec);  // only if still empty
+      throw;
+    }
+  }
+  fs::create_directories(dir / "runs", ec);
+  if (ec) throw SettingsError("cannot create sweep folder " + dir.string() + ": " + ec.message());
+  if (fs::exists(file, ec)) return;
+  // Written whole under a private name, then linked into place only if no sweep.json is
+  // there yet: of processes starting together, one creates the file and the others compare
+  // with it, so two different studies can never share the folder.
+  static std::atomic<unsigned> counter{0};
+  removeStaleTemporaries(dir, "sweep.json");
+  const fs::path tmp =
+      dir / (".sweep.json.tmp-" + std::to_string(::getpid()) + "-link" + std::to_string(++counter));
   writeTextFile(tmp, text);
-  fs::rename(tmp, file, ec);
-  if (ec) throw SettingsError("cannot write " + file.string() + ": " + ec.message());
+  const int linked = ::link(tmp.c_str(), file.c_str());
+  const int linkError = errno;
+  fs::remove(tmp, ec);
+  if (linked == 0) return;
+  if (linkError == EEXIST) return requireSameStudy();
+  throw SettingsError("cannot write " + file.string() + ": " + std::strerror(linkError));
 }
 
 }  // namespace oceanrl

@@ -1,10 +1,15 @@
 #include "io/PolicyFile.h"
 
+#include <netcdf.h>
+#include <netcdf_mem.h>
+
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <netcdf>
 
+#include "io/AtomicFile.h"
 #include "io/ConfigJson.h"
 #include "io/Sha256.h"
 #include "ocean/CfTime.h"
@@ -53,6 +58,43 @@ const char* dimensionName(size_t k, const RunSettings& s) {
   return "elapsed_time";
 }
 
+// A netCDF-4 file held in memory; closed (and its memory freed) on every path.
+class InMemoryNetcdf {
+ public:
+  explicit InMemoryNetcdf(const std::string& name) {
+    const int status = nc_create_mem(name.c_str(), NC_NETCDF4, 1 << 20, &id_);
+    if (status != NC_NOERR) {
+      id_ = -1;
+      throw netCDF::exceptions::NcException(nc_strerror(status), __FILE__, __LINE__);
+    }
+  }
+  ~InMemoryNetcdf() {
+    if (id_ < 0) return;
+    NC_memio memio{};
+    nc_close_memio(id_, &memio);  // an error path: only the memory matters
+    std::free(memio.memory);
+  }
+  InMemoryNetcdf(const InMemoryNetcdf&) = delete;
+  InMemoryNetcdf& operator=(const InMemoryNetcdf&) = delete;
+  int id() const { return id_; }
+  // Finishes the file and returns its bytes.
+  std::string close() {
+    NC_memio memio{};
+    const int status = nc_close_memio(id_, &memio);
+    id_ = -1;
+    std::string bytes;
+    if (status == NC_NOERR && memio.memory)
+      bytes.assign(static_cast<const char*>(memio.memory), memio.size);
+    std::free(memio.memory);
+    if (status != NC_NOERR)
+      throw netCDF::exceptions::NcException(nc_strerror(status), __FILE__, __LINE__);
+    return bytes;
+  }
+
+ private:
+  int id_ = -1;
+};
+
 }  // namespace
 
 void writePolicyFile(const fs::path& file, const Trainer& trainer, const std::string& history,
@@ -72,9 +114,14 @@ void writePolicyFile(const fs::path& file, const Trainer& trainer, const std::st
   }
   nlohmann::json config = settingsToJson(s);
   config["version"] = 1;
+  // The file is built in memory (HDF5's core driver) and written by writeBytesAtomically:
+  // netCDF and HDF5 never touch the disk, so a full disk or a kill cannot leave a
+  // half-written file, an HDF5 file open at exit, or a destroyed previous policy.
+  std::string image;
   try {
     const auto netcdfLock = lockNetcdf();
-    NcFile nc(file.string(), NcFile::replace, NcFile::nc4);
+    InMemoryNetcdf inMemory(file.string());
+    netCDF::NcGroup nc(inMemory.id());
     nc.putAtt("Conventions", "CF-1.8");
     nc.putAtt("title", "oceanrl SARSA(lambda) AUV navigation policy");
     nc.putAtt("institution", "oceanrl");
@@ -213,9 +260,11 @@ void writePolicyFile(const fs::path& file, const Trainer& trainer, const std::st
       const int zero = 0;
       v.putVar(&zero);
     }
+    image = inMemory.close();
   } catch (const netCDF::exceptions::NcException& e) {
-    throw SettingsError("cannot write policy file " + file.string() + ": " + e.what());
+    throw SettingsError("cannot write policy file " + displayPath(file) + ": " + e.what());
   }
+  writeBytesAtomically(file, image);
 }
 
 namespace {

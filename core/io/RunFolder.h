@@ -1,20 +1,58 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "io/AtomicFile.h"
 #include "rl/Trainer.h"
 
 namespace oceanrl {
 
+// The hidden file by which oceanrl recognises a folder it wrote itself: JSON with "kind"
+// ("run" for a run folder, "study" for a study folder, "partial" for a folder being
+// staged), "oceanrl_version", and for a finished run folder "files", every file written
+// into it (relative paths). --overwrite replaces only such a folder, and only if it holds
+// nothing else: a file oceanrl did not write is never deleted.
+inline constexpr const char* kFolderMarker = ".oceanrl-run";
+
+// Throws SettingsError naming `folder` unless it is a run folder oceanrl wrote that holds
+// only files oceanrl wrote (so replacing it loses nothing of the user's).
+void requireReplaceable(const std::filesystem::path& folder);
+
+// `--out dir/`, `--out ./dir` and `--out dir` are the same folder; "." and ".." become the
+// absolute folder. Throws SettingsError for an empty path or the root.
+std::filesystem::path normaliseFolderPath(const std::filesystem::path& folder);
+
+// One process (and one object in it) at a time writes a folder: an flock-ed file
+// ".NAME.lock" beside it holds the writer's PID. The lock dies with its process, even on
+// kill -9, so a claim is never stale; the file is removed when the claim is released.
+class FolderClaim {
+ public:
+  // Throws SettingsError "FOLDER is being written by another oceanrl run (pid N)".
+  explicit FolderClaim(const std::filesystem::path& folder);
+  ~FolderClaim();
+  FolderClaim(const FolderClaim&) = delete;
+  FolderClaim& operator=(const FolderClaim&) = delete;
+
+ private:
+  std::filesystem::path lockFile_;
+  int fd_ = -1;
+};
+
 // An output folder that appears whole or not at all: files are written into a hidden
-// sibling folder, which commit() renames into place. If the object dies uncommitted
-// (an error, a cancel), the partial folder is removed and an existing folder is untouched.
+// sibling folder (".NAME.partial-PID"), which commit() renames into place. If the object
+// dies uncommitted (an error, a cancel), the partial folder is removed and an existing
+// folder is untouched. The target is claimed (FolderClaim) for the object's lifetime, so a
+// second run into the same place is refused at once. Leftovers of runs into the same
+// place that were killed (partial and ".NAME.old-PID" folders of dead processes) are
+// cleaned up; an old folder whose replacement never arrived is put back.
 class OutputFolder {
  public:
-  // Throws SettingsError if `target` exists and is not empty, unless `overwrite`.
+  // Throws SettingsError if `target` exists and is not empty, unless `overwrite`; with
+  // `overwrite`, if it is not a run folder oceanrl wrote (requireReplaceable).
   OutputFolder(std::filesystem::path target, bool overwrite);
   ~OutputFolder();
   OutputFolder(const OutputFolder&) = delete;
@@ -27,7 +65,9 @@ class OutputFolder {
 
  private:
   std::filesystem::path target_;
+  std::unique_ptr<FolderClaim> claim_;  // released last
   std::filesystem::path staging_;
+  std::unique_ptr<DisplayAlias> alias_;
   bool overwrite_;
   bool committed_ = false;
 };
@@ -44,7 +84,8 @@ void writePathGeoJson(const std::filesystem::path& file, const std::vector<PathP
                       const MissionSettings& mission, const nlohmann::json& properties,
                       const std::string& startTimeIso);
 void writeJson(const std::filesystem::path& file, const nlohmann::json& j);
-// Writes any text file; throws SettingsError naming the file on failure.
+// Writes any text file atomically (writeBytesAtomically); throws SettingsError naming the
+// file and the reason on failure.
 void writeTextFile(const std::filesystem::path& file, const std::string& text);
 
 }  // namespace oceanrl

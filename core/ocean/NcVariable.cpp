@@ -1,5 +1,6 @@
 #include "ocean/NcVariable.h"
 
+#include <hdf5.h>
 #include <netcdf.h>
 
 #include <cmath>
@@ -48,7 +49,16 @@ void checkClassicFileComplete(const netCDF::NcFile& file, const std::string& pat
 
 std::unique_lock<std::recursive_mutex> lockNetcdf() {
   static std::recursive_mutex mutex;
-  return std::unique_lock<std::recursive_mutex>(mutex);
+  std::unique_lock<std::recursive_mutex> lock(mutex);
+  // HDF5 prints its error stack ("HDF5-DIAG ...") to stderr unless told not to, and that
+  // setting is per thread: netCDF turns it off only in the thread that first opens a file.
+  // oceanrl reports every failure itself, so it is off in every thread that uses NetCDF.
+  thread_local bool quiet = false;
+  if (!quiet) {
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    quiet = true;
+  }
+  return lock;
 }
 
 std::unique_ptr<netCDF::NcFile> openNetcdf(const std::string& path) {

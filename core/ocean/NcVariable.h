@@ -18,7 +18,8 @@ std::unique_ptr<netCDF::NcFile> openNetcdf(const std::string& path);
 // netCDF-C and Debian's HDF5 are not thread-safe: every use of a file (open, reads or
 // writes, close) holds this process-wide lock, so sweeps and the app's worker threads can
 // load fields and write policies concurrently. Declare the lock before the NcFile so the
-// file closes under it.
+// file closes under it. It also turns off HDF5's automatic error printing in the calling
+// thread (once per thread).
 std::unique_lock<std::recursive_mutex> lockNetcdf();
 
 // The variable with the first matching name, else the first whose standard_name matches.

@@ -1,0 +1,300 @@
+// Nothing a user owns is ever lost, as a user sees it: the real executable on real folders,
+// killed, run twice at once, on a full disk.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/mount.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "CliRunner.h"
+
+namespace oceanrl {
+namespace {
+
+using testing::dataFile;
+using testing::readFile;
+using testing::runCli;
+using testing::TempDir;
+namespace fs = std::filesystem;
+
+const char* kScb = "caroms_scb_san_pedro_bay_surface_20220101.nc";
+
+std::string quick(const std::string& extra) {
+  return "train --data " + dataFile(kScb) + " --episodes 30 --max-steps 400 --quiet " + extra;
+}
+
+// A training run long enough to act on while it runs (it is interrupted or killed).
+std::string slow(const std::string& extra) {
+  return "train --data " + dataFile(kScb) + " --episodes 2000000 --quiet " + extra;
+}
+
+// The executable started in the background (its own PID), output to `log`.
+struct Background {
+  pid_t pid = -1;
+  int wait() {
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    pid = -1;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+  }
+  ~Background() {
+    if (pid > 0) {
+      ::kill(pid, SIGKILL);
+      wait();
+    }
+  }
+};
+
+void start(Background& b, const std::string& args, const std::string& log) {
+  const std::string command =
+      std::string("exec \"") + OCEANRL_EXE + "\" " + args + " >" + log + " 2>&1";
+  b.pid = ::fork();
+  if (b.pid == 0) {
+    ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+}
+
+// Waits (up to a minute) for `path` to appear.
+bool waitFor(const fs::path& path) {
+  for (int k = 0; k < 6000; ++k) {
+    if (fs::exists(path)) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return false;
+}
+
+std::vector<std::string> hiddenEntries(const fs::path& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().filename().string()[0] == '.') out.push_back(e.path().filename().string());
+  return out;
+}
+
+size_t count(const std::string& text, const std::string& what) {
+  size_t n = 0;
+  for (size_t p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;
+  return n;
+}
+
+TEST(CliOverwrite, NeverDeletesAFolderOceanrlDidNotWrite) {
+  TempDir tmp("own");
+  const fs::path d = tmp.path() / "d";
+  fs::create_directories(d / "sub");
+  fs::copy_file(dataFile(kScb), d / "scb.nc");
+  std::ofstream(d / "notes.txt") << "my notes";
+  std::ofstream(d / "sub" / "more.txt") << "more";
+  const auto r = runCli("train --data " + (d / "scb.nc").string() +
+                        " --episodes 30 --max-steps 400 --quiet --overwrite --out " + d.string());
+  EXPECT_EQ(r.exitCode, 1) << r.output;
+  EXPECT_NE(r.output.find(d.string() + " was not"), std::string::npos) << r.output;
+  EXPECT_EQ(readFile((d / "scb.nc").string()), readFile(dataFile(kScb)));
+  EXPECT_EQ(readFile((d / "notes.txt").string()), "my notes");
+  EXPECT_EQ(readFile((d / "sub" / "more.txt").string()), "more");
+  EXPECT_TRUE(hiddenEntries(tmp.path()).empty());
+  // The same for the other commands that write run folders.
+  const auto opt =
+      runCli("optimal --data " + (d / "scb.nc").string() + " --overwrite --out " + d.string());
+  EXPECT_EQ(opt.exitCode, 1) << opt.output;
+  EXPECT_TRUE(fs::exists(d / "notes.txt"));
+}
+
+TEST(CliOverwrite, ReplacesItsOwnRunFolderButNotOneHoldingAUserFile) {
+  TempDir tmp("ownrun");
+  const std::string out = tmp / "run";
+  ASSERT_EQ(runCli(quick("--out " + out)).exitCode, 0);
+  ASSERT_EQ(runCli(quick("--seed 3 --overwrite --out " + out)).exitCode, 0);
+  std::ofstream(out + "/notes.txt") << "mine";
+  const std::string summary = readFile(out + "/summary.json");
+  const auto r = runCli(quick("--seed 4 --overwrite --out " + out));
+  EXPECT_EQ(r.exitCode, 1) << r.output;
+  EXPECT_NE(r.output.find("holds notes.txt, which oceanrl did not write"), std::string::npos)
+      << r.output;
+  EXPECT_EQ(readFile(out + "/notes.txt"), "mine");
+  EXPECT_EQ(readFile(out + "/summary.json"), summary);
+}
+
+TEST(CliOverwrite, SweepReplacesOnlyRunFoldersItWroteAndNeverWritesAmongUserFiles) {
+  TempDir tmp("sweep");
+  std::ofstream(tmp / "study.json")
+      << R"({"name": "safe", "seeds": 1, "base": {"data": {"path": ")" << dataFile(kScb)
+      << R"("}, "learner": {"episodes": 10}, "environment": {"max_steps": 100}},
+          "parameters": [{"name": "lambda", "values": [0.5]}]})";
+  const std::string cfg = "sweep --config " + tmp / "study.json" + " --no-plots --quiet";
+  ASSERT_EQ(runCli(cfg + " --out " + tmp / "study").exitCode, 0);
+  ASSERT_EQ(runCli(cfg + " --overwrite --out " + tmp / "study").exitCode, 0);
+  const fs::path run = tmp.path() / "study" / "runs" / "base_lambda_0.5_seed1";
+  ASSERT_TRUE(fs::exists(run / "summary.json"));
+  std::ofstream(run / "notes.txt") << "mine";
+  const auto r = runCli(cfg + " --overwrite --out " + tmp / "study");
+  EXPECT_EQ(r.exitCode, 1) << r.output;
+  EXPECT_NE(r.output.find("notes.txt, which oceanrl did not write"), std::string::npos) << r.output;
+  EXPECT_EQ(readFile((run / "notes.txt").string()), "mine");
+  // A folder of the user's files is not a study folder.
+  fs::create_directories(tmp.path() / "home");
+  std::ofstream(tmp / "home/notes.txt") << "mine";
+  const auto home = runCli(cfg + " --out " + tmp / "home");
+  EXPECT_EQ(home.exitCode, 1) << home.output;
+  EXPECT_NE(home.output.find("not an oceanrl study folder"), std::string::npos) << home.output;
+  EXPECT_FALSE(fs::exists(tmp.path() / "home" / "runs"));
+}
+
+TEST(CliClaim, ASecondRunIntoTheSameFolderIsRefusedAtOnce) {
+  TempDir tmp("claim");
+  const std::string out = tmp / "run";
+  Background first;
+  start(first, slow("--out " + out), tmp / "first.log");
+  ASSERT_TRUE(waitFor(tmp.path() / (".run.partial-" + std::to_string(first.pid))));
+  const auto second = runCli(quick("--out " + out));
+  EXPECT_EQ(second.exitCode, 1) << second.output;
+  EXPECT_NE(second.output.find(out + " is being written by another oceanrl run (pid " +
+                               std::to_string(first.pid) + ")"),
+            std::string::npos)
+      << second.output;
+  const auto third = runCli(quick("--overwrite --out " + out + "/"));
+  EXPECT_EQ(third.exitCode, 1) << third.output;
+  ::kill(first.pid, SIGINT);
+  EXPECT_EQ(first.wait(), 130) << readFile(tmp / "first.log");
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_TRUE(hiddenEntries(tmp.path()).empty());
+}
+
+TEST(CliLeftovers, AKilledRunLeavesNothingTheNextRunDoesNotClean) {
+  TempDir tmp("kill9");
+  const std::string out = tmp / "run";
+  Background first;
+  start(first, slow("--out " + out), tmp / "first.log");
+  const fs::path partial = tmp.path() / (".run.partial-" + std::to_string(first.pid));
+  ASSERT_TRUE(waitFor(partial));
+  ::kill(first.pid, SIGKILL);
+  EXPECT_EQ(first.wait(), -SIGKILL);
+  ASSERT_TRUE(fs::exists(partial));
+  const auto next = runCli(quick("--out " + out));
+  ASSERT_EQ(next.exitCode, 0) << next.output;
+  EXPECT_TRUE(fs::exists(out + "/summary.json"));
+  for (const std::string& name : hiddenEntries(tmp.path())) ADD_FAILURE() << "left: " << name;
+}
+
+TEST(CliRender, AnExistingImageIsReplacedOnlyWithOverwrite) {
+  TempDir tmp("render");
+  const std::string png = tmp / "map.png";
+  const std::string args = "render --data " + dataFile(kScb) + " --width 300 --height 200 --out ";
+  ASSERT_EQ(runCli(args + png).exitCode, 0);
+  const std::string first = readFile(png);
+  ASSERT_FALSE(first.empty());
+  const auto again = runCli(args + png + " --time-index 5");
+  EXPECT_EQ(again.exitCode, 1) << again.output;
+  EXPECT_NE(again.output.find(png + " already exists"), std::string::npos) << again.output;
+  EXPECT_NE(again.output.find("--overwrite"), std::string::npos) << again.output;
+  EXPECT_EQ(readFile(png), first);
+  const auto replaced = runCli(args + png + " --time-index 5 --overwrite");
+  ASSERT_EQ(replaced.exitCode, 0) << replaced.output;
+  EXPECT_NE(readFile(png), first);
+  EXPECT_TRUE(hiddenEntries(tmp.path()).empty());
+}
+
+TEST(CliTrain, OutWithATrailingSlashIsTheFolder) {
+  TempDir tmp("slash");
+  const auto r = runCli(quick("--out " + tmp / "run/"));
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_TRUE(fs::exists(tmp.path() / "run" / "summary.json"));
+  EXPECT_TRUE(hiddenEntries(tmp.path()).empty());
+  const auto again = runCli(quick("--overwrite --out " + tmp / "./run//"));
+  ASSERT_EQ(again.exitCode, 0) << again.output;
+  EXPECT_TRUE(hiddenEntries(tmp.path()).empty());
+}
+
+TEST(CliSweep, AnInterruptedSweepNamesResumeAndResumeFinishesIt) {
+  TempDir tmp("resume");
+  std::ofstream(tmp / "study.json")
+      << R"({"name": "resume", "seeds": 6, "base": {"data": {"path": ")" << dataFile(kScb)
+      << R"("}, "learner": {"episodes": 400}, "environment": {"max_steps": 400}},
+          "parameters": [{"name": "lambda", "values": [0.5]}]})";
+  const std::string cfg = "sweep --config " + tmp / "study.json" + " --threads 1 --no-plots";
+  Background sweep;
+  start(sweep, cfg + " --out " + tmp / "study/", tmp / "sweep.log");
+  ASSERT_TRUE(waitFor(tmp.path() / "study" / "runs" / "base_lambda_0.5_seed1" / "summary.json"));
+  ::kill(sweep.pid, SIGINT);
+  const int code = sweep.wait();
+  const std::string log = readFile(tmp / "sweep.log");
+  if (code == 0) GTEST_SKIP() << "the sweep finished before it was interrupted";
+  EXPECT_EQ(code, 130) << log;
+  EXPECT_NE(log.find("--resume"), std::string::npos) << log;
+  const auto resumed = runCli(cfg + " --quiet --resume --out " + tmp / "study");
+  ASSERT_EQ(resumed.exitCode, 0) << resumed.output;
+  EXPECT_EQ(count(readFile(tmp / "study/summary.csv"), "\n"), 7u);  // header + 6 runs
+  for (const std::string& name : hiddenEntries(tmp.path() / "study" / "runs"))
+    ADD_FAILURE() << "left: " << name;
+}
+
+// A small file system that fills up; skipped where mounting is not permitted.
+class CliFullDisk : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("oceanrl_cli_fulldisk_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+    if (::mount("tmpfs", dir_.c_str(), "tmpfs", 0, "size=1m") != 0) {
+      const int e = errno;
+      fs::remove(dir_);
+      GTEST_SKIP() << "cannot mount a small tmpfs here (" << std::strerror(e)
+                   << "); needs root or CAP_SYS_ADMIN";
+    }
+    mounted_ = true;
+  }
+  void TearDown() override {
+    if (mounted_) ::umount2(dir_.c_str(), MNT_DETACH);
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+  // Fills the file system, then frees `leave` bytes.
+  void fill(std::uintmax_t leave) {
+    {
+      std::ofstream f(dir_ / "filler", std::ios::binary);
+      const std::string block(4096, 'x');
+      while (f.write(block.data(), block.size())) {
+      }
+    }
+    const std::uintmax_t size = fs::file_size(dir_ / "filler");
+    fs::resize_file(dir_ / "filler", size > leave ? size - leave : 0);
+  }
+  std::string d(const std::string& name) const { return (dir_ / name).string(); }
+  fs::path dir_;
+  bool mounted_ = false;
+};
+
+TEST_F(CliFullDisk, TrainAndSweepFailWithOneMessageExitOneAndKeepEarlierResults) {
+  ASSERT_EQ(runCli(quick("--out " + d("first"))).exitCode, 0);
+  const std::string summary = readFile(d("first/summary.json"));
+  const std::string policy = readFile(d("first/policy.nc"));
+  std::ofstream(dir_ / "study.json")
+      << R"({"name": "full", "seeds": 2, "base": {"data": {"path": ")" << dataFile(kScb)
+      << R"("}, "learner": {"episodes": 10}, "environment": {"max_steps": 100}},
+          "parameters": [{"name": "lambda", "values": [0.5]}]})";
+  for (const std::uintmax_t leave : {0u, 8u << 10, 130u << 10}) {
+    SCOPED_TRACE("free bytes " + std::to_string(leave));
+    fill(leave);
+    const auto train = runCli(quick("--overwrite --out " + d("first")));
+    EXPECT_EQ(train.exitCode, 1) << train.output;
+    EXPECT_EQ(count(train.output, "No space left on device"), 1u) << train.output;
+    EXPECT_NE(train.output.find("oceanrl train: cannot write " + d("first")), std::string::npos)
+        << train.output;
+    EXPECT_EQ(train.output.find("HDF5"), std::string::npos) << train.output;
+    EXPECT_EQ(readFile(d("first/summary.json")), summary);
+    EXPECT_EQ(readFile(d("first/policy.nc")), policy);
+    const auto sweep = runCli("sweep --config " + d("study.json") + " --quiet --out " + d("study"));
+    EXPECT_EQ(sweep.exitCode, 1) << sweep.output;
+    EXPECT_EQ(count(sweep.output, "No space left on device"), 1u) << sweep.output;
+    EXPECT_EQ(sweep.output.find("HDF5"), std::string::npos) << sweep.output;
+    for (const std::string& name : hiddenEntries(dir_)) ADD_FAILURE() << "left: " << name;
+    fs::remove(dir_ / "filler");
+  }
+}
+
+}  // namespace
+}  // namespace oceanrl
