@@ -3,9 +3,11 @@
 #include <qcustomplot.h>
 
 #include <QApplication>
+#include <QBuffer>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
+#include <QImage>
 #include <QSvgGenerator>
 #include <algorithm>
 #include <cstdlib>
@@ -22,9 +24,9 @@ namespace oceanrl {
 namespace ui {
 namespace {
 
-// Qt's image writers do not report a write that failed when the file is flushed at close
-// (a full disk): a complete file ends with its format's trailer.
-bool completeImage(const std::filesystem::path& file, const QString& suffix) {
+// Qt's PDF writer does not report a write that failed when the file is flushed at close
+// (a full disk): a complete PDF ends with its trailer.
+bool completePdf(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary | std::ios::ate);
   const std::streamoff size = in.tellg();
   if (!in || size < 16) return false;
@@ -33,9 +35,7 @@ bool completeImage(const std::filesystem::path& file, const QString& suffix) {
   in.seekg(size - n);
   in.read(tail.data(), n);
   if (!in) return false;
-  if (suffix == "png") return tail.compare(tail.size() - 8, 4, "IEND") == 0;
-  if (suffix == "pdf") return tail.find("%%EOF") != std::string::npos;
-  return tail.find("</svg>") != std::string::npos;
+  return tail.find("%%EOF") != std::string::npos;
 }
 
 int gArgc = 1;
@@ -67,19 +67,32 @@ bool savePlot(QCustomPlot* plot, const QString& path, QString* error, int width,
   }
   const int w = width > 0 ? width : plot->width();
   const int h = height > 0 ? height : plot->height();
-  // Drawn into a temporary file beside `path` and renamed over it (io/AtomicFile.h): a
-  // failed export never leaves half an image or destroys the previous one.
-  auto draw = [&](const std::filesystem::path& tmpPath) {
-    const QString tmp = QString::fromStdString(tmpPath.string());
-    if (suffix == "png") return plot->savePng(tmp, w, h, scale) && completeImage(tmpPath, suffix);
-    if (suffix == "pdf") return plot->savePdf(tmp, w, h) && completeImage(tmpPath, suffix);
-    QFile probe(tmp);
-    if (!probe.open(QIODevice::WriteOnly)) return false;
-    probe.close();
+  // Written to a temporary file beside `path` and renamed over it (io/AtomicFile.h): a
+  // failed export never leaves half an image or destroys the previous one. PNG and SVG are
+  // encoded in memory first, so a full disk is reported with its reason (and libpng does
+  // not print its own error).
+  const std::filesystem::path file(path.toStdString());
+  try {
+    if (suffix == "pdf") {
+      writeFileAtomically(file, [&](const std::filesystem::path& tmp) {
+        return plot->savePdf(QString::fromStdString(tmp.string()), w, h) && completePdf(tmp);
+      });
+      return true;
+    }
+    QByteArray bytes;
+    QBuffer buffer(&bytes);
+    buffer.open(QIODevice::WriteOnly);
     bool drawn = false;
-    {
+    if (suffix == "png") {
+      // As QCustomPlot::savePng: the pixmap at `scale`, tagged 96 dpi.
+      QImage image = plot->toPixmap(w, h, scale).toImage();
+      const int dotsPerMeter = static_cast<int>(96 / 0.0254);
+      image.setDotsPerMeterX(dotsPerMeter);
+      image.setDotsPerMeterY(dotsPerMeter);
+      drawn = !image.isNull() && image.save(&buffer, "PNG");
+    } else {
       QSvgGenerator gen;
-      gen.setFileName(tmp);
+      gen.setOutputDevice(&buffer);
       gen.setSize(QSize(w, h));
       gen.setViewBox(QRect(0, 0, w, h));
       gen.setTitle(QStringLiteral("oceanrl"));
@@ -88,11 +101,12 @@ bool savePlot(QCustomPlot* plot, const QString& path, QString* error, int width,
         plot->toPainter(&painter, w, h);
         drawn = painter.end();
       }
-    }  // the generator closes its file here
-    return drawn && completeImage(tmpPath, suffix);
-  };
-  try {
-    writeFileAtomically(std::filesystem::path(path.toStdString()), draw);
+    }
+    if (!drawn) {
+      if (error) *error = QStringLiteral("could not draw %1").arg(path);
+      return false;
+    }
+    writeBytesAtomically(file, std::string_view(bytes.constData(), bytes.size()));
   } catch (const std::exception& e) {
     if (error) *error = QString::fromStdString(e.what());
     return false;
