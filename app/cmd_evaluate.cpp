@@ -33,7 +33,9 @@ const char* kHelp =
     "  --past-last-time R      hold | loop\n"
     "  --max-steps N           step limit of the rollout (default: the policy's)\n"
     "  --waypoint-spacing M    metres between waypoints in waypoints.csv (default 1000)\n"
-    "  --out DIR --overwrite --quiet\n\n"
+    "  --out DIR --overwrite --quiet\n"
+    "  --json                  print summary.json on stdout (with --all-hours: the rows of\n"
+    "                          hours.csv as a JSON array) instead of the table\n\n"
     "Across hours and files: --all-hours replays the policy from every model hour of the\n"
     "file (each hour fixed, or as the start hour with --time-varying) and writes\n"
     "DIR/hours.csv, a table of success, steps, optimal steps and optimality gap per hour;\n"
@@ -72,7 +74,8 @@ std::vector<std::string> splitList(const std::string& text) {
 
 // --all-hours: one row per file and model hour.
 int evaluateAllHours(const PolicyData& policy, const RunSettings& base,
-                     const std::vector<std::string>& files, OutputFolder& out, bool quiet) {
+                     const std::vector<std::string>& files, OutputFolder& out, bool quiet,
+                     nlohmann::json* rowsJson = nullptr) {
   std::string csv =
       "file,time_index,time,reached_goal,steps,optimal_steps,optimality_gap,travel_time_s,"
       "optimal_travel_time_s,note\n";
@@ -100,6 +103,15 @@ int evaluateAllHours(const PolicyData& policy, const RunSettings& base,
                       isoUtc(field->times()[t]).c_str(), r.reachedGoal ? "yes" : "no", r.steps,
                       o.steps, gap > 0 ? std::to_string(gap).substr(0, 5).c_str() : "n/a");
         reached += r.reachedGoal;
+        if (rowsJson)
+          rowsJson->push_back({{"file", name},
+                               {"time_index", t},
+                               {"time", isoUtc(field->times()[t])},
+                               {"reached_goal", r.reachedGoal},
+                               {"steps", r.steps},
+                               {"optimal_steps", o.steps > 0 ? nlohmann::json(o.steps) : nullptr},
+                               {"optimality_gap", gap > 0 ? nlohmann::json(gap) : nullptr},
+                               {"travel_time_s", r.travelTime}});
       } catch (const SettingsError& e) {
         // The mission does not fit this file (outside its region, on its land): say so.
         std::string note = e.what();
@@ -108,6 +120,12 @@ int evaluateAllHours(const PolicyData& policy, const RunSettings& base,
         std::snprintf(line, sizeof line, "%s,%d,%s,0,,,,,,%s\n", name.c_str(), t,
                       isoUtc(field->times()[t]).c_str(), note.c_str());
         if (!quiet) std::printf("%-44s %5d  %s\n", name.c_str(), t, e.what());
+        if (rowsJson)
+          rowsJson->push_back({{"file", name},
+                               {"time_index", t},
+                               {"time", isoUtc(field->times()[t])},
+                               {"reached_goal", false},
+                               {"note", e.what()}});
       }
       csv += line;
       ++rows;
@@ -128,7 +146,7 @@ int runEvaluate(int argc, char** argv) {
     const Args args(argc, argv, 2,
                     {"policy", "out", "data", "time-index", "depth", "past-last-time", "max-steps",
                      "waypoint-spacing"},
-                    {"time-varying", "surface", "overwrite", "quiet", "help", "all-hours"});
+                    {"time-varying", "surface", "overwrite", "quiet", "help", "all-hours", "json"});
     if (args.has("help")) {
       std::printf("%s", kHelp);
       return 0;
@@ -171,7 +189,12 @@ int runEvaluate(int argc, char** argv) {
     OutputFolder out(outDir, args.has("overwrite"));
     if (args.has("all-hours")) {
       if (files.empty()) files.push_back(settings.data.path);
-      return evaluateAllHours(policy, settings, files, out, args.has("quiet"));
+      if (!args.has("json"))
+        return evaluateAllHours(policy, settings, files, out, args.has("quiet"));
+      nlohmann::json rows = nlohmann::json::array();
+      const int code = evaluateAllHours(policy, settings, files, out, true, &rows);
+      std::printf("%s\n", rows.dump(2).c_str());
+      return code;
     }
     const auto field = loadField(settings);
     std::string dataSha;
@@ -214,6 +237,7 @@ int runEvaluate(int argc, char** argv) {
     summary["start_time"] = isoUtc(missionStartTime(*field, settings));
     writeJson(out.file("summary.json"), summary);
     out.commit();
+    if (args.has("json")) std::printf("%s\n", summary.dump(2).c_str());
     if (!args.has("quiet"))
       std::fprintf(
           stderr, "greedy policy: %s in %d steps (%.1f h)%s\noptimal: %d steps, gap %s\nwrote %s\n",

@@ -10,13 +10,15 @@ namespace oceanrl::cli {
 
 int runInfo(int argc, char** argv) {
   try {
-    const Args args(argc, argv, 2, {"at", "depth", "time-index"}, {"surface", "help"});
+    const Args args(argc, argv, 2, {"at", "depth", "time-index"}, {"surface", "help", "json"});
     if (args.has("help") || args.positional().empty()) {
       std::printf(
-          "usage: oceanrl info FILE.nc [--at LON,LAT [--depth M | --surface] [--time-index N]]\n\n"
+          "usage: oceanrl info FILE.nc [--at LON,LAT [--depth M | --surface] [--time-index N]]\n"
+          "                            [--json]\n\n"
           "Describes the file: data family, velocity variables, grid, region, depths, times,\n"
           "land fraction and current speeds. With --at, prints the interpolated east and north\n"
-          "current at that point in m/s (or says it is land).\n");
+          "current at that point in m/s (or says it is land). --json prints the same as one\n"
+          "JSON object on stdout.\n");
       return args.has("help") ? 0 : 2;
     }
     if (args.positional().size() > 1)
@@ -38,7 +40,10 @@ int runInfo(int argc, char** argv) {
     request.timeIndex = timeIndex;
     if (auto at = args.lonLat("at")) {
       const FlowField field = reader->read(request);
-      std::printf("%s\n", describePoint(field, *at).c_str());
+      if (args.has("json"))
+        std::printf("%s\n", pointReportJson(field, *at).dump(2).c_str());
+      else
+        std::printf("%s\n", describePoint(field, *at).c_str());
       return 0;
     }
     if (args.has("depth") || args.has("time-index"))
@@ -46,7 +51,10 @@ int runInfo(int argc, char** argv) {
     request.surface = true;
     request.timeIndex = std::nullopt;
     const FlowField field = reader->read(request);
-    std::printf("%s", describeDataset(info, field).c_str());
+    if (args.has("json"))
+      std::printf("%s\n", datasetReportJson(info, field).dump(2).c_str());
+    else
+      std::printf("%s", describeDataset(info, field).c_str());
     return 0;
   } catch (...) {
     return reportFailure("info");

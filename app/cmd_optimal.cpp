@@ -6,6 +6,7 @@
 
 #include "Commands.h"
 #include "CommonOptions.h"
+#include "io/MissionExport.h"
 #include "io/RunFolder.h"
 #include "ocean/OceanReader.h"
 #include "plan/OptimalPlanner.h"
@@ -36,7 +37,8 @@ void printHelp() {
       "  --goal-radius M         goal circle radius in metres (default: 10%% of the distance)\n"
       "  --vmax V                speed through water, m/s (default %g)\n"
       "  --dt S                  seconds per decision step, for optimal_steps (default %g)\n"
-      "  --resolution N          planner cells along the region's longer side (default %d)\n",
+      "  --resolution N          planner cells along the region's longer side (default %d)\n"
+      "  --json                  print summary.json on stdout (messages go to stderr)\n",
       d.mission.start.lon, d.mission.start.lat, d.mission.goal.lon, d.mission.goal.lat,
       d.vehicle.vmax, d.vehicle.dt, p.resolution);
 }
@@ -47,7 +49,7 @@ void writeOptimalCsv(const std::filesystem::path& file, const std::vector<PlanPo
   for (size_t k = 0; k < path.size(); ++k) {
     const PlanPoint& p = path[k];
     std::snprintf(line, sizeof line, "%zu,%.1f,%.6f,%.6f,%.2f,%.2f,%.2f\n", k, p.time, p.lon, p.lat,
-                  p.x, p.y, p.heading / kDegToRad);
+                  p.x, p.y, compassBearingDeg(p.heading));
     s += line;
   }
   writeTextFile(file, s);
@@ -60,7 +62,7 @@ int runOptimal(int argc, char** argv) {
     const Args args(argc, argv, 2,
                     {"data", "depth", "time-index", "past-last-time", "start", "goal",
                      "goal-radius", "goal-radius-fraction", "vmax", "dt", "resolution", "out"},
-                    {"surface", "time-varying", "overwrite", "quiet", "help"});
+                    {"surface", "time-varying", "overwrite", "quiet", "help", "json"});
     if (args.has("help")) {
       printHelp();
       return 0;
@@ -132,7 +134,7 @@ int runOptimal(int argc, char** argv) {
         {"data", settings.data.path},
         {"time_varying", settings.data.timeVarying},
         {"time_index", settings.data.timeIndex},
-        {"heading_convention", "degrees counter-clockwise from east"},
+        {"heading_convention", "heading_deg: compass degrees clockwise from north"},
         {"planner",
          {{"method", "Dijkstra on a square grid, exact edge travel times, path refinement"},
           {"grid_nx", plan.gridNx},
@@ -144,6 +146,7 @@ int runOptimal(int argc, char** argv) {
           {"solve_seconds", seconds}}}};
     writeJson(out.file("summary.json"), summary);
     out.commit();
+    if (args.has("json")) std::printf("%s\n", summary.dump(2).c_str());
     if (!args.has("quiet"))
       std::fprintf(stderr,
                    "optimal: %.1f s (%.2f h) = %d steps of %g s; solved in %.2f s\nwrote %s\n",

@@ -9,6 +9,7 @@
 
 #include "Commands.h"
 #include "CommonOptions.h"
+#include "experiments/JobArray.h"
 #include "experiments/SweepRunner.h"
 #include "io/ConfigJson.h"
 
@@ -37,10 +38,12 @@ const char* kHelp =
     "  --preset NAME       bundled study: fig7 (the paper's Fig. 7, surface and 5 m)\n"
     "  --out DIR           study folder\n"
     "  --list              print the points (K, name, runs) and exit\n"
-    "  --only K            run point K only (all its seeds), no merge: one job of a job array\n"
+    "  --only K|A-B|LIST   run these points only (all their seeds), no merge: one job of a\n"
+    "                      job array (--only 3, --only 0-9, --only 1,4,7-9)\n"
     "  --resume            skip runs whose folders already hold results\n"
     "  --overwrite         run again runs whose folders already hold results\n"
-    "  --threads N         worker threads (default: all cores)\n"
+    "  --threads N         worker threads (default: the CPUs this process may use, from\n"
+    "                      sched_getaffinity, capped by SLURM_CPUS_PER_TASK)\n"
     "  --episodes N        episodes per run for every point (overrides the study)\n"
     "  --seeds N           seeds 1..N for every point (overrides the study)\n"
     "  --no-plots          tables only\n"
@@ -96,12 +99,14 @@ int runSweep(int argc, char** argv) {
     const std::string outDir = args.require("out");
     std::vector<int> todo;
     if (args.has("only")) {
-      const int k = args.integer("only", -1);
-      if (k < 0 || k >= static_cast<int>(plan.points().size()))
-        throw UsageError("--only " + std::to_string(k) +
-                         " is out of range: the study has points 0 to " +
-                         std::to_string(plan.points().size() - 1) + " (see --list)");
-      todo = plan.runsOfPoint(k);
+      std::vector<int> points;
+      try {
+        points = parseIndexList(args.require("only"), static_cast<int>(plan.points().size()));
+      } catch (const std::invalid_argument& e) {
+        throw UsageError(e.what());
+      }
+      for (const int k : points)
+        for (const int r : plan.runsOfPoint(k)) todo.push_back(r);
     } else {
       for (const SweepRunSpec& r : plan.runs()) todo.push_back(r.index);
     }
@@ -118,6 +123,7 @@ int runSweep(int argc, char** argv) {
     SweepRunner::Options options;
     options.threads = args.integer("threads", 0);
     if (options.threads < 0) throw UsageError("--threads must be >= 1 (0 = all cores)");
+    if (options.threads == 0) options.threads = availableCpus();
     options.resolvePath = resolveDataPath;
     options.outDir = outDir;
     options.overwriteRuns = args.has("overwrite");
@@ -153,8 +159,7 @@ int runSweep(int argc, char** argv) {
     if (!quiet) {
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       std::fprintf(stderr, "%zu runs in %.1f s on %d thread(s)\n", todo.size(), s,
-                   options.threads > 0 ? options.threads
-                                       : static_cast<int>(std::thread::hardware_concurrency()));
+                   std::min<int>(options.threads, static_cast<int>(todo.size())));
     }
     if (args.has("only")) return 0;
     return mergeSweepFolder(outDir, false, !args.has("no-plots"), 50, quiet);

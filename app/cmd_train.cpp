@@ -7,14 +7,14 @@
 
 #include "Commands.h"
 #include "CommonOptions.h"
+#include "PlotExport.h"
 #include "io/ConfigJson.h"
+#include "io/PolicyFile.h"
 #include "io/RunFolder.h"
+#include "io/TrainingRun.h"
 #include "ocean/CfTime.h"
 #include "ocean/OceanReader.h"
 #include "rl/Trainer.h"
-#include "io/PolicyFile.h"
-#include "io/TrainingRun.h"
-#include "PlotExport.h"
 
 namespace oceanrl::cli {
 namespace {
@@ -35,6 +35,7 @@ void printHelp() {
       "  --init-policy P.nc      start from a saved policy's weights (same tile coder shape)\n"
       "  --waypoint-spacing M    metres between the points of waypoints.csv (default 1000)\n"
       "  --plots                 also draw steps.png and return.png (and .svg, .pdf)\n"
+      "  --json                  print summary.json on stdout (progress goes to stderr)\n"
       "%s",
       runOptionsHelp().c_str());
 }
@@ -46,7 +47,7 @@ int runTrain(int argc, char** argv) {
     std::set<std::string> values = runValueOptions();
     values.insert({"out", "init-policy", "waypoint-spacing"});
     std::set<std::string> switches = runSwitches();
-    switches.insert({"overwrite", "quiet", "help", "plots"});
+    switches.insert({"overwrite", "quiet", "help", "plots", "json"});
     const Args args(argc, argv, 2, values, switches);
     if (args.has("help")) {
       printHelp();
@@ -92,9 +93,11 @@ int runTrain(int argc, char** argv) {
               r.episodes().size() < static_cast<size_t>(settings.learner.episodes))
             return;
           lastPrint = now;
-          std::fprintf(stderr, "episode %6zu/%d  %6.2f M steps/s  mean steps (last 100) %8.1f  goal %3.0f%%\n",
-                       r.episodes().size(), settings.learner.episodes, r.stepsPerSecond() / 1e6,
-                       r.meanStepsLast(100), 100.0 * r.successRateLast(100));
+          std::fprintf(
+              stderr,
+              "episode %6zu/%d  %6.2f M steps/s  mean steps (last 100) %8.1f  goal %3.0f%%\n",
+              r.episodes().size(), settings.learner.episodes, r.stepsPerSecond() / 1e6,
+              r.meanStepsLast(100), 100.0 * r.successRateLast(100));
         },
         &gInterrupted);
     if (gInterrupted.load()) {
@@ -105,10 +108,12 @@ int runTrain(int argc, char** argv) {
     run.writeRunFolder(out, exportOptions);
     if (args.has("plots")) {
       QString error;
-      if (!writeTrainingPlots(run.episodes(), QString::fromStdString(out.file("").string()), &error))
+      if (!writeTrainingPlots(run.episodes(), QString::fromStdString(out.file("").string()),
+                              &error))
         throw SettingsError("cannot draw the learning curves: " + error.toStdString());
     }
     out.commit();
+    if (args.has("json")) std::printf("%s\n", run.summary().dump(2).c_str());
     if (!quiet) {
       const RolloutResult& g = run.greedy();
       std::fprintf(stderr, "greedy policy: %s in %d steps (%.1f h)\n",

@@ -6,6 +6,6 @@ target_include_directories(oceanrl_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 pkg_search_module(OCEANRL_HDF5 REQUIRED IMPORTED_TARGET hdf5 hdf5-serial)
 target_link_libraries(oceanrl_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE PkgConfig::NETCDF_CXX4 PkgConfig::OCEANRL_HDF5)
+  PRIVATE PkgConfig::NETCDF_CXX4 PkgConfig::OCEANRL_HDF5 PkgConfig::LIBCRYPTO)
 # The version in the marker of the folders oceanrl writes and in policy files.
 target_compile_definitions(oceanrl_core PRIVATE OCEANRL_VERSION="${PROJECT_VERSION}")

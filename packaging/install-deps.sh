@@ -9,7 +9,11 @@ packages=(
   libnetcdf-c++4-dev netcdf-bin                 # NetCDF reading and writing (ncdump for checks)
   libhdf5-dev                                   # HDF5 under netCDF-4 (its error printing is silenced)
   libeigen3-dev nlohmann-json3-dev              # numerics, JSON run files
+  libssl-dev                                    # SHA-256 of data files (libcrypto EVP)
   libgtest-dev libbenchmark-dev                 # tests and benchmarks
+  gdal-bin python3-gdal                         # tests: GIS outputs read by GDAL/OGR
+  python3-xarray python3-netcdf4                # tests: policy.nc read by xarray
+  parallel                                      # packaging/parallel_sweep.sh (GNU parallel)
   xvfb xauth                                    # the app on machines without a display
 )
 

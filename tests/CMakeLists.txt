@@ -31,3 +31,12 @@ if(OCEANRL_UI_TEST_SOURCES)
   gtest_discover_tests(oceanrl_ui_tests DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 endif()
+
+# The cluster scripts of packaging/ run as their schedulers would run them, then merged.
+foreach(mode slurm pbs parallel)
+  add_test(NAME JobArrays.${mode}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/job_arrays.sh ${mode} $<TARGET_FILE:oceanrl>
+            ${PROJECT_SOURCE_DIR})
+  set_tests_properties(JobArrays.${mode} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+endforeach()

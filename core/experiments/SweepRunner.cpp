@@ -9,6 +9,7 @@
 #include <fstream>
 #include <thread>
 
+#include "experiments/JobArray.h"
 #include "io/ConfigJson.h"
 #include "io/RunFolder.h"
 #include "io/TrainingRun.h"
@@ -144,9 +145,7 @@ std::vector<SweepRunResult> SweepRunner::run(const std::vector<int>& runIndices)
   }
 
   std::vector<SweepRunResult> results(todo.size());
-  int threads = options_.threads > 0
-                    ? options_.threads
-                    : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  int threads = options_.threads > 0 ? options_.threads : availableCpus();
   threads = std::min<int>(threads, static_cast<int>(todo.size()));
   std::atomic<size_t> next{0};
   std::mutex errorMutex;

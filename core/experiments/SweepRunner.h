@@ -50,7 +50,7 @@ struct SweepRunResult {
 class SweepRunner {
  public:
   struct Options {
-    int threads = 0;  // 0 = every hardware thread
+    int threads = 0;  // 0 = availableCpus() (affinity, SLURM_CPUS_PER_TASK)
     // Maps a config's data path to a readable file (the CLI finds bundled data here).
     std::function<std::string(const std::string&)> resolvePath;
     // With a folder: each run is written to <outDir>/runs/<run name>/ as a full run folder

@@ -12,14 +12,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Compass bearing (clockwise from north) of a mathematical angle (counter-clockwise from east).
-double compassDegrees(double radiansFromEast) {
-  double deg = 90.0 - radiansFromEast / kDegToRad;
-  deg = std::fmod(deg, 360.0);
-  if (deg < 0) deg += 360.0;
-  return deg;
-}
-
 std::string xmlEscape(const std::string& s) {
   std::string out;
   for (const char c : s) {
@@ -45,6 +37,12 @@ std::string xmlEscape(const std::string& s) {
 
 }  // namespace
 
+double compassBearingDeg(double radiansFromEast) {
+  double deg = std::fmod(90.0 - radiansFromEast / kDegToRad, 360.0);
+  if (deg < 0) deg += 360.0;
+  return deg >= 360.0 ? 0.0 : deg;  // -1e-15 + 360 rounds to 360
+}
+
 std::vector<Waypoint> waypointsAlongPath(const std::vector<PathPoint>& path, double spacing) {
   if (!(spacing > 0.0) || !std::isfinite(spacing))
     throw SettingsError("waypoint spacing must be > 0 m");
@@ -53,7 +51,7 @@ std::vector<Waypoint> waypointsAlongPath(const std::vector<PathPoint>& path, dou
   // The command sailed at point k is that of step k + 1 (the action leading to point k+1).
   auto commandAt = [&](size_t k, Waypoint* w) {
     const PathPoint& next = path[std::min(k + 1, path.size() - 1)];
-    w->headingDeg = compassDegrees(next.heading);
+    w->headingDeg = compassBearingDeg(next.heading);
     w->speedMps = next.speedThroughWater;
   };
   Waypoint first;
@@ -87,7 +85,7 @@ std::vector<Waypoint> waypointsAlongPath(const std::vector<PathPoint>& path, dou
     w.position = last.position;
     w.elapsed = last.elapsed;
     w.distanceMetres = travelled;
-    w.headingDeg = compassDegrees(last.heading);
+    w.headingDeg = compassBearingDeg(last.heading);
     w.speedMps = last.speedThroughWater;
     out.push_back(w);
   }
@@ -148,6 +146,88 @@ void writePathKml(const fs::path& file, const std::vector<PathPoint>& path,
   writeTextFile(file, s);
 }
 
+void writePathGpx(const fs::path& file, const std::vector<PathPoint>& path,
+                  const MissionSettings& mission, double startUnixSeconds, double depthMetres,
+                  const std::string& name) {
+  std::string s;
+  char buf[200];
+  s += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  s += "<gpx version=\"1.1\" creator=\"oceanrl\" xmlns=\"http://www.topografix.com/GPX/1/1\" "
+       "xmlns:xsi=\"http://www.w3.org/2001/XMLSchema-instance\" "
+       "xsi:schemaLocation=\"http://www.topografix.com/GPX/1/1 "
+       "http://www.topografix.com/GPX/1/1/gpx.xsd\">\n";
+  s += "  <metadata>\n    <name>" + xmlEscape(name) + "</name>\n    <time>" +
+       isoUtc(startUnixSeconds) + "</time>\n  </metadata>\n";
+  // The schema's order: metadata, wpt*, rte*, trk*.
+  auto waypoint = [&](const char* label, LonLat p) {
+    std::snprintf(buf, sizeof buf, "  <wpt lat=\"%.6f\" lon=\"%.6f\">\n", p.lat, p.lon);
+    s += buf;
+    s += std::string("    <name>") + label + "</name>\n  </wpt>\n";
+  };
+  waypoint("start", mission.start);
+  waypoint("goal", mission.goal);
+  s += "  <trk>\n    <name>" + xmlEscape(name) + "</name>\n    <trkseg>\n";
+  for (const PathPoint& p : path) {
+    std::snprintf(buf, sizeof buf, "      <trkpt lat=\"%.6f\" lon=\"%.6f\">", p.position.lat,
+                  p.position.lon);
+    s += buf;
+    if (depthMetres > 0) {
+      std::snprintf(buf, sizeof buf, "<ele>%.2f</ele>", -depthMetres);
+      s += buf;
+    }
+    s += "<time>" + isoUtc(startUnixSeconds + p.elapsed) + "</time></trkpt>\n";
+  }
+  s += "    </trkseg>\n  </trk>\n</gpx>\n";
+  writeTextFile(file, s);
+}
+
+nlohmann::json missionPlanJson(const std::vector<Waypoint>& waypoints,
+                               const VehiclePlanOptions& options) {
+  using nlohmann::json;
+  const double altitude = options.depthMetres > 0 ? -options.depthMetres : 0.0;
+  auto rounded = [](double v, double scale) { return std::round(v * scale) / scale; };
+  json items = json::array();
+  for (size_t k = 0; k < waypoints.size(); ++k) {
+    const Waypoint& w = waypoints[k];
+    const bool last = k + 1 == waypoints.size();
+    const double radius = last ? options.goalRadiusMetres : options.acceptanceRadiusMetres;
+    items.push_back({{"type", "SimpleItem"},
+                     {"autoContinue", true},
+                     {"command", kMavCmdNavWaypoint},
+                     {"doJumpId", static_cast<int>(k) + 1},
+                     {"frame", kMavFrameGlobalRelativeAlt},
+                     {"params",
+                      {0, rounded(radius, 10), 0, rounded(w.headingDeg, 10),
+                       rounded(w.position.lat, 1e7), rounded(w.position.lon, 1e7), altitude}},
+                     {"Altitude", altitude},
+                     {"AltitudeMode", 1},  // relative to home
+                     {"AMSLAltAboveTerrain", nullptr}});
+  }
+  json home = json::array();
+  if (!waypoints.empty())
+    home = {rounded(waypoints.front().position.lat, 1e7),
+            rounded(waypoints.front().position.lon, 1e7), 0};
+  return {{"fileType", "Plan"},
+          {"version", 1},
+          {"groundStation", "oceanrl"},
+          {"mission",
+           {{"version", 2},
+            {"firmwareType", kMavAutopilotArduPilot},
+            {"vehicleType", kMavTypeSubmarine},
+            {"cruiseSpeed", options.cruiseSpeedMps},
+            {"hoverSpeed", options.cruiseSpeedMps},
+            {"globalPlanAltitudeMode", 1},
+            {"plannedHomePosition", home},
+            {"items", items}}},
+          {"geoFence", {{"version", 2}, {"circles", json::array()}, {"polygons", json::array()}}},
+          {"rallyPoints", {{"version", 2}, {"points", json::array()}}}};
+}
+
+void writeMissionPlan(const fs::path& file, const std::vector<Waypoint>& waypoints,
+                      const VehiclePlanOptions& options) {
+  writeTextFile(file, missionPlanJson(waypoints, options).dump(2) + "\n");
+}
+
 double missionStartTime(const FlowField& field, const RunSettings& s) {
   const int n = field.nt();
   const int index = std::clamp(s.data.timeIndex, 0, n - 1);
@@ -163,12 +243,21 @@ void writePathExports(const fs::path& folder, const RolloutResult& rollout, cons
                     {"steps", rollout.steps},
                     {"travel_time_s", rollout.travelTime}},
                    isoUtc(start));
-  writePathKml(folder / "greedy_path.kml", rollout.path, settings.mission, start,
-               std::string("oceanrl greedy path: ") +
-                   (rollout.reachedGoal ? "reaches the goal" : "does not reach the goal") + " in " +
-                   std::to_string(rollout.steps) + " steps");
-  writeWaypointsCsv(folder / "waypoints.csv",
-                    waypointsAlongPath(rollout.path, options.waypointSpacingMetres), start);
+  const std::string name = std::string("oceanrl greedy path: ") +
+                           (rollout.reachedGoal ? "reaches the goal" : "does not reach the goal") +
+                           " in " + std::to_string(rollout.steps) + " steps";
+  writePathKml(folder / "greedy_path.kml", rollout.path, settings.mission, start, name);
+  const double depth = settings.data.surface ? 0.0 : settings.data.depthMetres;
+  writePathGpx(folder / "greedy_path.gpx", rollout.path, settings.mission, start, depth, name);
+  const std::vector<Waypoint> waypoints =
+      waypointsAlongPath(rollout.path, options.waypointSpacingMetres);
+  writeWaypointsCsv(folder / "waypoints.csv", waypoints, start);
+  VehiclePlanOptions plan;
+  plan.cruiseSpeedMps = settings.vehicle.vmax;
+  plan.acceptanceRadiusMetres = options.waypointSpacingMetres / 2;
+  plan.goalRadiusMetres = resolveMission(field, settings.mission).goalRadius;
+  plan.depthMetres = depth;
+  writeMissionPlan(folder / "mission.plan", waypoints, plan);
 }
 
 }  // namespace oceanrl

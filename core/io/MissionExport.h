@@ -1,6 +1,7 @@
 #pragma once
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,11 @@ struct RunExportOptions {
   double waypointSpacingMetres = 1000.0;  // along the ground track; start and end always kept
   bool writePolicy = true;                // policy.nc (train and sweeps; not evaluate)
 };
+
+// Compass bearing in degrees, clockwise from north in [0, 360), of a mathematical angle in
+// radians counter-clockwise from east (PathPoint::heading, PlanPoint::heading). Every
+// `heading_deg` the program writes is this bearing: 0 north, 90 east, 180 south, 270 west.
+double compassBearingDeg(double radiansFromEast);
 
 // A waypoint for a vehicle's own waypoint planner: where to be and when, and what the
 // learned policy commands there.
@@ -41,10 +47,42 @@ void writeWaypointsCsv(const std::filesystem::path& file, const std::vector<Wayp
 void writePathKml(const std::filesystem::path& file, const std::vector<PathPoint>& path,
                   const MissionSettings& mission, double startUnixSeconds, const std::string& name);
 
+// GPX 1.1 (OpenCPN, QGIS, GPS tools): the start and the goal as <wpt>s, and the path as one
+// <trk> with a <trkseg> of <trkpt>s, each with its <time> (start + elapsed) and, below the
+// surface, <ele> = -depthMetres.
+void writePathGpx(const std::filesystem::path& file, const std::vector<PathPoint>& path,
+                  const MissionSettings& mission, double startUnixSeconds, double depthMetres,
+                  const std::string& name);
+
+// What a QGroundControl plan needs besides the waypoints.
+struct VehiclePlanOptions {
+  double cruiseSpeedMps = 1.0;        // the vehicle's speed through water
+  double acceptanceRadiusMetres = 0;  // of every waypoint but the last (0: autopilot default)
+  double goalRadiusMetres = 0;        // acceptance radius of the last waypoint
+  double depthMetres = 0.0;           // positive down; altitude -depth relative to the surface
+};
+
+// MAVLink codes the plan uses.
+inline constexpr int kMavAutopilotArduPilot = 3;      // MAV_AUTOPILOT_ARDUPILOTMEGA
+inline constexpr int kMavTypeSubmarine = 12;          // MAV_TYPE_SUBMARINE
+inline constexpr int kMavCmdNavWaypoint = 16;         // MAV_CMD_NAV_WAYPOINT
+inline constexpr int kMavFrameGlobalRelativeAlt = 3;  // MAV_FRAME_GLOBAL_RELATIVE_ALT
+
+// QGroundControl plan (JSON, fileType "Plan", version 1) for an ArduSub vehicle: home at the
+// first waypoint on the surface, one MAV_CMD_NAV_WAYPOINT SimpleItem per waypoint in frame
+// MAV_FRAME_GLOBAL_RELATIVE_ALT (altitude relative to home, so -depth below the surface and
+// 0 at it), params [hold 0 s, acceptance radius, pass radius 0, yaw = commanded compass
+// heading, lat, lon, altitude]; empty geoFence and rallyPoints.
+nlohmann::json missionPlanJson(const std::vector<Waypoint>& waypoints,
+                               const VehiclePlanOptions& options);
+void writeMissionPlan(const std::filesystem::path& file, const std::vector<Waypoint>& waypoints,
+                      const VehiclePlanOptions& options);
+
 // The model time the run starts at (seconds since 1970): the start hour of the settings.
 double missionStartTime(const FlowField& field, const RunSettings& settings);
 
-// greedy_path.csv, greedy_path.geojson, greedy_path.kml and waypoints.csv for a rollout.
+// greedy_path.csv, greedy_path.geojson, greedy_path.kml, greedy_path.gpx, waypoints.csv and
+// mission.plan (QGroundControl, of the waypoints of waypoints.csv) for a rollout.
 void writePathExports(const std::filesystem::path& folder, const RolloutResult& rollout,
                       const FlowField& field, const RunSettings& settings,
                       const RunExportOptions& options);

@@ -11,6 +11,7 @@
 
 #include "io/AtomicFile.h"
 #include "io/ConfigJson.h"
+#include "io/MissionExport.h"
 #include "io/Sha256.h"
 #include "ocean/CfTime.h"
 #include "ocean/NcVariable.h"
@@ -48,6 +49,47 @@ AgentState rasterState(const Trainer& trainer, double x, double y) {
 std::string nowIso() {
   const auto now = std::chrono::system_clock::now().time_since_epoch();
   return isoUtc(static_cast<double>(std::chrono::duration_cast<std::chrono::seconds>(now).count()));
+}
+
+// WGS 84 geographic coordinates (EPSG:4326), as GDAL and CF readers expect them.
+constexpr const char* kWgs84Wkt =
+    "GEOGCRS[\"WGS 84\",ENSEMBLE[\"World Geodetic System 1984 ensemble\","
+    "MEMBER[\"World Geodetic System 1984 (Transit)\"],MEMBER[\"World Geodetic System 1984 "
+    "(G730)\"],MEMBER[\"World Geodetic System 1984 (G873)\"],MEMBER[\"World Geodetic System "
+    "1984 (G1150)\"],MEMBER[\"World Geodetic System 1984 (G1674)\"],MEMBER[\"World Geodetic "
+    "System 1984 (G1762)\"],MEMBER[\"World Geodetic System 1984 (G2139)\"],"
+    "ELLIPSOID[\"WGS 84\",6378137,298.257223563,LENGTHUNIT[\"metre\",1]],"
+    "ENSEMBLEACCURACY[2.0]],PRIMEM[\"Greenwich\",0,ANGLEUNIT[\"degree\",0.0174532925199433]],"
+    "CS[ellipsoidal,2],AXIS[\"geodetic latitude (Lat)\",north,ORDER[1],"
+    "ANGLEUNIT[\"degree\",0.0174532925199433]],AXIS[\"geodetic longitude (Lon)\",east,ORDER[2],"
+    "ANGLEUNIT[\"degree\",0.0174532925199433]],USAGE[SCOPE[\"Horizontal component of 3D "
+    "system.\"],AREA[\"World.\"],BBOX[-90,-180,90,180]],ID[\"EPSG\",4326]]";
+// The same as WKT 1, which GDAL before 3 and most other GIS tools read.
+constexpr const char* kWgs84Wkt1 =
+    "GEOGCS[\"WGS 84\",DATUM[\"WGS_1984\",SPHEROID[\"WGS 84\",6378137,298.257223563,"
+    "AUTHORITY[\"EPSG\",\"7030\"]],AUTHORITY[\"EPSG\",\"6326\"]],PRIMEM[\"Greenwich\",0,"
+    "AUTHORITY[\"EPSG\",\"8901\"]],UNIT[\"degree\",0.0174532925199433,AUTHORITY[\"EPSG\","
+    "\"9122\"]],AXIS[\"Latitude\",NORTH],AXIS[\"Longitude\",EAST],AUTHORITY[\"EPSG\","
+    "\"4326\"]]";
+
+// The history line without the folders of the machine it ran on: the field's path and any
+// other absolute path become their file names.
+std::string historyWithoutFolders(std::string text, const std::string& fieldPath) {
+  const std::string name = fs::path(fieldPath).filename().string();
+  if (!fieldPath.empty() && fieldPath != name)
+    for (size_t at = text.find(fieldPath); at != std::string::npos;
+         at = text.find(fieldPath, at + name.size()))
+      text.replace(at, fieldPath.size(), name);
+  std::string out;
+  size_t k = 0;
+  while (k < text.size()) {
+    const size_t end = std::min(text.find(' ', k), text.size());
+    const std::string word = text.substr(k, end - k);
+    out += word.find('/') != std::string::npos ? fs::path(word).filename().string() : word;
+    if (end < text.size()) out += ' ';
+    k = end + 1;
+  }
+  return out;
 }
 
 const char* dimensionName(size_t k, const RunSettings& s) {
@@ -130,13 +172,13 @@ void writePolicyFile(const fs::path& file, const Trainer& trainer, const std::st
     nc.putAtt("source_data_file", fs::path(field.origin().path).filename().string());
     nc.putAtt("source_data_sha256", sourceSha256);
     nc.putAtt("source_data_layer", field.origin().verticalLabel);
-    nc.putAtt("history", nowIso() + " " + history);
+    nc.putAtt("history", nowIso() + " " + historyWithoutFolders(history, field.origin().path));
     nc.putAtt("episodes_trained", netCDF::ncInt, trainer.episodesDone());
     nc.putAtt("config_json", config.dump());
     nc.putAtt("comment",
               "weights(feature, action) of a linear action-value function over tile-coded "
-              "(x, y[, heading][, elapsed time]) states; greedy_action and value are evaluated "
-              "at each grid node at the mission start, heading for the goal.");
+              "(x, y[, heading][, elapsed time]) states; greedy_action, greedy_heading and value "
+              "are evaluated at each grid node at the mission start, heading for the goal.");
 
     const auto featureDim = nc.addDim("feature", static_cast<size_t>(numFeatures));
     const auto actionDim = nc.addDim("action", static_cast<size_t>(numActions));
@@ -162,6 +204,26 @@ void writePolicyFile(const fs::path& file, const Trainer& trainer, const std::st
     latVar.putAtt("units", "degrees_north");
     latVar.putAtt("axis", "Y");
 
+    // The grid mapping of the rasters: WGS 84 longitude/latitude.
+    NcVar crsVar = nc.addVar("crs", netCDF::ncInt);
+    crsVar.putAtt("grid_mapping_name", "latitude_longitude");
+    crsVar.putAtt("long_name", "CRS definition");
+    crsVar.putAtt("semi_major_axis", netCDF::ncDouble, 6378137.0);
+    crsVar.putAtt("inverse_flattening", netCDF::ncDouble, 298.257223563);
+    crsVar.putAtt("longitude_of_prime_meridian", netCDF::ncDouble, 0.0);
+    crsVar.putAtt("crs_wkt", kWgs84Wkt);
+    crsVar.putAtt("spatial_ref", kWgs84Wkt1);
+    crsVar.putAtt("epsg_code", "EPSG:4326");
+
+    // The model time the rasters stand for: the hour the policy was trained from.
+    NcVar timeVar = nc.addVar("time", netCDF::ncDouble);
+    timeVar.putAtt("standard_name", "time");
+    timeVar.putAtt("long_name", "model time of the mission start the policy was trained on");
+    timeVar.putAtt("units", "seconds since 1970-01-01 00:00:00");
+    timeVar.putAtt("calendar", "proleptic_gregorian");
+    timeVar.putAtt("axis", "T");
+    const double trainedTime = field.times().empty() ? 0.0 : missionStartTime(field, s);
+
     NcVar actionVar = nc.addVar("action", netCDF::ncByte, actionDim);
     actionVar.putAtt("long_name", "action index");
     std::vector<signed char> actionIndex(numActions);
@@ -179,13 +241,27 @@ void writePolicyFile(const fs::path& file, const Trainer& trainer, const std::st
     greedyVar.putAtt("_FillValue", netCDF::ncByte, kActionFill);
     greedyVar.putAtt("flag_values", netCDF::ncByte, actionIndex.size(), actionIndex.data());
     greedyVar.putAtt("flag_meanings", kActionMeanings);
-    greedyVar.putAtt("coordinates", "lat lon");
+    greedyVar.putAtt("coordinates", "time lat lon");
+    greedyVar.putAtt("grid_mapping", "crs");
+
+    NcVar headingVar = nc.addVar("greedy_heading", netCDF::ncFloat, {latDim, lonDim});
+    headingVar.putAtt("long_name", "compass heading commanded by the greedy action");
+    headingVar.putAtt("units", "degree");
+    headingVar.putAtt("comment",
+                      "heading_deg as in every oceanrl output: degrees clockwise from north "
+                      "(0 north, 90 east); fill over land and where the greedy action is drift");
+    headingVar.putAtt("valid_min", netCDF::ncFloat, 0.0f);
+    headingVar.putAtt("valid_max", netCDF::ncFloat, 360.0f);
+    headingVar.putAtt("_FillValue", netCDF::ncFloat, kValueFill);
+    headingVar.putAtt("coordinates", "time lat lon");
+    headingVar.putAtt("grid_mapping", "crs");
 
     NcVar valueVar = nc.addVar("value", netCDF::ncFloat, {latDim, lonDim});
     valueVar.putAtt("long_name", "state value, max over actions of q(s, a)");
     valueVar.putAtt("units", "1");
     valueVar.putAtt("_FillValue", netCDF::ncFloat, kValueFill);
-    valueVar.putAtt("coordinates", "lat lon");
+    valueVar.putAtt("coordinates", "time lat lon");
+    valueVar.putAtt("grid_mapping", "crs");
 
     NcVar coderVar = nc.addVar("tile_coder", netCDF::ncInt);
     coderVar.putAtt("long_name", "tile coder: tilings over the dimensions listed");
@@ -244,19 +320,27 @@ void writePolicyFile(const fs::path& file, const Trainer& trainer, const std::st
     weightVar.putVar(weights.data());
     std::vector<signed char> greedy(static_cast<size_t>(field.nx()) * field.ny(), kActionFill);
     std::vector<float> value(greedy.size(), kValueFill);
+    std::vector<float> heading(greedy.size(), kValueFill);
+    const Environment& env = trainer.environment();
     for (int j = 0; j < field.ny(); ++j) {
       for (int i = 0; i < field.nx(); ++i) {
         if (!field.waterNode(j, i)) continue;
         const AgentState st =
             rasterState(trainer, field.x0() + i * field.dx(), field.y0() + j * field.dy());
         const size_t k = static_cast<size_t>(j) * field.nx() + i;
-        greedy[k] = static_cast<signed char>(trainer.greedyAction(st));
+        const int a = trainer.greedyAction(st);
+        greedy[k] = static_cast<signed char>(a);
         value[k] = static_cast<float>(trainer.stateValue(st));
+        // Goal-relative and incremental turns both start from the goal bearing here.
+        if (env.actionSpeed(a) > 0)
+          heading[k] = static_cast<float>(compassBearingDeg(st.heading + env.actionTurn(a)));
       }
     }
     greedyVar.putVar(greedy.data());
     valueVar.putVar(value.data());
-    for (const NcVar& v : {coderVar, learnerVar, missionVar, vehicleVar}) {
+    headingVar.putVar(heading.data());
+    timeVar.putVar(&trainedTime);
+    for (const NcVar& v : {crsVar, coderVar, learnerVar, missionVar, vehicleVar}) {
       const int zero = 0;
       v.putVar(&zero);
     }

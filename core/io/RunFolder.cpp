@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -17,6 +18,8 @@
 #ifndef OCEANRL_VERSION
 #define OCEANRL_VERSION "0.1.0"
 #endif
+
+#include "io/MissionExport.h"
 
 namespace oceanrl {
 namespace fs = std::filesystem;
@@ -374,7 +377,7 @@ void writePathCsv(const fs::path& file, const std::vector<PathPoint>& path) {
   char line[200];
   for (const PathPoint& p : path) {
     std::snprintf(line, sizeof line, "%d,%.1f,%.6f,%.6f,%.2f,%.2f,%.2f,%.3f,%d\n", p.step,
-                  p.elapsed, p.position.lon, p.position.lat, p.x, p.y, p.heading / kDegToRad,
+                  p.elapsed, p.position.lon, p.position.lat, p.x, p.y, compassBearingDeg(p.heading),
                   p.speedThroughWater, p.action);
     s += line;
   }
@@ -387,7 +390,9 @@ void writePathGeoJson(const fs::path& file, const std::vector<PathPoint>& path,
   using nlohmann::json;
   json coords = json::array();
   json times = json::array();
+  json headings = json::array();  // compass bearings, as heading_deg everywhere
   for (const PathPoint& p : path) {
+    headings.push_back(std::round(compassBearingDeg(p.heading) * 100) / 100);
     coords.push_back(
         {std::stod(fmt("%.6f", p.position.lon)), std::stod(fmt("%.6f", p.position.lat))});
     times.push_back(p.elapsed);
@@ -395,6 +400,7 @@ void writePathGeoJson(const fs::path& file, const std::vector<PathPoint>& path,
   json lineProps = properties;
   lineProps["name"] = "path";
   lineProps["time_s"] = times;
+  lineProps["heading_deg"] = headings;
   if (!startTimeIso.empty()) lineProps["start_time"] = startTimeIso;
   json fc = {{"type", "FeatureCollection"}, {"features", json::array()}};
   fc["features"].push_back({{"type", "Feature"},

@@ -76,10 +76,12 @@ class OutputFolder {
 // episodes that reach the goal; empty otherwise or when optimalSteps <= 0).
 void writeEpisodesCsv(const std::filesystem::path& file, const std::vector<EpisodeStats>& episodes,
                       int optimalSteps = -1);
-// step,time_s,lon,lat,x_m,y_m,heading_deg,speed_mps,action
+// step,time_s,lon,lat,x_m,y_m,heading_deg,speed_mps,action; heading_deg is the compass
+// bearing (degrees clockwise from north) of the heading steered into the point.
 void writePathCsv(const std::filesystem::path& file, const std::vector<PathPoint>& path);
 // A FeatureCollection: the path as a LineString ([lon, lat], RFC 7946) with per-point times
-// in its properties, and Point features for start and goal.
+// (time_s) and compass headings (heading_deg) in its properties, and Point features for start and
+// goal.
 void writePathGeoJson(const std::filesystem::path& file, const std::vector<PathPoint>& path,
                       const MissionSettings& mission, const nlohmann::json& properties,
                       const std::string& startTimeIso);

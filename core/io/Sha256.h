@@ -1,27 +1,26 @@
 #pragma once
 
 #include <cstddef>
-#include <cstdint>
 #include <string>
+
+struct evp_md_ctx_st;  // OpenSSL's EVP_MD_CTX
 
 namespace oceanrl {
 
-// SHA-256 (FIPS 180-4), enough to fingerprint the data file a policy was trained on without
-// pulling in a crypto library. Not constant-time; not for secrets.
+// SHA-256 (FIPS 180-4) through OpenSSL's EVP interface (libcrypto), to fingerprint the data
+// file a policy was trained on. Not for secrets (nothing here needs to be).
 class Sha256 {
  public:
   Sha256();
+  ~Sha256();
+  Sha256(const Sha256&) = delete;
+  Sha256& operator=(const Sha256&) = delete;
   void update(const void* data, size_t size);
   // Lower-case hex digest of everything fed so far. Call once.
   std::string hexDigest();
 
  private:
-  void compress(const std::uint8_t* block);
-
-  std::uint32_t state_[8];
-  std::uint8_t buffer_[64];
-  size_t buffered_ = 0;
-  std::uint64_t totalBytes_ = 0;
+  ::evp_md_ctx_st* context_;
 };
 
 std::string sha256Hex(const std::string& bytes);

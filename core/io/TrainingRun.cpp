@@ -37,7 +37,8 @@ void TrainingRun::train(const std::function<void(const TrainingRun&)>& progress,
 }
 
 int TrainingRun::optimalSteps() const {
-  return optimal_.reachable ? oceanrl::optimalSteps(optimal_.travelTime, settings().vehicle.dt) : -1;
+  return optimal_.reachable ? oceanrl::optimalSteps(optimal_.travelTime, settings().vehicle.dt)
+                            : -1;
 }
 
 double TrainingRun::optimalityGap() const {
@@ -128,7 +129,8 @@ void TrainingRun::writeRunFolder(const OutputFolder& out, const RunExportOptions
   if (options.writePolicy)
     writePolicyFile(out.file("policy.nc"), trainer_,
                     "oceanrl " OCEANRL_VERSION " trained " + std::to_string(episodes_.size()) +
-                        " episodes on " + field_->origin().path);
+                        " episodes on " +
+                        std::filesystem::path(field_->origin().path).filename().string());
   nlohmann::json config = settingsToJson(s);
   config["version"] = 1;
   writeJson(out.file("config.json"), config);

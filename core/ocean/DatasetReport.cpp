@@ -19,6 +19,20 @@ std::string fmt(const char* format, double a) {
 std::string lonText(double lon) { return fmt("%.3f", std::fabs(lon)) + (lon < 0 ? "W" : "E"); }
 std::string latText(double lat) { return fmt("%.3f", std::fabs(lat)) + (lat < 0 ? "S" : "N"); }
 
+// Lowest and highest current speed over the water nodes of every time; lo < 0 without water.
+void speedRange(const FlowField& field, double* lo, double* hi) {
+  *lo = -1;
+  *hi = 0;
+  for (int t = 0; t < field.nt(); ++t)
+    for (int j = 0; j < field.ny(); ++j)
+      for (int i = 0; i < field.nx(); ++i)
+        if (field.waterNode(j, i)) {
+          const double s = std::hypot(field.u(t, j, i), field.v(t, j, i));
+          *lo = *lo < 0 ? s : std::min(*lo, s);
+          *hi = std::max(*hi, s);
+        }
+}
+
 std::string durationText(double seconds) {
   if (std::fabs(seconds - std::round(seconds / 86400) * 86400) < 1 && seconds >= 86400)
     return fmt("%g day(s)", std::round(seconds / 86400));
@@ -66,14 +80,7 @@ std::string describeDataset(const DatasetInfo& info, const FlowField& field) {
     out << "Time units:  \"" << info.timeUnits << "\", calendar " << info.calendar << "\n";
   out << "Land/no data: " << fmt("%.1f", 100.0 * field.landFraction()) << "% of nodes\n";
   double lo = -1, hi = 0;
-  for (int t = 0; t < field.nt(); ++t)
-    for (int j = 0; j < field.ny(); ++j)
-      for (int i = 0; i < field.nx(); ++i)
-        if (field.waterNode(j, i)) {
-          const double s = std::hypot(field.u(t, j, i), field.v(t, j, i));
-          lo = lo < 0 ? s : std::min(lo, s);
-          hi = std::max(hi, s);
-        }
+  speedRange(field, &lo, &hi);
   out << "Speed:       ";
   if (lo < 0)
     out << "no water nodes\n";
@@ -85,6 +92,62 @@ std::string describeDataset(const DatasetInfo& info, const FlowField& field) {
     for (const auto& note : info.notes) out << "  - " << note << "\n";
   }
   return out.str();
+}
+
+nlohmann::json datasetReportJson(const DatasetInfo& info, const FlowField& field) {
+  using nlohmann::json;
+  json times = json::array();
+  for (const double t : info.times) times.push_back(isoUtc(t));
+  double lo = -1, hi = 0;
+  speedRange(field, &lo, &hi);
+  json j;
+  j["path"] = info.path;
+  j["family"] = info.family;
+  j["u_variable"] = info.uVariable;
+  j["v_variable"] = info.vVariable;
+  j["velocity_frame"] = info.velocityFrame;
+  j["native_grid"] = {info.nativeNx, info.nativeNy};
+  j["lon_range"] = {info.lonMin, info.lonMax};
+  j["lat_range"] = {info.latMin, info.latMax};
+  j["field_grid"] = {field.nx(), field.ny()};
+  j["spacing_m"] = {field.dx(), field.dy()};
+  j["vertical"] = {{"kind", info.verticalKind},
+                   {"levels", info.levels},
+                   {"depth_interpolation", info.depthInterpolation},
+                   {"note", info.depthNote}};
+  j["times"] = {{"count", info.times.size()},
+                {"first", info.times.empty() ? json(nullptr) : json(isoUtc(info.times.front()))},
+                {"last", info.times.empty() ? json(nullptr) : json(isoUtc(info.times.back()))},
+                {"step_s", info.times.size() > 1 ? json((info.times.back() - info.times.front()) /
+                                                        static_cast<double>(info.times.size() - 1))
+                                                 : json(nullptr)},
+                {"units", info.timeUnits},
+                {"calendar", info.calendar},
+                {"values", times}};
+  j["land_fraction"] = field.landFraction();
+  j["speed_mps"] = lo < 0 ? json(nullptr) : json({lo, hi});
+  j["layer"] = field.origin().verticalLabel;
+  j["notes"] = info.notes;
+  return j;
+}
+
+nlohmann::json pointReportJson(const FlowField& field, LonLat where) {
+  nlohmann::json j = {{"lon", where.lon}, {"lat", where.lat}};
+  const Vec2 p = field.projection().toXY(where);
+  if (!field.inside(p.x, p.y)) {
+    j["status"] = "outside";
+  } else if (!field.isWater(p.x, p.y)) {
+    j["status"] = "land";
+  } else {
+    const Vec2 c = field.velocity(p.x, p.y, 0);
+    j["status"] = "water";
+    j["u_mps"] = c.x;
+    j["v_mps"] = c.y;
+    j["speed_mps"] = std::hypot(c.x, c.y);
+    j["time"] = field.times().empty() ? nlohmann::json(nullptr)
+                                      : nlohmann::json(isoUtc(field.times().front()));
+  }
+  return j;
 }
 
 std::string describePoint(const FlowField& field, LonLat where) {

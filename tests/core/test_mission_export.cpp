@@ -161,5 +161,156 @@ TEST(Kml, IsWellFormedWithDocumentPlacemarksAndCoordinates) {
   fs::remove_all(dir);
 }
 
+// heading_deg is a compass bearing everywhere: 0 north, 90 east, clockwise.
+TEST(Heading, CompassBearingOfMathematicalAngles) {
+  EXPECT_DOUBLE_EQ(compassBearingDeg(0.0), 90.0);              // east
+  EXPECT_DOUBLE_EQ(compassBearingDeg(kPi / 2), 0.0);           // north
+  EXPECT_DOUBLE_EQ(compassBearingDeg(kPi), 270.0);             // west
+  EXPECT_DOUBLE_EQ(compassBearingDeg(-kPi / 2), 180.0);        // south
+  EXPECT_NEAR(compassBearingDeg(kPi / 4), 45.0, 1e-12);        // north-east
+  EXPECT_NEAR(compassBearingDeg(-3 * kPi / 4), 225.0, 1e-12);  // south-west
+  for (double a = -20.0; a < 20.0; a += 0.37) {
+    const double b = compassBearingDeg(a);
+    EXPECT_GE(b, 0.0);
+    EXPECT_LT(b, 360.0);
+  }
+}
+
+TEST(Heading, EastboundPathIsNinetyDegreesInCsvGeoJsonAndWaypoints) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("oceanrl_test_export_east_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::vector<PathPoint> path = {point(0, 0, 0), point(1, 300, 300), point(2, 600, 600)};
+  writePathCsv(dir / "greedy_path.csv", path);
+  std::stringstream csv(readText(dir / "greedy_path.csv"));
+  std::string line;
+  std::getline(csv, line);
+  ASSERT_EQ(line, "step,time_s,lon,lat,x_m,y_m,heading_deg,speed_mps,action");
+  int rows = 0;
+  while (std::getline(csv, line)) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    ASSERT_EQ(cells.size(), 9u) << line;
+    EXPECT_NEAR(std::stod(cells[6]), 90.0, 1e-9) << line;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 3);
+  writePathGeoJson(dir / "p.geojson", path, MissionSettings{}, {}, "");
+  const auto j = nlohmann::json::parse(readText(dir / "p.geojson"));
+  const auto& headings = j["features"][0]["properties"].at("heading_deg");
+  ASSERT_EQ(headings.size(), 3u);
+  for (const auto& h : headings) EXPECT_NEAR(h.get<double>(), 90.0, 1e-9);
+  writeWaypointsCsv(dir / "w.csv", waypointsAlongPath(path, 200.0), 0.0);
+  std::stringstream w(readText(dir / "w.csv"));
+  std::getline(w, line);
+  while (std::getline(w, line)) {
+    // index,lon,lat,time_utc,time_s,distance_m,heading_deg,speed_mps
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    ASSERT_EQ(cells.size(), 8u);
+    EXPECT_NEAR(std::stod(cells[6]), 90.0, 1e-9) << line;
+  }
+  fs::remove_all(dir);
+}
+
+TEST(Gpx, TrackWithATimePerPointAndStartGoalWaypoints) {
+  const fs::path dir = exportAll("gpx");
+  const std::string text = readText(dir / "greedy_path.gpx");
+  EXPECT_EQ(text.rfind("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<gpx version=\"1.1\"", 0), 0u);
+  EXPECT_NE(text.find("xmlns=\"http://www.topografix.com/GPX/1/1\""), std::string::npos);
+  auto count = [&](const std::string& what) {
+    size_t n = 0;
+    for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+    return n;
+  };
+  const size_t points = fixture().rollout.path.size();
+  EXPECT_EQ(count("<trkpt "), points);
+  EXPECT_EQ(count("<wpt "), 2u);
+  EXPECT_EQ(count("<time>"), points + 1);  // every point and the metadata
+  EXPECT_EQ(count("<ele>"), 0u);           // at the surface
+  EXPECT_NE(text.find("<wpt lat=\"33.380000\" lon=\"-118.700000\">\n    <name>start</name>"),
+            std::string::npos);
+  EXPECT_NE(text.find("<wpt lat=\"33.360000\" lon=\"-118.170000\">\n    <name>goal</name>"),
+            std::string::npos);
+  // The schema's order: waypoints before the track; first point at the start hour.
+  EXPECT_LT(text.rfind("<wpt "), text.find("<trk>"));
+  EXPECT_NE(text.find("<trkpt lat=\"33.380000\" lon=\"-118.700000\"><time>2022-01-01T19:00:00Z"),
+            std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST(Gpx, BelowTheSurfaceEveryPointHasNegativeElevation) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("oceanrl_test_export_gpxdepth_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::vector<PathPoint> path = {point(0, 0, 0), point(1, 300, 300)};
+  writePathGpx(dir / "p.gpx", path, MissionSettings{}, 0.0, 5.0, "a & b");
+  const std::string text = readText(dir / "p.gpx");
+  EXPECT_NE(text.find("<trkpt lat=\"0.000000\" lon=\"0.300000\"><ele>-5.00</ele>"
+                      "<time>1970-01-01T00:05:00Z</time></trkpt>"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("<name>a &amp; b</name>"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST(MissionPlan, QGroundControlPlanWithOneWaypointItemPerWaypoint) {
+  const fs::path dir = exportAll("plan");
+  const auto plan = nlohmann::json::parse(readText(dir / "mission.plan"));
+  EXPECT_EQ(plan.at("fileType"), "Plan");
+  EXPECT_EQ(plan.at("version"), 1);
+  EXPECT_TRUE(plan.at("groundStation").is_string());
+  EXPECT_TRUE(plan.at("geoFence").is_object());
+  EXPECT_TRUE(plan.at("rallyPoints").at("points").is_array());
+  const auto& m = plan.at("mission");
+  EXPECT_EQ(m.at("version"), 2);
+  EXPECT_EQ(m.at("firmwareType"), 3);  // ArduPilot
+  EXPECT_EQ(m.at("vehicleType"), 12);  // MAV_TYPE_SUBMARINE
+  EXPECT_DOUBLE_EQ(m.at("cruiseSpeed").get<double>(), fixture().settings.vehicle.vmax);
+  EXPECT_TRUE(m.at("hoverSpeed").is_number());
+  const auto waypoints = waypointsAlongPath(fixture().rollout.path, 1000.0);
+  const auto& items = m.at("items");
+  ASSERT_EQ(items.size(), waypoints.size());
+  const auto& home = m.at("plannedHomePosition");
+  ASSERT_EQ(home.size(), 3u);
+  EXPECT_NEAR(home[0].get<double>(), 33.38, 1e-7);  // lat first
+  EXPECT_NEAR(home[1].get<double>(), -118.70, 1e-7);
+  for (size_t k = 0; k < items.size(); ++k) {
+    const auto& it = items[k];
+    EXPECT_EQ(it.at("type"), "SimpleItem");
+    EXPECT_EQ(it.at("command"), 16);  // MAV_CMD_NAV_WAYPOINT
+    EXPECT_EQ(it.at("frame"), 3);     // MAV_FRAME_GLOBAL_RELATIVE_ALT
+    EXPECT_EQ(it.at("doJumpId"), static_cast<int>(k) + 1);
+    const auto& p = it.at("params");
+    ASSERT_EQ(p.size(), 7u);
+    EXPECT_NEAR(p[3].get<double>(), waypoints[k].headingDeg, 0.05);
+    EXPECT_NEAR(p[4].get<double>(), waypoints[k].position.lat, 1e-7);
+    EXPECT_NEAR(p[5].get<double>(), waypoints[k].position.lon, 1e-7);
+    EXPECT_EQ(p[6].get<double>(), 0.0);  // at the surface
+  }
+  EXPECT_DOUBLE_EQ(items[0]["params"][1].get<double>(), 500.0);  // half the spacing
+  const double goalRadius = resolveMission(*fixture().field, fixture().settings.mission).goalRadius;
+  EXPECT_NEAR(items.back()["params"][1].get<double>(), goalRadius, 0.05);
+  fs::remove_all(dir);
+}
+
+TEST(MissionPlan, DepthIsNegativeAltitudeRelativeToTheSurface) {
+  std::vector<Waypoint> w(2);
+  w[0].position = {-118.5, 33.4};
+  w[1].position = {-118.4, 33.5};
+  VehiclePlanOptions options;
+  options.depthMetres = 5.0;
+  const auto plan = missionPlanJson(w, options);
+  for (const auto& it : plan["mission"]["items"]) {
+    EXPECT_EQ(it["params"][6].get<double>(), -5.0);
+    EXPECT_EQ(it["Altitude"].get<double>(), -5.0);
+  }
+  EXPECT_EQ(plan["mission"]["plannedHomePosition"][2].get<double>(), 0.0);
+  EXPECT_TRUE(missionPlanJson({}, options)["mission"]["items"].empty());
+}
+
 }  // namespace
 }  // namespace oceanrl

@@ -1,0 +1,135 @@
+// --json: the summary as one JSON document on stdout, for scripts; progress and messages
+// stay on stderr.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "CliRunner.h"
+
+namespace oceanrl {
+namespace {
+
+using testing::dataFile;
+using testing::readFile;
+using testing::TempDir;
+namespace fs = std::filesystem;
+
+const char* kScb = "caroms_scb_san_pedro_bay_surface_20220101.nc";
+
+struct Split {
+  int exitCode = -1;
+  std::string out, err;
+};
+
+// Runs oceanrl with stdout and stderr apart.
+Split runSplit(const std::string& args, const TempDir& tmp) {
+  const std::string errFile = tmp / "stderr.txt";
+  const std::string command =
+      std::string("\"") + OCEANRL_EXE + "\" " + args + " 2>\"" + errFile + "\"";
+  Split r;
+  FILE* p = ::popen(command.c_str(), "r");
+  if (!p) return r;
+  char buf[4096];
+  size_t n = 0;
+  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
+  const int status = ::pclose(p);
+  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.err = readFile(errFile);
+  return r;
+}
+
+nlohmann::json parsed(const Split& r) {
+  try {
+    return nlohmann::json::parse(r.out);
+  } catch (const nlohmann::json::exception& e) {
+    ADD_FAILURE() << "stdout is not one JSON document (" << e.what() << "):\n" << r.out;
+    return {};
+  }
+}
+
+TEST(CliJson, InfoPrintsTheDatasetReport) {
+  TempDir tmp("json_info");
+  const Split r = runSplit("info --json " + dataFile(kScb), tmp);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto j = parsed(r);
+  EXPECT_EQ(j.at("path"), dataFile(kScb));
+  EXPECT_EQ(j.at("u_variable"), "water_u");
+  EXPECT_EQ(j.at("times").at("count"), 25);
+  EXPECT_EQ(j["times"].at("first"), "2022-01-01T19:00:00Z");
+  EXPECT_EQ(j["times"].at("values").size(), 25u);
+  EXPECT_DOUBLE_EQ(j["times"].at("step_s").get<double>(), 3600.0);
+  EXPECT_EQ(j.at("field_grid").size(), 2u);
+  EXPECT_GT(j.at("land_fraction").get<double>(), 0.0);
+  EXPECT_LT(j["lon_range"][0].get<double>(), j["lon_range"][1].get<double>());
+  ASSERT_TRUE(j.at("speed_mps").is_array());
+  EXPECT_LE(j["speed_mps"][0].get<double>(), j["speed_mps"][1].get<double>());
+  EXPECT_TRUE(j.at("notes").is_array());
+
+  const Split at = runSplit("info --json " + dataFile(kScb) + " --at -118.5,33.5", tmp);
+  ASSERT_EQ(at.exitCode, 0) << at.err;
+  const auto p = parsed(at);
+  EXPECT_EQ(p.at("status"), "water");
+  EXPECT_TRUE(p.at("u_mps").is_number());
+  EXPECT_EQ(parsed(runSplit("info --json " + dataFile(kScb) + " --at -130,33", tmp))["status"],
+            "outside");
+}
+
+TEST(CliJson, TrainEvaluateAndOptimalPrintTheirSummaries) {
+  TempDir tmp("json_runs");
+  // Without --quiet: the progress lines go to stderr and stdout stays one JSON document.
+  const Split train = runSplit("train --json --data " + dataFile(kScb) +
+                                   " --episodes 30 --max-steps 400 --out " + (tmp / "run"),
+                               tmp);
+  ASSERT_EQ(train.exitCode, 0) << train.err;
+  EXPECT_NE(train.err.find("greedy policy:"), std::string::npos) << train.err;
+  const auto t = parsed(train);
+  EXPECT_EQ(t.at("episodes"), 30);
+  EXPECT_EQ(t.at("optimal_steps"), 165);
+  EXPECT_TRUE(t.at("greedy").at("steps").is_number_integer());
+  EXPECT_TRUE(t.contains("optimality_gap"));
+  EXPECT_EQ(t, nlohmann::json::parse(readFile(tmp / "run/summary.json")));
+
+  const Split eval = runSplit(
+      "evaluate --json --policy " + (tmp / "run/policy.nc") + " --out " + (tmp / "eval"), tmp);
+  ASSERT_EQ(eval.exitCode, 0) << eval.err;
+  const auto e = parsed(eval);
+  EXPECT_EQ(e.at("greedy"), t.at("greedy"));  // the same path, replayed
+  EXPECT_EQ(e.at("same_data_file"), true);
+  EXPECT_EQ(e.at("policy").at("episodes_trained"), 30);
+  EXPECT_EQ(e.at("start_time"), "2022-01-01T19:00:00Z");
+  EXPECT_EQ(e, nlohmann::json::parse(readFile(tmp / "eval/summary.json")));
+  for (const char* f : {"greedy_path.gpx", "mission.plan"})
+    EXPECT_TRUE(fs::exists(fs::path(tmp / "eval") / f)) << f;
+
+  const Split hours = runSplit("evaluate --json --all-hours --policy " + (tmp / "run/policy.nc") +
+                                   " --out " + (tmp / "hours"),
+                               tmp);
+  ASSERT_EQ(hours.exitCode, 0) << hours.err;
+  const auto h = parsed(hours);
+  ASSERT_TRUE(h.is_array());
+  ASSERT_EQ(h.size(), 25u);
+  EXPECT_EQ(h[0].at("time"), "2022-01-01T19:00:00Z");
+  EXPECT_EQ(h[24].at("time_index"), 24);
+  EXPECT_EQ(h[0].at("steps"), t["greedy"]["steps"]);
+
+  const Split opt =
+      runSplit("optimal --json --data " + dataFile(kScb) + " --out " + (tmp / "opt"), tmp);
+  ASSERT_EQ(opt.exitCode, 0) << opt.err;
+  const auto o = parsed(opt);
+  EXPECT_EQ(o.at("optimal_steps"), 165);
+  EXPECT_EQ(o.at("heading_convention"), "heading_deg: compass degrees clockwise from north");
+  EXPECT_EQ(o, nlohmann::json::parse(readFile(tmp / "opt/summary.json")));
+}
+
+TEST(CliJson, FailuresPrintNothingOnStdout) {
+  TempDir tmp("json_fail");
+  const Split r = runSplit("train --json --data /nonexistent.nc --out " + (tmp / "x"), tmp);
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_NE(r.err.find("/nonexistent.nc"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace oceanrl
