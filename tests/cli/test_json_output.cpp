@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "CliRunner.h"
 
@@ -121,6 +123,67 @@ TEST(CliJson, TrainEvaluateAndOptimalPrintTheirSummaries) {
   EXPECT_EQ(o.at("optimal_steps"), 165);
   EXPECT_EQ(o.at("heading_convention"), "heading_deg: compass degrees clockwise from north");
   EXPECT_EQ(o, nlohmann::json::parse(readFile(tmp / "opt/summary.json")));
+}
+
+std::vector<std::vector<double>> numericCsv(const std::string& text) {
+  std::vector<std::vector<double>> rows;
+  std::stringstream in(text);
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    std::vector<double> cells;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(std::stod(c));
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+// Compass bearing of the ground track from (lon0, lat0) to (lon1, lat1), degrees.
+double trackBearing(double lon0, double lat0, double lon1, double lat1) {
+  const double east = (lon1 - lon0) * std::cos(0.5 * (lat0 + lat1) * M_PI / 180.0);
+  const double north = lat1 - lat0;
+  double b = std::atan2(east, north) * 180.0 / M_PI;
+  return b < 0 ? b + 360.0 : b;
+}
+
+double angleBetween(double a, double b) {
+  const double d = std::fabs(std::fmod(a - b + 540.0, 360.0) - 180.0);
+  return d;
+}
+
+// heading_deg of the written paths is the compass bearing the vehicle steers: on the
+// default mission (currents well below the vehicle's 1 m/s) it stays within 35 degrees of
+// the bearing of the ground track, which a counter-clockwise-from-east angle would not.
+TEST(CliHeading, PathHeadingsAreCompassBearingsOfTheirTracks) {
+  TempDir tmp("json_heading");
+  ASSERT_EQ(runSplit("optimal --quiet --data " + dataFile(kScb) + " --out " + (tmp / "opt"), tmp)
+                .exitCode,
+            0);
+  // index,time_s,lon,lat,x_m,y_m,heading_deg: the heading steered on the leg from the point.
+  const auto opt = numericCsv(readFile(tmp / "opt/optimal_path.csv"));
+  ASSERT_GT(opt.size(), 2u);
+  for (size_t k = 0; k + 1 < opt.size(); ++k) {
+    const double track = trackBearing(opt[k][2], opt[k][3], opt[k + 1][2], opt[k + 1][3]);
+    EXPECT_LT(angleBetween(opt[k][6], track), 35.0) << "leg " << k << " heading " << opt[k][6];
+  }
+  ASSERT_EQ(runSplit("train --quiet --preset best --episodes 3000 --data " + dataFile(kScb) +
+                         " --out " + (tmp / "run"),
+                     tmp)
+                .exitCode,
+            0);
+  // step,time_s,lon,lat,x_m,y_m,heading_deg,speed_mps,action: the heading steered into the
+  // point, at full or half speed.
+  const auto path = numericCsv(readFile(tmp / "run/greedy_path.csv"));
+  ASSERT_GT(path.size(), 2u);
+  int checked = 0;
+  for (size_t k = 1; k < path.size(); ++k) {
+    if (path[k][7] < 0.9) continue;  // half speed or drifting: the current matters more
+    const double track = trackBearing(path[k - 1][2], path[k - 1][3], path[k][2], path[k][3]);
+    EXPECT_LT(angleBetween(path[k][6], track), 35.0) << "step " << k << " heading " << path[k][6];
+    ++checked;
+  }
+  EXPECT_GT(checked, 10);
 }
 
 TEST(CliJson, FailuresPrintNothingOnStdout) {
