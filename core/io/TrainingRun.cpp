@@ -124,7 +124,8 @@ nlohmann::json TrainingRun::summary() const {
 void TrainingRun::writeRunFolder(const OutputFolder& out, const RunExportOptions& options) const {
   writeEpisodesCsv(out.file("episodes.csv"), episodes_, optimalSteps());
   const RunSettings& s = settings();
-  // greedy_path.csv/.geojson/.kml and waypoints.csv, written the same way by `evaluate`.
+  // greedy_path.csv/.geojson/.kml/.gpx, waypoints.csv and mission.plan, written the same way
+  // by `evaluate`.
   writePathExports(out.file(""), greedy_, *field_, s, options);
   if (options.writePolicy)
     writePolicyFile(out.file("policy.nc"), trainer_,

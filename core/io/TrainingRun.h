@@ -47,7 +47,7 @@ class TrainingRun {
   double successRateLast(int n) const;
 
   nlohmann::json summary() const;
-  // episodes.csv, greedy_path.csv, greedy_path.geojson, greedy_path.kml, waypoints.csv,
+  // episodes.csv, greedy_path.csv/.geojson/.kml/.gpx, waypoints.csv, mission.plan,
   // policy.nc (unless options.writePolicy is false), config.json, summary.json.
   void writeRunFolder(const OutputFolder& out, const RunExportOptions& options = {}) const;
 
