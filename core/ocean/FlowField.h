@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -77,6 +78,49 @@ class FlowField {
     const int i = static_cast<int>((x - x0_) * invDx_ + 0.5);  // >= 0 inside: round half up
     const int j = static_cast<int>((y - y0_) * invDy_ + 0.5);
     return water_[static_cast<size_t>(j) * nx_ + i] != 0;
+  }
+
+  // The straight segment (ax, ay)-(bx, by) stays in water inside the region: both ends
+  // inside, and every land cell of isWater() (whole cells centred on the nodes) that the
+  // segment passes through is water. An exact grid traversal (2-D DDA) of the cells the
+  // segment crosses, so a corner cannot be clipped unseen; a segment that only touches a
+  // cell corner takes the cell on the y side. The one obstacle test of the program: the
+  // environment's steps and the planner's edges both use it. Allocation-free.
+  bool segmentIsClear(double ax, double ay, double bx, double by) const {
+    if (!inside(ax, ay) || !inside(bx, by)) return false;  // the region is convex
+    // Cell coordinates: cell i spans [i, i + 1) here, as isWater() rounds.
+    const double fax = (ax - x0_) * invDx_ + 0.5, fay = (ay - y0_) * invDy_ + 0.5;
+    const double fbx = (bx - x0_) * invDx_ + 0.5, fby = (by - y0_) * invDy_ + 0.5;
+    int i = static_cast<int>(fax), j = static_cast<int>(fay);  // >= 0 inside
+    int ib = static_cast<int>(fbx), jb = static_cast<int>(fby);
+    if (i > nx_ - 1) i = nx_ - 1;
+    if (j > ny_ - 1) j = ny_ - 1;
+    if (ib > nx_ - 1) ib = nx_ - 1;
+    if (jb > ny_ - 1) jb = ny_ - 1;
+    const std::uint8_t* water = water_.data();
+    if (!water[static_cast<size_t>(j) * nx_ + i]) return false;
+    if (i == ib && j == jb) return true;
+    if (!water[static_cast<size_t>(jb) * nx_ + ib]) return false;
+    const double ddx = fbx - fax, ddy = fby - fay;
+    const int stepI = ddx > 0 ? 1 : -1, stepJ = ddy > 0 ? 1 : -1;
+    constexpr double kFar = 1e300;
+    const double tDeltaX = ddx != 0 ? 1.0 / std::fabs(ddx) : kFar;
+    const double tDeltaY = ddy != 0 ? 1.0 / std::fabs(ddy) : kFar;
+    double tMaxX = ddx != 0 ? (stepI > 0 ? i + 1 - fax : fax - i) * tDeltaX : kFar;
+    double tMaxY = ddy != 0 ? (stepJ > 0 ? j + 1 - fay : fay - j) * tDeltaY : kFar;
+    // Exactly |ib - i| + |jb - j| cell moves end in the end cell; rounding can only choose
+    // the order of moves, never overshoot.
+    for (int n = std::abs(ib - i) + std::abs(jb - j); n > 1; --n) {
+      if (j == jb || (i != ib && tMaxX < tMaxY)) {
+        i += stepI;
+        tMaxX += tDeltaX;
+      } else {
+        j += stepJ;
+        tMaxY += tDeltaY;
+      }
+      if (!water[static_cast<size_t>(j) * nx_ + i]) return false;
+    }
+    return true;  // the last move lands on the end cell, checked above
   }
 
   // Bilinear east/north current at (x, y) for model time index t; outside the region the

@@ -20,42 +20,10 @@ struct Context {
   double timeSpacing = 1.0;  // travel-time quadrature along a segment, metres
 };
 
-// True when segment a-b stays in water inside the region. Land is whole cells centred on
-// the field's nodes (FlowField::isWater), so this walks exactly the cells the segment
-// crosses (a 2-D DDA) instead of sampling, and cannot clip a corner unseen.
+// True when segment a-b stays in water inside the region: the one obstacle test the
+// environment's steps use too, so a learned path and the optimum meet the same land.
 bool segmentClear(const FlowField& field, Vec2 a, Vec2 b) {
-  if (!field.inside(a.x, a.y) || !field.inside(b.x, b.y)) return false;  // the region is convex
-  const int nx = field.nx(), ny = field.ny();
-  const std::uint8_t* water = field.waterData();
-  // Cell coordinates: cell i spans [i, i + 1) here.
-  const double ax = (a.x - field.x0()) / field.dx() + 0.5,
-               ay = (a.y - field.y0()) / field.dy() + 0.5;
-  const double bx = (b.x - field.x0()) / field.dx() + 0.5,
-               by = (b.y - field.y0()) / field.dy() + 0.5;
-  int i = std::clamp(static_cast<int>(std::floor(ax)), 0, nx - 1);
-  int j = std::clamp(static_cast<int>(std::floor(ay)), 0, ny - 1);
-  const int ib = std::clamp(static_cast<int>(std::floor(bx)), 0, nx - 1);
-  const int jb = std::clamp(static_cast<int>(std::floor(by)), 0, ny - 1);
-  if (!water[static_cast<size_t>(j) * nx + i]) return false;
-  const double ddx = bx - ax, ddy = by - ay;
-  const int stepI = ddx > 0 ? 1 : -1, stepJ = ddy > 0 ? 1 : -1;
-  const double tDeltaX = ddx != 0 ? 1.0 / std::fabs(ddx) : kInf;
-  const double tDeltaY = ddy != 0 ? 1.0 / std::fabs(ddy) : kInf;
-  double tMaxX = ddx != 0 ? (stepI > 0 ? i + 1 - ax : ax - i) * tDeltaX : kInf;
-  double tMaxY = ddy != 0 ? (stepJ > 0 ? j + 1 - ay : ay - j) * tDeltaY : kInf;
-  for (int guard = std::abs(ib - i) + std::abs(jb - j) + 2; (i != ib || j != jb) && guard > 0;
-       --guard) {
-    if (tMaxX < tMaxY) {
-      i += stepI;
-      tMaxX += tDeltaX;
-    } else {
-      j += stepJ;
-      tMaxY += tDeltaY;
-    }
-    if (i < 0 || j < 0 || i >= nx || j >= ny) break;
-    if (!water[static_cast<size_t>(j) * nx + i]) return false;
-  }
-  return true;
+  return field.segmentIsClear(a.x, a.y, b.x, b.y);
 }
 
 bool segmentClear(const Context& ctx, Vec2 a, Vec2 b) { return segmentClear(ctx.field, a, b); }

@@ -18,7 +18,8 @@ namespace oceanrl {
 // segment in the current: along a unit ground direction e with current c the vehicle
 // makes good s = c.e + sqrt(vmax^2 - |c|^2 + (c.e)^2), and a segment where that is not
 // positive somewhere cannot be flown (strong currents). Land (FlowField::isWater false)
-// and the region's edge are obstacles; segments are sampled against land. The grid path
+// and the region's edge are obstacles; every segment is tested against land with
+// FlowField::segmentIsClear, the test Environment::step applies to each step's chord. The grid path
 // is then shortened (dynamic programming over shortcuts between its own vertices) and
 // relaxed continuously, vertex by vertex and coarse to fine, with the end vertex sliding
 // on the goal circle; that removes the stencil's angular error, which alone would be

@@ -50,6 +50,11 @@ inline constexpr int kNumActions = 7;
 // The world of paper Eq. 1-2 and 7: a unicycle AUV in a current field. Hot path: step()
 // is inline, allocation-free and non-virtual.
 //
+// Obstacles: a step is blocked when the straight chord of any RK4 sub-step, or of the
+// whole step, leaves the water (FlowField::segmentIsClear, the planner's own edge test),
+// so no step can jump over land thinner than a step and the learned path can never cut a
+// corner the time-optimal planner has to go around.
+//
 // Threading: one Environment per thread; the FlowField it points to is shared read-only.
 class Environment {
  public:
@@ -97,7 +102,7 @@ class Environment {
         const Vec2 k4 = current(x + h * (tx + k3.x), y + h * (ty + k3.y), t + h);
         const double nx = x + h * (tx + (k1.x + 2.0 * k2.x + 2.0 * k3.x + k4.x) / 6.0);
         const double ny = y + h * (ty + (k1.y + 2.0 * k2.y + 2.0 * k3.y + k4.y) / 6.0);
-        blocked = !field_->isWater(0.5 * (x + nx), 0.5 * (y + ny)) || !field_->isWater(nx, ny);
+        blocked = !field_->segmentIsClear(x, y, nx, ny);
         x = nx;
         y = ny;
         t += h;
@@ -125,7 +130,7 @@ class Environment {
             x + h * (v * (c0 + 4.0 * cm + c1) + k1.x + 2.0 * k2.x + 2.0 * k3.x + k4.x) / 6.0;
         const double ny =
             y + h * (v * (s0 + 4.0 * sm + s1) + k1.y + 2.0 * k2.y + 2.0 * k3.y + k4.y) / 6.0;
-        blocked = !field_->isWater(0.5 * (x + nx), 0.5 * (y + ny)) || !field_->isWater(nx, ny);
+        blocked = !field_->segmentIsClear(x, y, nx, ny);
         x = nx;
         y = ny;
         t += h;
@@ -133,6 +138,11 @@ class Environment {
       }
       phi = std::remainder(phi, 2.0 * kPi);
     }
+
+    // The path drawn and compared with the optimum joins the step ends: with sub-steps its
+    // chord is tested too (each sub-step's chord was tested above).
+    if (!blocked && vehicle_.rk4Substeps > 1)
+      blocked = !field_->segmentIsClear(state_.x, state_.y, x, y);
 
     StepOutcome out;
     state_.elapsed += vehicle_.dt;

@@ -32,4 +32,17 @@ inline std::shared_ptr<FlowField> makeField(
 
 inline Vec2 stillWater(double, double, int) { return {0.0, 0.0}; }
 
+// Still water over 20 x 16.65 km in cells of 92 x 111 m (217 x 151 nodes) with a land wall
+// one cell thick along x = 0 (the nodes i = 108), from the south edge up to y = wallTop:
+// thinner than a 300 m step, so a step can jump it unless its whole chord is tested.
+inline std::shared_ptr<FlowField> oneCellWall(double wallTop = 4000.0) {
+  const int nx = 217, ny = 151;
+  const double dx = 92.0, dy = 111.0;
+  auto f = std::make_shared<FlowField>(nx, ny, 1, -0.5 * (nx - 1) * dx, -0.5 * (ny - 1) * dy, dx,
+                                       dy, LocalProjection(-118.0, 33.5));
+  for (int j = 0; j < ny; ++j)
+    if (f->y0() + j * dy <= wallTop) f->setWaterNode(j, nx / 2, false);
+  return f;
+}
+
 }  // namespace oceanrl::testing
