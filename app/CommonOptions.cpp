@@ -4,7 +4,10 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <mutex>
+#include <set>
 
+#include "ocean/DataFiles.h"
 #include "ocean/OceanReader.h"
 #include "sim/Environment.h"
 #include "sim/Presets.h"
@@ -148,24 +151,26 @@ std::string runOptionsHelp() {
   return buf;
 }
 
-std::string resolveDataPath(const std::string& path) {
-  std::error_code ec;
-  if (fs::exists(path, ec)) return path;
-  const fs::path name = fs::path(path).filename();
-  std::vector<fs::path> candidates;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    const fs::path dir = exe.parent_path();
-    candidates = {dir / "data" / name, dir.parent_path() / "data" / name,
-                  dir.parent_path().parent_path() / "data" / name,
-                  dir.parent_path() / "share" / "oceanrl" / "data" / name};
-  }
+std::string resolveDataPath(const std::string& path, const std::string& baseDir) {
+  static const std::vector<std::string> bundledDirs = [] {
+    std::error_code ec;
+    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
 #ifdef OCEANRL_SOURCE_DIR
-  candidates.push_back(fs::path(OCEANRL_SOURCE_DIR) / "data" / name);
+    const std::string source = OCEANRL_SOURCE_DIR;
+#else
+    const std::string source;
 #endif
-  for (const fs::path& c : candidates)
-    if (fs::exists(c, ec)) return c.string();
-  return path;  // the reader reports the missing file by the name the user gave
+    return bundledDataDirectories(ec ? std::string() : exe.parent_path().string(), source);
+  }();
+  const DataFileChoice choice = resolveDataFile(path, bundledDirs, baseDir);
+  if (choice.bundled) {  // said once per name, however often a command resolves it
+    static std::mutex mutex;
+    static std::set<std::string> said;
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (said.insert(path).second)
+      std::fprintf(stderr, "oceanrl: %s\n", bundledFileNote(path, choice.path).c_str());
+  }
+  return choice.path;
 }
 
 std::shared_ptr<const FlowField> loadField(const RunSettings& s) {

@@ -22,9 +22,10 @@ void applyRunOptions(const Args& args, RunSettings* s);
 // One help block listing the shared options with their defaults.
 std::string runOptionsHelp();
 
-// Finds a data file: as given, else the bundled copy (next to the executable's install
-// prefix, or the source tree's data/ folder).
-std::string resolveDataPath(const std::string& path);
+// Finds a data file by the one rule of oceanrl::resolveDataFile (as given; else beside
+// `baseDir`; else, for a bare file name or "data/NAME" only, the bundled file, noted once
+// on stderr).
+std::string resolveDataPath(const std::string& path, const std::string& baseDir = {});
 
 // Reads the slice the settings ask for (every model time of the chosen depth; the
 // environment picks the hour). Throws DataError.

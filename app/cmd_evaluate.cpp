@@ -164,9 +164,8 @@ int runEvaluate(int argc, char** argv) {
     settings.data.path = resolveDataPath(settings.data.path);
     std::error_code ec;
     if (!dataGiven && !fs::exists(settings.data.path, ec)) {
-      const fs::path besidePolicy = fs::path(policyPath).parent_path() / policy.sourceFile;
       settings.data.path =
-          fs::exists(besidePolicy, ec) ? besidePolicy.string() : resolveDataPath(policy.sourceFile);
+          resolveDataPath(policy.sourceFile, fs::path(policyPath).parent_path().string());
     }
     OutputFolder out(outDir, args.has("overwrite"));
     if (args.has("all-hours")) {

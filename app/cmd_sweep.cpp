@@ -118,7 +118,9 @@ int runSweep(int argc, char** argv) {
     SweepRunner::Options options;
     options.threads = args.integer("threads", 0);
     if (options.threads < 0) throw UsageError("--threads must be >= 1 (0 = all cores)");
-    options.resolvePath = resolveDataPath;
+    // Data paths of the study: as written, beside the study file, or (a bare name) bundled.
+    const std::string studyDir = fs::absolute(configPath).parent_path().string();
+    options.resolvePath = [studyDir](const std::string& p) { return resolveDataPath(p, studyDir); };
     options.outDir = outDir;
     options.overwriteRuns = args.has("overwrite");
     SweepRunner runner(plan, options);

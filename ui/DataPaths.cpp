@@ -5,6 +5,8 @@
 #include <QFileInfo>
 #include <QSet>
 
+#include "ocean/DataFiles.h"
+
 namespace oceanrl::ui {
 namespace {
 
@@ -27,8 +29,16 @@ QStringList baseDirectories() {
 }  // namespace
 
 QStringList dataDirectories() {
+  const QString exeDir =
+      QCoreApplication::instance() ? QCoreApplication::applicationDirPath() : QString();
+#ifdef OCEANRL_SOURCE_DIR
+  const std::string source = OCEANRL_SOURCE_DIR;
+#else
+  const std::string source;
+#endif
   QStringList out;
-  for (const QString& d : baseDirectories()) out << d + "/data";
+  for (const std::string& d : bundledDataDirectories(exeDir.toStdString(), source))
+    out << QString::fromStdString(d);
   return out;
 }
 
@@ -47,13 +57,12 @@ QString findDataFile(const QString& fileName) {
 }
 
 QString resolveDataFile(const QString& path, const QString& baseDir) {
-  if (QFileInfo(path).isFile()) return QFileInfo(path).absoluteFilePath();
-  if (!baseDir.isEmpty() && QFileInfo(path).isRelative()) {
-    const QFileInfo near(QDir(baseDir).filePath(path));
-    if (near.isFile()) return near.absoluteFilePath();
-  }
-  const QString bundled = findDataFile(QFileInfo(path).fileName());
-  return bundled.isEmpty() ? path : bundled;
+  std::vector<std::string> dirs;
+  for (const QString& d : dataDirectories()) dirs.push_back(d.toStdString());
+  const DataFileChoice choice =
+      oceanrl::resolveDataFile(path.toStdString(), dirs, baseDir.toStdString());
+  const QFileInfo chosen(QString::fromStdString(choice.path));
+  return chosen.isFile() ? chosen.absoluteFilePath() : path;
 }
 
 QStringList bundledPresets() {

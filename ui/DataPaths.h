@@ -14,9 +14,10 @@ QStringList presetDirectories();  // .../resources/sweeps and share/oceanrl/swee
 // The first data directory holding a file named `fileName`; empty if none does.
 QString findDataFile(const QString& fileName);
 
-// A data path of a config or study: as given when it exists, else relative to `baseDir`
-// (the study file's folder), else the bundled file of the same name; as given otherwise
-// (the reader then reports the missing file by the name the user wrote).
+// A data path of a config or study by the one rule of oceanrl::resolveDataFile: as given
+// when it exists, else relative to `baseDir` (the study file's folder), else, for a bare
+// file name or "data/NAME" only, the bundled file of that name; as given otherwise (the
+// reader then reports the missing file by the name the user wrote).
 QString resolveDataFile(const QString& path, const QString& baseDir);
 
 // The bundled sweep studies (*.json in presetDirectories(), first of each name wins).

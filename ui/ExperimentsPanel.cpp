@@ -381,20 +381,10 @@ bool ExperimentsPanel::start() {
   options.outDir = fs::path(QDir(dir).absolutePath().toStdString());
   options.overwriteRuns = overwrite_->isChecked();
   options.progressUpdates = 50;
-  // Data paths of the study: as written, beside the study file, or the bundled file.
-  const std::string studyDir = QFileInfo(studyPath_).absolutePath().toStdString();
-  std::vector<std::string> dataDirs;
-  for (const QString& d : dataDirectories()) dataDirs.push_back(d.toStdString());
-  options.resolvePath = [studyDir, dataDirs](const std::string& p) {
-    std::error_code ec;
-    if (fs::exists(p, ec)) return p;
-    if (fs::path(p).is_relative() && fs::exists(fs::path(studyDir) / p, ec))
-      return (fs::path(studyDir) / p).string();
-    for (const std::string& d : dataDirs) {
-      const fs::path candidate = fs::path(d) / fs::path(p).filename();
-      if (fs::exists(candidate, ec)) return candidate.string();
-    }
-    return p;
+  // Data paths of the study: as written, beside the study file, or (a bare name) bundled.
+  const QString studyFolder = QFileInfo(studyPath_).absolutePath();
+  options.resolvePath = [studyFolder](const std::string& p) {
+    return resolveDataFile(QString::fromStdString(p), studyFolder).toStdString();
   };
 
   setState(State::Running);

@@ -126,6 +126,25 @@ void fixedCalendarDate(CfCalendar cal, std::int64_t dayNumber, int& y, int& m, i
   d = doy - table[m - 1] + 1;
 }
 
+// The standard and julian calendars write no year 0: -1 is 1 BC, astronomical year 0.
+int astronomicalYear(int year) { return year < 0 ? year + 1 : year; }
+
+// Days since 1970-01-01 of the reference date of a real-world calendar.
+std::int64_t referenceDay(const CfTimeUnits& u) {
+  switch (u.calendar) {
+    case CfCalendar::kProlepticGregorian:
+      return daysFromCivil(u.year, u.month, u.day);  // ISO 8601: has a year 0
+    case CfCalendar::kJulian:
+      return daysFromJulian(astronomicalYear(u.year), u.month, u.day);
+    default: {  // standard: Julian before the 1582-10-15 reform, Gregorian from it
+      const bool gregorian =
+          u.year > 1582 || (u.year == 1582 && (u.month > 10 || (u.month == 10 && u.day >= 15)));
+      return gregorian ? daysFromCivil(u.year, u.month, u.day)
+                       : daysFromJulian(astronomicalYear(u.year), u.month, u.day);
+    }
+  }
+}
+
 // Seconds since 1970 of "reference date + (wholeSeconds + fractionSeconds)".
 double addToReference(const CfTimeUnits& u, std::int64_t wholeSeconds, double fractionSeconds) {
   // Split the reference second-of-day so the large integer part stays integral.
@@ -135,8 +154,9 @@ double addToReference(const CfTimeUnits& u, std::int64_t wholeSeconds, double fr
   const std::int64_t dayOffset = floorDiv(total, 86400);
   const std::int64_t secondOfDay = total - dayOffset * 86400;
   std::int64_t unixDay = 0;
-  if (u.calendar == CfCalendar::kGregorian) {
-    unixDay = daysFromCivil(u.year, u.month, u.day) + dayOffset;
+  if (u.calendar == CfCalendar::kProlepticGregorian || u.calendar == CfCalendar::kStandard ||
+      u.calendar == CfCalendar::kJulian) {
+    unixDay = referenceDay(u) + dayOffset;
   } else {
     int y = 0, m = 0, d = 0;
     fixedCalendarDate(u.calendar, fixedCalendarDay(u.calendar, u.year, u.month, u.day) + dayOffset,
@@ -162,6 +182,17 @@ std::int64_t daysFromCivil(int year, int month, int day) {
   const std::int64_t doy = (153 * mp + 2) / 5;
   const std::int64_t doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;
   return era * 146097 + doe - 719468 + (day - 1);
+}
+
+std::int64_t daysFromJulian(int year, int month, int day) {
+  std::int64_t y = year + floorDiv(month - 1, 12);
+  const std::int64_t m = month - 1 - 12 * floorDiv(month - 1, 12) + 1;  // 1..12
+  // Julian day number (Richards' algorithm, floor division for years before -4800).
+  const std::int64_t a = (14 - m) / 12;
+  const std::int64_t yy = y + 4800 - a;
+  const std::int64_t mm = m + 12 * a - 3;
+  const std::int64_t jdn = (153 * mm + 2) / 5 + 365 * yy + floorDiv(yy, 4) - 32083;
+  return jdn - 2440588 + day;  // JDN 2440588 is 1970-01-01; day 1 adds nothing
 }
 
 CfTimeUnits parseCfTimeUnits(const std::string& unitsText, const std::string& calendarText,
@@ -231,10 +262,12 @@ CfTimeUnits parseCfTimeUnits(const std::string& unitsText, const std::string& ca
   if (!s.done()) badUnits(unitsText, variableName, "unexpected text after the reference date");
 
   const std::string cal = lowerTrimmed(calendarText);
-  if (cal.empty() || cal == "gregorian" || cal == "standard" || cal == "proleptic_gregorian" ||
-      cal == "none" || cal == "julian") {
-    // julian differs from gregorian by ~13 days today; not met in practice, read as gregorian.
-    out.calendar = CfCalendar::kGregorian;
+  if (cal.empty() || cal == "standard" || cal == "gregorian" || cal == "none") {
+    out.calendar = CfCalendar::kStandard;
+  } else if (cal == "proleptic_gregorian") {
+    out.calendar = CfCalendar::kProlepticGregorian;
+  } else if (cal == "julian") {
+    out.calendar = CfCalendar::kJulian;
   } else if (cal == "noleap" || cal == "365_day") {
     out.calendar = CfCalendar::kNoLeap;
   } else if (cal == "all_leap" || cal == "366_day") {
@@ -243,8 +276,22 @@ CfTimeUnits parseCfTimeUnits(const std::string& unitsText, const std::string& ca
     out.calendar = CfCalendar::kDay360;
   } else {
     throw DataError("time variable '" + variableName + "': unknown calendar \"" + calendarText +
-                    "\"");
+                    "\" (known: standard, gregorian, proleptic_gregorian, julian, noleap, "
+                    "365_day, all_leap, 366_day, 360_day)");
   }
+  const bool noYearZero =
+      out.calendar == CfCalendar::kStandard || out.calendar == CfCalendar::kJulian;
+  if (noYearZero && out.year == 0)
+    badUnits(unitsText, variableName,
+             "year 0 does not exist in the " + (cal.empty() ? std::string("standard") : cal) +
+                 " calendar (1 BC is year -1)");
+  if (out.calendar == CfCalendar::kStandard && out.year == 1582 && out.month == 10 && out.day > 4 &&
+      out.day < 15)
+    badUnits(unitsText, variableName,
+             "1582-10-05 to 1582-10-14 do not exist in the standard calendar (the Gregorian "
+             "reform)");
+  if (out.calendar == CfCalendar::kDay360 && out.day > 30)
+    badUnits(unitsText, variableName, "a 360_day month has 30 days");
   return out;
 }
 

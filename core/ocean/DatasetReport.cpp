@@ -88,6 +88,9 @@ std::string describeDataset(const DatasetInfo& info, const FlowField& field) {
 }
 
 std::string describePoint(const FlowField& field, LonLat where) {
+  // Shown in the field's longitude convention, whichever the user typed.
+  const double lon0 = field.projection().lon0();
+  where.lon = lon0 + std::remainder(where.lon - lon0, 360.0);
   const std::string at = lonText(where.lon) + " " + latText(where.lat);
   const Vec2 p = field.projection().toXY(where);
   if (!field.inside(p.x, p.y)) return "outside the region: " + at;

@@ -156,8 +156,15 @@ GridReader::GridReader(const std::string& path) : path_(path) {
     if (!ok1d && !ok2d)
       throw DataError(path + ": coordinates '" + lonName_ + "'/'" + latName_ +
                       "' do not match the horizontal dimensions of '" + uName_ + "'");
-    const auto lonValues = readUnpacked(*lon, path);
+    auto lonValues = readUnpacked(*lon, path);
     const auto latValues = readUnpacked(*lat, path);
+    detail::checkLatitudes(latValues, latName_, path);
+    normaliseLongitudes(lonValues.data(), lonValues.size());
+    if (!lonLat2d_) {
+      lonOrder_ = detail::ascendingOrder(lonValues);
+      if (!lonOrder_.empty())
+        info_.notes.push_back("longitude columns reordered west to east (grid across 0/360)");
+    }
     info_.lonMin = *std::min_element(lonValues.begin(), lonValues.end());
     info_.lonMax = *std::max_element(lonValues.begin(), lonValues.end());
     info_.latMin = *std::min_element(latValues.begin(), latValues.end());
@@ -185,6 +192,10 @@ GridReader::GridReader(const std::string& path) : path_(path) {
         info_.notes.push_back("no time axis: a single steady field");
       }
     }
+    if (timeAxis_ >= 0 && nt_ == 0)
+      throw DataError(path + ": the time dimension '" + dims[timeAxis_] +
+                      "' is empty (the file holds no model time)");
+    detail::checkIncreasing(info_.times, path);
     if (info_.calendar.empty() && !info_.timeUnits.empty()) info_.calendar = "standard (default)";
 
     // Depth.
@@ -274,6 +285,7 @@ NativeSlice GridReader::readNative(const SliceRequest& request) const {
     const size_t n = static_cast<size_t>(nx_) * ny_;
     auto lon = readUnpacked(file->getVar(lonName_), path_);
     auto lat = readUnpacked(file->getVar(latName_), path_);
+    normaliseLongitudes(lon.data(), lon.size());
     if (lonLat2d_) {
       slice.lon = std::move(lon);
       slice.lat = std::move(lat);
@@ -334,6 +346,7 @@ NativeSlice GridReader::readNative(const SliceRequest& request) const {
       slice.times.push_back(info_.times[t]);
     }
     detail::checkIncreasing(slice.times, path_);
+    if (!lonOrder_.empty()) detail::reorderColumns(slice, lonOrder_);
     return slice;
   } catch (const DataError&) {
     throw;

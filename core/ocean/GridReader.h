@@ -33,6 +33,9 @@ class GridReader : public OceanReader {
   size_t rank_ = 0;
   std::vector<double> depths_;   // positive down, ascending
   std::vector<int> depthOrder_;  // file level index for each entry of depths_
+  // 1-D longitudes that are not monotonic once read as -180..180 (a 0..360 file cut
+  // across the prime meridian): file column of each column west to east; empty = as stored.
+  std::vector<int> lonOrder_;
 };
 
 }  // namespace oceanrl

@@ -1,7 +1,9 @@
 #include "ocean/ReaderSupport.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numeric>
 
 #include "ocean/CfTime.h"
 #include "ocean/NcVariable.h"
@@ -54,6 +56,45 @@ void checkIncreasing(const std::vector<double>& times, const std::string& path) 
     if (!(times[k] > times[k - 1]))
       throw DataError(path + ": model times are not strictly increasing (time " +
                       std::to_string(k) + ")");
+}
+
+void checkLatitudes(const std::vector<double>& lat, const std::string& name,
+                    const std::string& path) {
+  for (double v : lat)
+    if (std::isfinite(v) && (v > 90.0 || v < -90.0)) {
+      char text[64];
+      std::snprintf(text, sizeof text, "%g", v);
+      throw DataError(path + ": latitude '" + name + "' holds " + text +
+                      ", outside -90..90 degrees (not a latitude in degrees north?)");
+    }
+}
+
+std::vector<int> ascendingOrder(const std::vector<double>& axis) {
+  bool up = true, down = true;
+  for (size_t k = 1; k < axis.size(); ++k) {
+    up = up && axis[k] >= axis[k - 1];
+    down = down && axis[k] <= axis[k - 1];
+  }
+  if (up || down) return {};
+  std::vector<int> order(axis.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return axis[a] < axis[b]; });
+  return order;
+}
+
+void reorderColumns(NativeSlice& s, const std::vector<int>& columns) {
+  auto apply = [&](std::vector<double>& a) {
+    std::vector<double> row(s.nx);
+    for (int j = 0; j < s.ny; ++j) {
+      double* p = a.data() + static_cast<size_t>(j) * s.nx;
+      for (int i = 0; i < s.nx; ++i) row[i] = p[columns[i]];
+      std::copy(row.begin(), row.end(), p);
+    }
+  };
+  apply(s.lon);
+  apply(s.lat);
+  for (auto& e : s.east) apply(e);
+  for (auto& n : s.north) apply(n);
 }
 
 std::string verticalLabel(const SliceRequest& request) {

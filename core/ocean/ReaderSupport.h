@@ -22,6 +22,18 @@ std::vector<int> selectTimes(const SliceRequest& request, int timeCount, const s
 // Throws DataError unless times are strictly increasing (FlowField's contract).
 void checkIncreasing(const std::vector<double>& times, const std::string& path);
 
+// Throws DataError when a latitude of `name` lies outside -90..90 degrees.
+void checkLatitudes(const std::vector<double>& lat, const std::string& name,
+                    const std::string& path);
+
+// The permutation that sorts a 1-D coordinate ascending, or empty when it is already
+// monotonic (either way round; the field builder flips a descending axis itself).
+std::vector<int> ascendingOrder(const std::vector<double>& axis);
+
+// Puts the columns of every row of a slice (positions and currents) in the order `columns`
+// (file column of each new column).
+void reorderColumns(NativeSlice& slice, const std::vector<int>& columns);
+
 // "surface" or "5 m".
 std::string verticalLabel(const SliceRequest& request);
 

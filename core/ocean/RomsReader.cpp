@@ -82,6 +82,8 @@ RomsReader::RomsReader(const std::string& path) : path_(path) {
     // Positions from rho points only (lon_u etc. are degenerate in some cut-outs).
     lon_ = readUnpacked(file->getVar("lon_rho"), path);
     lat_ = readUnpacked(file->getVar("lat_rho"), path);
+    detail::checkLatitudes(lat_, "lat_rho", path);
+    normaliseLongitudes(lon_.data(), lon_.size());
     info_.lonMin = info_.latMin = std::numeric_limits<double>::infinity();
     info_.lonMax = info_.latMax = -std::numeric_limits<double>::infinity();
     for (size_t k = 0; k < lon_.size(); ++k) {
@@ -134,12 +136,16 @@ RomsReader::RomsReader(const std::string& path) : path_(path) {
     // Time.
     if (timeAxis_ >= 0) {
       nt_ = static_cast<int>(dimensionSizes(u)[timeAxis_]);
+      if (nt_ == 0)
+        throw DataError(path + ": the time dimension '" + dims[timeAxis_] +
+                        "' is empty (the file holds no model time)");
       auto tv = variableNamed(*file, dims[timeAxis_]);
       if (!tv) tv = variableNamed(*file, "ocean_time");
       if (!tv) throw DataError(path + ": no time variable for dimension '" + dims[timeAxis_] + "'");
       info_.times = detail::readTimeAxis(*tv, path, info_.timeUnits, info_.calendar);
       if (static_cast<int>(info_.times.size()) != nt_)
         throw DataError(path + ": time variable length does not match '" + uName_ + "'");
+      detail::checkIncreasing(info_.times, path);
     } else {
       nt_ = 1;
       info_.times = {0.0};
