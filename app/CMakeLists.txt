@@ -1,10 +1,15 @@
 # The `oceanrl` executable: headless subcommands, or the desktop window with no arguments.
 file(GLOB OCEANRL_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# Pictures.h has two implementations: with Qt (the window, `render`, plots via ui/) or without.
+if(OCEANRL_GUI)
+  list(REMOVE_ITEM OCEANRL_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/Pictures_none.cpp)
+else()
+  list(REMOVE_ITEM OCEANRL_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/Pictures_qt.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/cmd_gui.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cmd_render.cpp)
+endif()
 add_executable(oceanrl ${OCEANRL_APP_SOURCES})
 target_include_directories(oceanrl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(oceanrl PRIVATE oceanrl_core oceanrl_ui)
+target_link_libraries(oceanrl PRIVATE oceanrl_core $<$<BOOL:${OCEANRL_GUI}>:oceanrl_ui>)
 target_compile_definitions(oceanrl PRIVATE OCEANRL_VERSION="${PROJECT_VERSION}"
-  OCEANRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-install(TARGETS oceanrl RUNTIME DESTINATION bin)
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/ DESTINATION share/oceanrl/data)
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/sweeps/ DESTINATION share/oceanrl/sweeps)
+  OCEANRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" OCEANRL_INSTALL_DATADIR="${OCEANRL_INSTALL_DATADIR}")
+install(TARGETS oceanrl RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

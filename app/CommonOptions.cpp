@@ -160,6 +160,9 @@ std::string resolveDataPath(const std::string& path) {
                   dir.parent_path().parent_path() / "data" / name,
                   dir.parent_path() / "share" / "oceanrl" / "data" / name};
   }
+#ifdef OCEANRL_INSTALL_DATADIR
+  candidates.push_back(fs::path(OCEANRL_INSTALL_DATADIR) / "data" / name);
+#endif
 #ifdef OCEANRL_SOURCE_DIR
   candidates.push_back(fs::path(OCEANRL_SOURCE_DIR) / "data" / name);
 #endif

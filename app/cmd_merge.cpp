@@ -1,12 +1,11 @@
 // `oceanrl merge DIR`: combine the run folders of a study (run in one process or many) into
 // summary.csv, curves.csv and the Fig. 7-style plots.
-#include <QString>
 #include <cstdio>
 #include <filesystem>
 
 #include "Commands.h"
 #include "CommonOptions.h"
-#include "SweepPlots.h"
+#include "Pictures.h"
 #include "experiments/SweepResults.h"
 #include "io/ConfigJson.h"
 #include "io/RunFolder.h"
@@ -59,12 +58,12 @@ int mergeSweepFolder(const std::string& dirText, bool partial, bool plots, int s
   writeCurvesCsv(dir / "curves.csv", curves);
   if (plots) {
     const std::string caption = plan.config().value("caption", std::string());
-    const QString title = QString::fromStdString(plan.config().value("title", plan.name()) +
-                                                 (caption.empty() ? "" : "\n" + caption));
-    QString error;
-    const QString base = QString::fromStdString((dir / "plots" / "sweep").string());
-    if (!writeSweepPlots(curves, base, title, &error, smoothing)) {
-      std::fprintf(stderr, "oceanrl merge: plots: %s\n", error.toStdString().c_str());
+    const std::string title =
+        plan.config().value("title", plan.name()) + (caption.empty() ? "" : "\n" + caption);
+    std::string error;
+    const std::string base = (dir / "plots" / "sweep").string();
+    if (!writeSweepPictures(curves, base, title, &error, smoothing)) {
+      std::fprintf(stderr, "oceanrl merge: plots: %s\n", error.c_str());
       return 1;
     }
   }
@@ -83,6 +82,8 @@ int runMerge(int argc, char** argv) {
       return 0;
     }
     if (args.positional().size() != 1) throw UsageError("give one study folder");
+    if (!args.has("no-plots") && !havePictures())
+      throw SettingsError(withoutPicturesMessage(kNoPicturesHint));
     const int smoothing = args.integer("smoothing", 50);
     if (smoothing < 1) throw UsageError("--smoothing must be >= 1 episode");
     return mergeSweepFolder(args.positional().front(), args.has("partial"), !args.has("no-plots"),

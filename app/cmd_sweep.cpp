@@ -9,6 +9,7 @@
 
 #include "Commands.h"
 #include "CommonOptions.h"
+#include "Pictures.h"
 #include "experiments/JobArray.h"
 #include "experiments/SweepRunner.h"
 #include "io/ConfigJson.h"
@@ -57,6 +58,9 @@ std::string findPreset(const std::string& name) {
     dirs.push_back(exe.parent_path().parent_path() / "share" / "oceanrl" / "sweeps");
     dirs.push_back(exe.parent_path() / "resources" / "sweeps");
   }
+#ifdef OCEANRL_INSTALL_DATADIR
+  dirs.push_back(fs::path(OCEANRL_INSTALL_DATADIR) / "sweeps");
+#endif
 #ifdef OCEANRL_SOURCE_DIR
   dirs.push_back(fs::path(OCEANRL_SOURCE_DIR) / "resources" / "sweeps");
 #endif
@@ -83,6 +87,8 @@ int runSweep(int argc, char** argv) {
       throw UsageError("give --config FILE or --preset NAME");
     if (args.has("resume") && args.has("overwrite"))
       throw UsageError("give either --resume or --overwrite, not both");
+    if (!args.has("no-plots") && !args.has("only") && !args.has("list") && !havePictures())
+      throw SettingsError(withoutPicturesMessage(kNoPicturesHint));
     const std::string configPath =
         args.has("config") ? args.require("config") : findPreset(args.require("preset"));
     SweepPlan plan = SweepPlan::fromJson(readJsonFile(configPath));

@@ -7,7 +7,7 @@
 
 #include "Commands.h"
 #include "CommonOptions.h"
-#include "PlotExport.h"
+#include "Pictures.h"
 #include "io/ConfigJson.h"
 #include "io/PolicyFile.h"
 #include "io/RunFolder.h"
@@ -56,6 +56,8 @@ int runTrain(int argc, char** argv) {
     }
     if (!args.positional().empty())
       throw UsageError("unexpected argument '" + args.positional().front() + "'");
+    if (args.has("plots") && !havePictures())
+      throw SettingsError(withoutPicturesMessage("drop --plots (the curves are in episodes.csv)"));
 
     RunSettings settings;
     if (auto config = args.value("config")) settings = settingsFromJson(readJsonFile(*config));
@@ -108,10 +110,9 @@ int runTrain(int argc, char** argv) {
     }
     run.writeRunFolder(out, exportOptions);
     if (args.has("plots")) {
-      QString error;
-      if (!writeTrainingPlots(run.episodes(), QString::fromStdString(out.file("").string()),
-                              &error))
-        throw SettingsError("cannot draw the learning curves: " + error.toStdString());
+      std::string error;
+      if (!writeTrainingPictures(run.episodes(), out.file("").string(), &error))
+        throw SettingsError("cannot draw the learning curves: " + error);
     }
     out.commit();
     if (args.has("json")) std::printf("%s\n", run.summary().dump(2).c_str());

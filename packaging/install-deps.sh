@@ -15,6 +15,8 @@ packages=(
   python3-xarray python3-netcdf4                # tests: policy.nc read by xarray
   parallel                                      # packaging/parallel_sweep.sh (GNU parallel)
   xvfb xauth                                    # the app on machines without a display
+  help2man dpkg-dev binutils man-db             # man page, .deb (dpkg-shlibdeps), checks
+  desktop-file-utils appstream shared-mime-info # validators of the desktop files
 )
 
 missing=()

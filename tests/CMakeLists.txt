@@ -9,9 +9,9 @@ target_compile_definitions(oceanrl_core_tests PRIVATE
   OCEANRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(oceanrl_core_tests DISCOVERY_TIMEOUT 60)
 
-# Command-line tests run the real executable as a user would.
+# Command-line tests run the real executable as a user would (with its pictures: GUI builds).
 file(GLOB OCEANRL_CLI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
-if(OCEANRL_CLI_TEST_SOURCES)
+if(OCEANRL_CLI_TEST_SOURCES AND OCEANRL_GUI)
   add_executable(oceanrl_cli_tests ${OCEANRL_CLI_TEST_SOURCES})
   target_link_libraries(oceanrl_cli_tests PRIVATE oceanrl_core GTest::gtest GTest::gtest_main)
   target_compile_definitions(oceanrl_cli_tests PRIVATE
@@ -23,7 +23,7 @@ endif()
 
 # UI tests run offscreen.
 file(GLOB OCEANRL_UI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ui/*.cpp)
-if(OCEANRL_UI_TEST_SOURCES)
+if(OCEANRL_UI_TEST_SOURCES AND OCEANRL_GUI)
   add_executable(oceanrl_ui_tests ${OCEANRL_UI_TEST_SOURCES})
   target_link_libraries(oceanrl_ui_tests PRIVATE oceanrl_ui Qt6::Test GTest::gtest)
   target_compile_definitions(oceanrl_ui_tests PRIVATE
@@ -40,3 +40,7 @@ foreach(mode slurm pbs parallel)
   set_tests_properties(JobArrays.${mode} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 endforeach()
+
+# The installable files (desktop entry, AppStream, MIME type, completion) and the build
+# without Qt.
+add_subdirectory(packaging)

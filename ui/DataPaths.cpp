@@ -17,6 +17,9 @@ QStringList baseDirectories() {
     QDir up(exeDir);
     for (int k = 0; k < 4 && up.cdUp(); ++k) dirs << up.absolutePath();
   }
+#ifdef OCEANRL_INSTALL_DATADIR
+  dirs << QStringLiteral(OCEANRL_INSTALL_DATADIR);
+#endif
 #ifdef OCEANRL_SOURCE_DIR
   dirs << QStringLiteral(OCEANRL_SOURCE_DIR);
 #endif

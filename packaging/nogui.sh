@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
+# The build for clusters, without Qt: configures build-nogui/ with OCEANRL_GUI=OFF (and no
+# benchmarks, no data install), builds the app and the core tests, runs the core tests and
+# the no-GUI check (no libQt6 NEEDED, pictures refused with exit 1, a short train works),
+# and installs into a temporary prefix to check that OCEANRL_INSTALL_DATA=OFF leaves the
+# data out and everything else in.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+packaging/install-deps.sh
+t0=$(date +%s)
+jobs=$(nproc 2>/dev/null || echo 2)
+cmake -S . -B build-nogui -DCMAKE_BUILD_TYPE=Release -DOCEANRL_GUI=OFF \
+  -DOCEANRL_BUILD_BENCH=OFF -DOCEANRL_INSTALL_DATA=OFF >/dev/null
+cmake --build build-nogui -j"$jobs"
+(cd build-nogui && ctest --output-on-failure -j"$jobs" --timeout 600)
+fail() { echo "nogui.sh: FAIL: $*" >&2; exit 1; }
+if readelf -d build-nogui/app/oceanrl | grep -E 'NEEDED.*libQt6'; then
+  fail "build-nogui/app/oceanrl needs Qt"
+fi
+build-nogui/app/oceanrl train --episodes 50 --out build-nogui/run --overwrite --quiet
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+cmake --install build-nogui --prefix "$tmp" >/dev/null
+[ -x "$tmp/bin/oceanrl" ] || fail "no bin/oceanrl installed"
+[ -f "$tmp/share/oceanrl/sweeps/paper_fig7.json" ] || fail "no presets installed"
+if [ -n "$(find "$tmp" -name '*.nc')" ]; then fail "OCEANRL_INSTALL_DATA=OFF installed data"; fi
+echo "nogui.sh: no Qt linked, core tests and no-GUI checks pass, data left out, in $(($(date +%s) - t0)) s"

@@ -1,0 +1,81 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# bash completion for oceanrl: the commands, each command's options, the values of options
+# with a fixed set of values, and files by kind (.nc data and policies, .json configs).
+# Installed as share/bash-completion/completions/oceanrl; tests/packaging/check.sh keeps the
+# option lists equal to what the program accepts and documents.
+
+_oceanrl_run_values='--data --depth --time-index --past-last-time --start --goal --goal-radius
+  --goal-radius-fraction --vmax --dt --turn --substeps --heading-mode --max-steps --obstacle
+  --episodes --epsilon --alpha --lambda --gamma --seed --initial-value --epsilon-final
+  --alpha-final --preset --tilings --tiles --time-tiles --config'
+_oceanrl_run_switches='--surface --time-varying --tile-heading --tile-time'
+
+_oceanrl_options() {
+  case $1 in
+    info) echo --at --depth --time-index --surface --help ;;
+    train) echo "$_oceanrl_run_values $_oceanrl_run_switches" --out --init-policy \
+      --waypoint-spacing --overwrite --quiet --plots --help ;;
+    bench) echo "$_oceanrl_run_values $_oceanrl_run_switches" --repeat --help ;;
+    render) echo --data --out --run --depth --time-index --width --height --surface --help ;;
+    optimal) echo --data --depth --time-index --past-last-time --start --goal --goal-radius \
+      --goal-radius-fraction --vmax --dt --resolution --out --surface --time-varying \
+      --overwrite --quiet --help ;;
+    evaluate) echo --policy --out --data --time-index --depth --past-last-time --max-steps \
+      --waypoint-spacing --time-varying --surface --overwrite --quiet --all-hours --help ;;
+    sweep) echo --config --preset --out --only --threads --episodes --seeds --list --resume \
+      --overwrite --no-plots --quiet --help ;;
+    merge) echo --smoothing --partial --no-plots --quiet --help ;;
+  esac
+}
+
+# Files whose names end in one of the suffixes given, and folders to descend into.
+_oceanrl_files() {
+  local IFS=$'\n' suffix
+  compopt -o filenames 2>/dev/null
+  COMPREPLY=($(compgen -d -- "$cur"))
+  for suffix in "$@"; do
+    COMPREPLY+=($(compgen -f -X "!*.$suffix" -- "$cur"))
+  done
+}
+
+_oceanrl() {
+  local cur=${COMP_WORDS[COMP_CWORD]} prev=${COMP_WORDS[COMP_CWORD - 1]}
+  local commands='info train bench render optimal evaluate sweep merge'
+  COMPREPLY=()
+  if [[ $COMP_CWORD -eq 1 ]]; then
+    COMPREPLY=($(compgen -W "$commands --help --version" -- "$cur"))
+    return
+  fi
+  local cmd=${COMP_WORDS[1]}
+  case $prev in
+    --data | --policy | --init-policy) _oceanrl_files nc nc4; return ;;
+    --config) _oceanrl_files json; return ;;
+    --run) compopt -o filenames 2>/dev/null; COMPREPLY=($(compgen -d -- "$cur")); return ;;
+    --out)
+      if [[ $cmd == render ]]; then _oceanrl_files png svg pdf; else
+        compopt -o filenames 2>/dev/null; COMPREPLY=($(compgen -d -- "$cur"))
+      fi
+      return ;;
+    --preset)
+      if [[ $cmd == sweep ]]; then COMPREPLY=($(compgen -W 'fig7' -- "$cur"))
+      else COMPREPLY=($(compgen -W 'paper best' -- "$cur")); fi
+      return ;;
+    --past-last-time) COMPREPLY=($(compgen -W 'hold loop' -- "$cur")); return ;;
+    --heading-mode) COMPREPLY=($(compgen -W 'goal-relative incremental' -- "$cur")); return ;;
+    --obstacle) COMPREPLY=($(compgen -W 'stay end' -- "$cur")); return ;;
+    --at | --depth | --time-index | --start | --goal | --goal-radius | --goal-radius-fraction | \
+      --vmax | --dt | --turn | --substeps | --max-steps | --episodes | --epsilon | --alpha | \
+      --lambda | --gamma | --seed | --initial-value | --epsilon-final | --alpha-final | \
+      --tilings | --tiles | --time-tiles | --waypoint-spacing | --repeat | --width | --height | \
+      --resolution | --only | --threads | --seeds | --smoothing)
+      return ;;  # a number or a point: nothing to offer
+  esac
+  if [[ $cur == -* ]]; then
+    COMPREPLY=($(compgen -W "$(_oceanrl_options "$cmd")" -- "$cur"))
+  elif [[ $cmd == info ]]; then
+    _oceanrl_files nc nc4
+  elif [[ $cmd == merge ]]; then
+    compopt -o filenames 2>/dev/null; COMPREPLY=($(compgen -d -- "$cur"))
+  fi
+}
+complete -F _oceanrl oceanrl
