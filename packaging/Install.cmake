@@ -8,16 +8,19 @@
 set(OCEANRL_APP_ID io.github.oceanrl.OceanRL)
 set(OCEANRL_RES ${PROJECT_SOURCE_DIR}/resources)
 
-# Desktop entry, icon, AppStream metadata, MIME type of policy files, bash completion.
-install(FILES ${OCEANRL_RES}/desktop/${OCEANRL_APP_ID}.desktop
-  DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
-install(FILES ${OCEANRL_RES}/icons/oceanrl.svg RENAME ${OCEANRL_APP_ID}.svg
-  DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
+# Desktop entry, icon and AppStream metadata (of the desktop app: GUI builds only), the MIME
+# type of policy files, bash completion.
 string(TIMESTAMP OCEANRL_RELEASE_DATE "%Y-%m-%d" UTC)  # honours SOURCE_DATE_EPOCH
 configure_file(${OCEANRL_RES}/desktop/${OCEANRL_APP_ID}.metainfo.xml.in
   ${PROJECT_BINARY_DIR}/${OCEANRL_APP_ID}.metainfo.xml @ONLY)
-install(FILES ${PROJECT_BINARY_DIR}/${OCEANRL_APP_ID}.metainfo.xml
-  DESTINATION ${CMAKE_INSTALL_DATADIR}/metainfo)
+if(OCEANRL_GUI)
+  install(FILES ${OCEANRL_RES}/desktop/${OCEANRL_APP_ID}.desktop
+    DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+  install(FILES ${OCEANRL_RES}/icons/oceanrl.svg RENAME ${OCEANRL_APP_ID}.svg
+    DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
+  install(FILES ${PROJECT_BINARY_DIR}/${OCEANRL_APP_ID}.metainfo.xml
+    DESTINATION ${CMAKE_INSTALL_DATADIR}/metainfo)
+endif()
 install(FILES ${OCEANRL_RES}/desktop/${OCEANRL_APP_ID}.mime.xml RENAME ${OCEANRL_APP_ID}.xml
   DESTINATION ${CMAKE_INSTALL_DATADIR}/mime/packages)
 install(FILES ${OCEANRL_RES}/completion/oceanrl.bash RENAME oceanrl

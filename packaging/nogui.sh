@@ -25,4 +25,6 @@ cmake --install build-nogui --prefix "$tmp" >/dev/null
 [ -x "$tmp/bin/oceanrl" ] || fail "no bin/oceanrl installed"
 [ -f "$tmp/share/oceanrl/sweeps/paper_fig7.json" ] || fail "no presets installed"
 if [ -n "$(find "$tmp" -name '*.nc')" ]; then fail "OCEANRL_INSTALL_DATA=OFF installed data"; fi
+[ ! -e "$tmp/share/applications" ] || fail "a build without the desktop app installed a menu entry"
+[ -f "$tmp/share/bash-completion/completions/oceanrl" ] || fail "no bash completion installed"
 echo "nogui.sh: no Qt linked, core tests and no-GUI checks pass, data left out, in $(($(date +%s) - t0)) s"

@@ -61,8 +61,14 @@ completion)
     fail "commands: oceanrl has [$(echo $commands)], completion offers [$(echo $offered)]"
   for cmd in $commands; do
     flags=$(complete_words oceanrl "$cmd" --)
-    # Every option the command documents is offered ...
-    for f in $("$exe" "$cmd" --help | grep -oE -- '--[a-z][a-z-]*[a-z]' | sort -u); do
+    # Every option the command documents (its usage lines and option lines, not the prose)
+    # is offered ...
+    help=$("$exe" "$cmd" --help)
+    documented=$({
+      sed -n '/^usage:/,/^$/p' <<<"$help"
+      grep -E '^ +--' <<<"$help" | sed -E 's/^ +//; s/ {2,}.*//' || true
+    } | grep -oE -- '--[a-z][a-z-]*[a-z]' | sort -u)
+    for f in $documented; do
       grep -qx -- "$f" <<<"$flags" || fail "$cmd: documented $f is not completed"
     done
     # ... and every option offered is one the parser accepts (an unknown one is reported by
