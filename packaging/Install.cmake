@@ -54,13 +54,12 @@ endif()
 
 # Documentation: README, licence, credits (DEP-5), the guides and the data provenance.
 set(OCEANRL_DOCDIR ${CMAKE_INSTALL_DATADIR}/doc/oceanrl)
-install(FILES ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/docs/ARCHITECTURE.md
-  ${PROJECT_SOURCE_DIR}/docs/EXPERIMENTS.md DESTINATION ${OCEANRL_DOCDIR})
+install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${OCEANRL_DOCDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/packaging/copyright DESTINATION ${OCEANRL_DOCDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/data/README.md RENAME data-README.md
   DESTINATION ${OCEANRL_DOCDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${OCEANRL_DOCDIR}
-  FILES_MATCHING PATTERN "*.png")
+  FILES_MATCHING PATTERN "*.md" PATTERN "*.png")
 
 # oceanrl(1) from `oceanrl --help` and each command's --help (help2man; Debian: help2man).
 find_program(HELP2MAN_EXECUTABLE help2man)
