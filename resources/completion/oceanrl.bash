@@ -16,7 +16,8 @@ _oceanrl_options() {
     train) echo "$_oceanrl_run_values $_oceanrl_run_switches" --out --init-policy \
       --waypoint-spacing --overwrite --quiet --plots --help ;;
     bench) echo "$_oceanrl_run_values $_oceanrl_run_switches" --repeat --help ;;
-    render) echo --data --out --run --depth --time-index --width --height --surface --help ;;
+    render) echo --data --out --run --depth --time-index --width --height --surface \
+      --overwrite --help ;;
     optimal) echo --data --depth --time-index --past-last-time --start --goal --goal-radius \
       --goal-radius-fraction --vmax --dt --resolution --out --surface --time-varying \
       --overwrite --quiet --help ;;
