@@ -18,9 +18,11 @@ fail() { echo "nogui.sh: FAIL: $*" >&2; exit 1; }
 if readelf -d build-nogui/app/oceanrl | grep -E 'NEEDED.*libQt6'; then
   fail "build-nogui/app/oceanrl needs Qt"
 fi
-build-nogui/app/oceanrl train --episodes 50 --out build-nogui/run --overwrite --quiet
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+build-nogui/app/oceanrl train --episodes 50 --out "$tmp/run" --quiet
+[ -f "$tmp/run/summary.json" ] || fail "train wrote no run folder"
+rm -rf "$tmp/run"
 cmake --install build-nogui --prefix "$tmp" >/dev/null
 [ -x "$tmp/bin/oceanrl" ] || fail "no bin/oceanrl installed"
 [ -f "$tmp/share/oceanrl/sweeps/paper_fig7.json" ] || fail "no presets installed"
