@@ -30,7 +30,7 @@ install(FILES ${OCEANRL_RES}/completion/oceanrl.bash RENAME oceanrl
 install(DIRECTORY ${OCEANRL_RES}/sweeps/ DESTINATION ${CMAKE_INSTALL_DATADIR}/oceanrl/sweeps
   FILES_MATCHING PATTERN "*.json")
 install(PROGRAMS ${PROJECT_SOURCE_DIR}/packaging/slurm_sweep.sh
-  ${PROJECT_SOURCE_DIR}/packaging/parallel_sweep.sh
+  ${PROJECT_SOURCE_DIR}/packaging/parallel_sweep.sh ${PROJECT_SOURCE_DIR}/packaging/pbs_sweep.sh
   DESTINATION ${CMAKE_INSTALL_DATADIR}/oceanrl/scripts)
 
 # Bundled data: only the files whose terms allow redistribution (data/README.md, "Which
