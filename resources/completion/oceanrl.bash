@@ -12,17 +12,17 @@ _oceanrl_run_switches='--surface --time-varying --tile-heading --tile-time'
 
 _oceanrl_options() {
   case $1 in
-    info) echo --at --depth --time-index --surface --help ;;
+    info) echo --at --depth --time-index --surface --json --help ;;
     train) echo "$_oceanrl_run_values $_oceanrl_run_switches" --out --init-policy \
-      --waypoint-spacing --overwrite --quiet --plots --help ;;
+      --waypoint-spacing --overwrite --quiet --plots --json --help ;;
     bench) echo "$_oceanrl_run_values $_oceanrl_run_switches" --repeat --help ;;
     render) echo --data --out --run --depth --time-index --width --height --surface \
       --overwrite --help ;;
     optimal) echo --data --depth --time-index --past-last-time --start --goal --goal-radius \
       --goal-radius-fraction --vmax --dt --resolution --out --surface --time-varying \
-      --overwrite --quiet --help ;;
+      --overwrite --quiet --json --help ;;
     evaluate) echo --policy --out --data --time-index --depth --past-last-time --max-steps \
-      --waypoint-spacing --time-varying --surface --overwrite --quiet --all-hours --help ;;
+      --waypoint-spacing --time-varying --surface --overwrite --quiet --all-hours --json --help ;;
     sweep) echo --config --preset --out --only --threads --episodes --seeds --list --resume \
       --overwrite --no-plots --quiet --help ;;
     merge) echo --smoothing --partial --no-plots --quiet --help ;;
