@@ -160,7 +160,12 @@ std::string resolveDataPath(const std::string& path, const std::string& baseDir)
 #else
     const std::string source;
 #endif
-    return bundledDataDirectories(ec ? std::string() : exe.parent_path().string(), source);
+    std::vector<std::string> dirs =
+        bundledDataDirectories(ec ? std::string() : exe.parent_path().string(), source);
+#ifdef OCEANRL_INSTALL_DATADIR
+    dirs.push_back((fs::path(OCEANRL_INSTALL_DATADIR) / "data").string());
+#endif
+    return dirs;
   }();
   const DataFileChoice choice = resolveDataFile(path, bundledDirs, baseDir);
   if (choice.bundled) {  // said once per name, however often a command resolves it
