@@ -31,3 +31,11 @@ if(OCEANRL_UI_TEST_SOURCES)
   gtest_discover_tests(oceanrl_ui_tests DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 endif()
+
+# Inputs the fuzz targets (fuzz/) once crashed on, fed to the same entry points.
+add_executable(oceanrl_fuzz_regression_tests fuzz-regressions/test_fuzz_regressions.cpp)
+target_link_libraries(oceanrl_fuzz_regression_tests PRIVATE oceanrl_fuzz_inputs GTest::gtest
+  GTest::gtest_main)
+target_compile_definitions(oceanrl_fuzz_regression_tests PRIVATE
+  OCEANRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(oceanrl_fuzz_regression_tests DISCOVERY_TIMEOUT 60)

@@ -2,10 +2,12 @@
 
 #include <hdf5.h>
 #include <netcdf.h>
+#include <netcdf_mem.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include "ocean/OceanReader.h"
 
@@ -23,7 +25,8 @@ std::vector<size_t> fullCount(const netCDF::NcVar& var) { return dimensionSizes(
 // netCDF-3 files cut short still open, and reads past the end silently return fill values.
 // The data of every variable must fit in the file, so a file smaller than the sum of all
 // variable sizes is truncated. (netCDF-4/HDF5 files fail on open or read instead.)
-void checkClassicFileComplete(const netCDF::NcFile& file, const std::string& path) {
+void checkClassicFileComplete(const netCDF::NcFile& file, const std::string& path,
+                              std::uintmax_t actual) {
   int format = 0;
   if (nc_inq_format(file.getId(), &format) != NC_NOERR) return;
   if (format != NC_FORMAT_CLASSIC && format != NC_FORMAT_64BIT_OFFSET && format != NC_FORMAT_CDF5)
@@ -38,14 +41,75 @@ void checkClassicFileComplete(const netCDF::NcFile& file, const std::string& pat
   } catch (const std::exception&) {
     return;
   }
-  std::error_code ec;
-  const std::uintmax_t actual = std::filesystem::file_size(path, ec);
-  if (!ec && actual < needed)
+  if (actual < needed)
     throw DataError(path + ": file truncated or damaged: " + std::to_string(actual) +
                     " bytes, but its variables need at least " + std::to_string(needed));
 }
 
+// Recognise the format by its magic bytes first: netCDF-C's own message for a text file
+// ("NetCDF: Unknown file format") is less helpful than naming what was expected.
+void requireNetcdfSignature(const char* magic, std::size_t size, const std::string& path) {
+  const bool classic = size >= 4 && magic[0] == 'C' && magic[1] == 'D' && magic[2] == 'F' &&
+                       (magic[3] == 1 || magic[3] == 2 || magic[3] == 5);
+  const bool hdf5 = size >= 8 && std::string(magic + 1, 3) == "HDF";
+  if (!classic && !hdf5)
+    throw DataError(path +
+                    ": not a NetCDF file (no netCDF-3 'CDF' or netCDF-4/HDF5 signature at the "
+                    "start)");
+}
+
+// The files InMemoryNetcdf serves, by name.
+std::mutex& memoryFilesMutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+std::map<std::string, std::string_view>& memoryFiles() {
+  static std::map<std::string, std::string_view> files;
+  return files;
+}
+std::optional<std::string_view> memoryFile(const std::string& name) {
+  const std::lock_guard<std::mutex> lock(memoryFilesMutex());
+  const auto it = memoryFiles().find(name);
+  if (it == memoryFiles().end()) return std::nullopt;
+  return it->second;
+}
+
+// An NcFile over a netCDF-C id opened elsewhere (nc_open_mem); closes it like any NcFile.
+class NcFileOfId : public netCDF::NcFile {
+ public:
+  explicit NcFileOfId(int ncid) {
+    myId = ncid;
+    nullObject = false;
+  }
+};
+
+std::unique_ptr<netCDF::NcFile> openNetcdfInMemory(const std::string& path,
+                                                   std::string_view bytes) {
+  requireNetcdfSignature(bytes.data(), bytes.size(), path);
+  int ncid = -1;
+  // NC_NOWRITE: netCDF-C only reads the buffer (the cast is its API's, not a write).
+  const int status =
+      nc_open_mem(path.c_str(), NC_NOWRITE, bytes.size(), const_cast<char*>(bytes.data()), &ncid);
+  if (status != NC_NOERR)
+    throw DataError(path + ": cannot open as NetCDF (" + nc_strerror(status) +
+                    "); the file may be truncated or damaged");
+  std::unique_ptr<netCDF::NcFile> file = std::make_unique<NcFileOfId>(ncid);
+  checkClassicFileComplete(*file, path, bytes.size());
+  return file;
+}
+
 }  // namespace
+
+InMemoryNetcdf::InMemoryNetcdf(std::string name, std::string_view bytes) : name_(std::move(name)) {
+  const std::lock_guard<std::mutex> lock(memoryFilesMutex());
+  if (!memoryFiles().emplace(name_, bytes).second)
+    throw DataError(name_ + ": a file of this name is already open in memory");
+}
+
+InMemoryNetcdf::~InMemoryNetcdf() {
+  const std::lock_guard<std::mutex> lock(memoryFilesMutex());
+  memoryFiles().erase(name_);
+}
 
 std::unique_lock<std::recursive_mutex> lockNetcdf() {
   static std::recursive_mutex mutex;
@@ -62,23 +126,16 @@ std::unique_lock<std::recursive_mutex> lockNetcdf() {
 }
 
 std::unique_ptr<netCDF::NcFile> openNetcdf(const std::string& path) {
+  if (const auto bytes = memoryFile(path)) return openNetcdfInMemory(path, *bytes);
   namespace fs = std::filesystem;
   std::error_code ec;
   if (!fs::exists(path, ec)) throw DataError(path + ": file not found");
   if (fs::is_directory(path, ec)) throw DataError(path + ": is a directory, not a NetCDF file");
-  // Recognise the format by its magic bytes first: netCDF-C's own message for a text file
-  // ("NetCDF: Unknown file format") is less helpful than naming what was expected.
   {
     std::ifstream in(path, std::ios::binary);
     char magic[8] = {};
     in.read(magic, sizeof magic);
-    const bool classic = in.gcount() >= 4 && magic[0] == 'C' && magic[1] == 'D' &&
-                         magic[2] == 'F' && (magic[3] == 1 || magic[3] == 2 || magic[3] == 5);
-    const bool hdf5 = in.gcount() >= 8 && std::string(magic + 1, 3) == "HDF";
-    if (!classic && !hdf5)
-      throw DataError(path +
-                      ": not a NetCDF file (no netCDF-3 'CDF' or netCDF-4/HDF5 signature at the "
-                      "start)");
+    requireNetcdfSignature(magic, static_cast<std::size_t>(in.gcount()), path);
   }
   std::unique_ptr<netCDF::NcFile> file;
   try {
@@ -87,7 +144,8 @@ std::unique_ptr<netCDF::NcFile> openNetcdf(const std::string& path) {
     throw DataError(path + ": cannot open as NetCDF (" + e.what() +
                     "); the file may be truncated or damaged");
   }
-  checkClassicFileComplete(*file, path);
+  const std::uintmax_t actual = fs::file_size(path, ec);
+  if (!ec) checkClassicFileComplete(*file, path, actual);
   return file;
 }
 

@@ -5,6 +5,7 @@
 #include <netcdf>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace oceanrl {
@@ -12,8 +13,25 @@ namespace oceanrl {
 // Thin, exception-translating helpers over netCDF-C++4. Every failure becomes DataError
 // naming the file and variable, so callers never see netCDF exceptions.
 
-// Opens `path` read-only; DataError for a missing, non-NetCDF or damaged file.
+// Opens `path` read-only; DataError for a missing, non-NetCDF or damaged file. A name
+// registered by an InMemoryNetcdf that is alive is opened from its bytes instead.
 std::unique_ptr<netCDF::NcFile> openNetcdf(const std::string& path);
+
+// While alive, openNetcdf(name) reads the NetCDF file whose bytes are `bytes` (netCDF-C's
+// nc_open_mem) instead of the file system, so a file held in memory goes through the same
+// readers and checks as one on disk. `bytes` must outlive this object. A second
+// registration of a name that is in use throws DataError.
+class InMemoryNetcdf {
+ public:
+  InMemoryNetcdf(std::string name, std::string_view bytes);
+  ~InMemoryNetcdf();
+  InMemoryNetcdf(const InMemoryNetcdf&) = delete;
+  InMemoryNetcdf& operator=(const InMemoryNetcdf&) = delete;
+  const std::string& name() const { return name_; }
+
+ private:
+  std::string name_;
+};
 
 // netCDF-C and Debian's HDF5 are not thread-safe: every use of a file (open, reads or
 // writes, close) holds this process-wide lock, so sweeps and the app's worker threads can

@@ -26,4 +26,10 @@ FlowField loadFlowField(const std::string& path, const SliceRequest& request) {
   return openOceanFile(path)->read(request);
 }
 
+FlowField loadFlowFieldFromMemory(std::string_view bytes, const SliceRequest& request,
+                                  const std::string& displayName) {
+  const InMemoryNetcdf memory(displayName, bytes);
+  return loadFlowField(displayName, request);
+}
+
 }  // namespace oceanrl

@@ -4,6 +4,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "ocean/FlowField.h"
@@ -57,5 +58,10 @@ std::unique_ptr<OceanReader> openOceanFile(const std::string& path);
 
 // Convenience: open and read in one go.
 FlowField loadFlowField(const std::string& path, const SliceRequest& request);
+
+// loadFlowField for a NetCDF file held in memory (`bytes`: the whole file), with the same
+// readers and checks; messages name it `displayName`.
+FlowField loadFlowFieldFromMemory(std::string_view bytes, const SliceRequest& request,
+                                  const std::string& displayName);
 
 }  // namespace oceanrl
