@@ -89,7 +89,9 @@ void applyRunOptions(const Args& a, RunSettings* s) {
   s->learner.gamma = a.number("gamma", s->learner.gamma);
   if (a.has("seed")) {
     const double seed = a.number("seed", 0);
-    if (seed < 0 || seed != static_cast<double>(static_cast<std::uint64_t>(seed)))
+    // 2^64 and above do not fit (and their conversion below would be undefined).
+    if (!(seed >= 0 && seed < 18446744073709551616.0) ||
+        seed != static_cast<double>(static_cast<std::uint64_t>(seed)))
       throw UsageError("--seed expects a non-negative whole number");
     s->learner.seed = static_cast<std::uint64_t>(seed);
   }

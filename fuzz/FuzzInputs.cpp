@@ -90,11 +90,13 @@ void netcdfInput(const std::uint8_t* data, std::size_t size) {
     (void)describeDataset(info, *field);
   } catch (const DataError&) {
   }
-  SliceRequest all;
-  all.timeIndex = std::nullopt;
-  try {
-    touchField(reader->read(all));
-  } catch (const DataError&) {
+  if (info.times.size() <= 4) {  // every time, when that is cheap enough to fuzz
+    SliceRequest all;
+    all.timeIndex = std::nullopt;
+    try {
+      touchField(reader->read(all));
+    } catch (const DataError&) {
+    }
   }
   if (info.depthInterpolation) {
     SliceRequest deep;

@@ -12,7 +12,8 @@
 namespace oceanrl::fuzz {
 
 // A NetCDF current file held in memory: opened and described as `oceanrl info` does, then
-// read at the surface for the first time, for every time, and at 5 m when the file has depths.
+// read at the surface for the first time, for every time (up to 4 times), and at 5 m when
+// the file has depths.
 void netcdfInput(const std::uint8_t* data, std::size_t size);
 
 // A policy.nc held in memory: read as `oceanrl evaluate --policy` does, then its tile coder

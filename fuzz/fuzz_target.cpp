@@ -1,13 +1,22 @@
 // libFuzzer driver for one of the inputs of FuzzInputs.h, chosen at build time by
-// OCEANRL_FUZZ_INPUT. The program's own refusals (DataError, SettingsError, UsageError) are
-// normal outcomes; any other exception is reported and aborts, so libFuzzer saves the input.
+// OCEANRL_FUZZ_INPUT. OCEANRL_FUZZ_FORMAT 1 or 2 tries only netCDF-3 ("CDF") or only
+// netCDF-4/HDF5 ("\x89HDF") inputs: the NetCDF targets are built once for each, so that
+// crashes inside the HDF5 library do not stop the search in the rest of the code. The program's own
+// refusals (DataError, SettingsError, UsageError) are normal outcomes; any other exception is
+// reported and aborts, so libFuzzer saves the input.
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <exception>
 
 #include "FuzzInputs.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+#if OCEANRL_FUZZ_FORMAT == 1 || OCEANRL_FUZZ_FORMAT == 2
+  const char* signature = OCEANRL_FUZZ_FORMAT == 1 ? "CDF" : "\x89HDF";
+  if (size < std::strlen(signature) || std::memcmp(data, signature, std::strlen(signature)) != 0)
+    return -1;  // not this target's format: keep it out of the corpus
+#endif
   try {
     oceanrl::fuzz::OCEANRL_FUZZ_INPUT(data, size);
   } catch (...) {

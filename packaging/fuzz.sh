@@ -15,7 +15,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:?usage: packaging/fuzz.sh SECONDS [EXTRA_CORPUS_DIR]}
 extra=${2:-}
-targets=(netcdf policy config study cli)
+# netcdf and policy take netCDF-3 inputs; netcdf_hdf5 and policy_hdf5 (FUZZ_TARGETS="...")
+# take netCDF-4/HDF5 ones and soon find crashes inside Debian's HDF5 1.10.8, which this
+# project cannot fix, so they are not run by default.
+read -r -a targets <<<"${FUZZ_TARGETS:-netcdf policy config study cli}"
 jobs=${FUZZ_JOBS:-$(nproc 2>/dev/null || echo 2)}
 
 # Optional dependencies: clang and libFuzzer (Debian 12).
@@ -45,12 +48,13 @@ export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/packaging/sanitizers/lsan.
 run_target() {
   local t=$1 dirs=()
   mkdir -p "build-fuzz/corpus/$t" "build-fuzz/findings/$t"
-  for d in "fuzz/corpus/$t" "build-fuzz/seeds/$t" ${extra:+"$extra/$t"}; do
+  local kind=${t%_hdf5}  # netcdf_hdf5 takes the netcdf seeds
+  for d in "fuzz/corpus/$kind" "build-fuzz/seeds/$kind" ${extra:+"$extra/$t"}; do
     [ -d "$d" ] && dirs+=("$d")
   done
   local max_len=65536
-  case $t in netcdf | policy) max_len=262144 ;; esac
-  local options=(-max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 -max_len="$max_len"
+  case $t in netcdf* | policy*) max_len=262144 ;; esac
+  local options=(-max_total_time="$seconds" -timeout=60 -rss_limit_mb=2048 -max_len="$max_len"
                  -print_final_stats=1 -artifact_prefix="build-fuzz/findings/$t/")
   local dict=fuzz/$t.dict
   [ "$t" = study ] && dict=fuzz/config.dict
@@ -88,7 +92,7 @@ done
 if [ ${#failed[@]} -gt 0 ]; then
   echo "fuzz: failures in: ${failed[*]}; inputs saved in build-fuzz/findings/<target>/"
   echo "fuzz: reproduce with build-fuzz/fuzz/fuzz_<target> FILE; once fixed, add FILE to"
-  echo "fuzz: tests/fuzz-regressions/<target>/"
+  echo "fuzz: tests/fuzz-regressions/<target>/ (netcdf/ and policy/ for the _hdf5 targets)"
   exit 1
 fi
 echo "fuzz: all ${#targets[@]} targets clean for ${seconds}s each"

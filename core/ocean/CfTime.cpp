@@ -251,13 +251,21 @@ CfTimeUnits parseCfTimeUnits(const std::string& unitsText, const std::string& ca
 double cfToUnixSeconds(const CfTimeUnits& units, double value) {
   if (!std::isfinite(value)) return value;
   const double seconds = value * (static_cast<double>(units.nanosecondsPerUnit) * 1e-9);
+  // Beyond 1e15 s (31 million years) a value is no model time, and would overflow below.
+  if (!(std::fabs(seconds) <= 1e15)) return std::nan("");
   const double whole = std::floor(seconds);
   return addToReference(units, static_cast<std::int64_t>(whole), seconds - whole);
 }
 
 double cfToUnixSeconds(const CfTimeUnits& units, std::int64_t value) {
   const std::int64_t ns = units.nanosecondsPerUnit;
-  if (ns >= 1'000'000'000) return addToReference(units, value * (ns / 1'000'000'000), 0.0);
+  if (ns >= 1'000'000'000) {
+    std::int64_t seconds = 0;
+    if (__builtin_mul_overflow(value, ns / 1'000'000'000, &seconds) ||
+        seconds > 1'000'000'000'000'000 || seconds < -1'000'000'000'000'000)
+      return std::nan("");  // no model time (see the double overload)
+    return addToReference(units, seconds, 0.0);
+  }
   const std::int64_t perSecond = 1'000'000'000 / ns;
   const std::int64_t whole = floorDiv(value, perSecond);
   const std::int64_t rest = value - whole * perSecond;

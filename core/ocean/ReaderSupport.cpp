@@ -33,6 +33,10 @@ std::vector<double> readTimeAxis(const netCDF::NcVar& timeVar, const std::string
       out.push_back(cfToUnixSeconds(parsed, v));
     }
   }
+  for (const double t : out)
+    if (std::isnan(t))
+      throw DataError(path + ": time variable '" + name + "' holds a value too far from " + units +
+                      " to be a date");
   return out;
 }
 
