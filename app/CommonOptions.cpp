@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 
 #include "ocean/OceanReader.h"
 #include "sim/Environment.h"
@@ -37,7 +38,16 @@ const std::set<std::string>& runSwitches() {
 }
 
 void applyDataOptions(const Args& a, RunSettings* s) {
-  if (auto v = a.value("data")) s->data.path = *v;
+  if (auto v = a.value("data")) {
+    try {
+      (void)nlohmann::json(*v).dump();  // config.json records the path, as UTF-8 text
+    } catch (const nlohmann::json::type_error&) {
+      throw UsageError(
+          "--data: the file name is not valid UTF-8 text, so the run could not "
+          "record it in config.json; rename the file");
+    }
+    s->data.path = *v;
+  }
   if (a.has("surface") && a.has("depth"))
     throw UsageError("give either --surface or --depth, not both");
   if (a.has("surface")) s->data.surface = true;

@@ -52,9 +52,11 @@ run_target() {
   for d in "fuzz/corpus/$kind" "build-fuzz/seeds/$kind" ${extra:+"$extra/$t"}; do
     [ -d "$d" ] && dirs+=("$d")
   done
+  # -malloc_limit_mb: netCDF-C allocates a name's length as its damaged header gives it (up
+  # to 4 GiB) before it finds the file too short; memory really used stays under -rss_limit_mb.
   local max_len=65536
   case $t in netcdf* | policy*) max_len=262144 ;; esac
-  local options=(-max_total_time="$seconds" -timeout=60 -rss_limit_mb=2048 -max_len="$max_len"
+  local options=(-max_total_time="$seconds" -timeout=60 -rss_limit_mb=3072 -malloc_limit_mb=8192 -max_len="$max_len"
                  -print_final_stats=1 -artifact_prefix="build-fuzz/findings/$t/")
   local dict=fuzz/$t.dict
   [ "$t" = study ] && dict=fuzz/config.dict
