@@ -78,7 +78,7 @@ class ScratchFile {
 
 void netcdfInput(const std::uint8_t* data, std::size_t size) {
   const std::string name = "fuzz-input.nc";
-  const InMemoryNetcdf memory(name, bytesOf(data, size));
+  const InMemoryNetcdfFile memory(name, bytesOf(data, size));
   const auto reader = openOceanFile(name);
   const DatasetInfo info = reader->info();
   SliceRequest first;
@@ -109,7 +109,7 @@ void netcdfInput(const std::uint8_t* data, std::size_t size) {
 
 void policyInput(const std::uint8_t* data, std::size_t size) {
   const std::string name = "fuzz-policy.nc";
-  const InMemoryNetcdf memory(name, bytesOf(data, size));
+  const InMemoryNetcdfFile memory(name, bytesOf(data, size));
   const PolicyData policy = readPolicyFile(name);
   const TileCoder coder = policy.makeCoder();
   double state[TileCoder::kMaxDims] = {};

@@ -58,7 +58,7 @@ void requireNetcdfSignature(const char* magic, std::size_t size, const std::stri
                     "start)");
 }
 
-// The files InMemoryNetcdf serves, by name.
+// The files InMemoryNetcdfFile serves, by name.
 std::mutex& memoryFilesMutex() {
   static std::mutex mutex;
   return mutex;
@@ -100,13 +100,14 @@ std::unique_ptr<netCDF::NcFile> openNetcdfInMemory(const std::string& path,
 
 }  // namespace
 
-InMemoryNetcdf::InMemoryNetcdf(std::string name, std::string_view bytes) : name_(std::move(name)) {
+InMemoryNetcdfFile::InMemoryNetcdfFile(std::string name, std::string_view bytes)
+    : name_(std::move(name)) {
   const std::lock_guard<std::mutex> lock(memoryFilesMutex());
   if (!memoryFiles().emplace(name_, bytes).second)
     throw DataError(name_ + ": a file of this name is already open in memory");
 }
 
-InMemoryNetcdf::~InMemoryNetcdf() {
+InMemoryNetcdfFile::~InMemoryNetcdfFile() {
   const std::lock_guard<std::mutex> lock(memoryFilesMutex());
   memoryFiles().erase(name_);
 }

@@ -14,19 +14,19 @@ namespace oceanrl {
 // naming the file and variable, so callers never see netCDF exceptions.
 
 // Opens `path` read-only; DataError for a missing, non-NetCDF or damaged file. A name
-// registered by an InMemoryNetcdf that is alive is opened from its bytes instead.
+// registered by an InMemoryNetcdfFile that is alive is opened from its bytes instead.
 std::unique_ptr<netCDF::NcFile> openNetcdf(const std::string& path);
 
 // While alive, openNetcdf(name) reads the NetCDF file whose bytes are `bytes` (netCDF-C's
 // nc_open_mem) instead of the file system, so a file held in memory goes through the same
 // readers and checks as one on disk. `bytes` must outlive this object. A second
 // registration of a name that is in use throws DataError.
-class InMemoryNetcdf {
+class InMemoryNetcdfFile {
  public:
-  InMemoryNetcdf(std::string name, std::string_view bytes);
-  ~InMemoryNetcdf();
-  InMemoryNetcdf(const InMemoryNetcdf&) = delete;
-  InMemoryNetcdf& operator=(const InMemoryNetcdf&) = delete;
+  InMemoryNetcdfFile(std::string name, std::string_view bytes);
+  ~InMemoryNetcdfFile();
+  InMemoryNetcdfFile(const InMemoryNetcdfFile&) = delete;
+  InMemoryNetcdfFile& operator=(const InMemoryNetcdfFile&) = delete;
   const std::string& name() const { return name_; }
 
  private:

@@ -28,7 +28,7 @@ FlowField loadFlowField(const std::string& path, const SliceRequest& request) {
 
 FlowField loadFlowFieldFromMemory(std::string_view bytes, const SliceRequest& request,
                                   const std::string& displayName) {
-  const InMemoryNetcdf memory(displayName, bytes);
+  const InMemoryNetcdfFile memory(displayName, bytes);
   return loadFlowField(displayName, request);
 }
 

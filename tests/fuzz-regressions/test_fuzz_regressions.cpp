@@ -145,8 +145,8 @@ TEST(InMemoryNetcdf, NameIsServedFromMemoryOnlyWhileRegistered) {
   const std::string bytes = readBytes(fs::path(OCEANRL_SOURCE_DIR) / "data" /
                                       "caroms_scb_san_pedro_bay_surface_20220101.nc");
   {
-    const InMemoryNetcdf memory("registered.nc", bytes);
-    EXPECT_THROW(InMemoryNetcdf("registered.nc", bytes), DataError);
+    const InMemoryNetcdfFile memory("registered.nc", bytes);
+    EXPECT_THROW(InMemoryNetcdfFile("registered.nc", bytes), DataError);
     EXPECT_NO_THROW(openOceanFile("registered.nc"));
   }
   EXPECT_THROW(openOceanFile("registered.nc"), DataError);  // no such file on disk
