@@ -198,7 +198,7 @@ json readJsonFile(const std::string& path) {
   if (!in) throw SettingsError("cannot open config file " + path);
   try {
     return json::parse(in);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for 1e99999
     throw SettingsError("config file " + path + " is not valid JSON: " + e.what());
   }
 }
