@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <mutex>
 #include <set>
+#include <nlohmann/json.hpp>
 
 #include "ocean/DataFiles.h"
 #include "ocean/OceanReader.h"
@@ -40,7 +41,16 @@ const std::set<std::string>& runSwitches() {
 }
 
 void applyDataOptions(const Args& a, RunSettings* s) {
-  if (auto v = a.value("data")) s->data.path = *v;
+  if (auto v = a.value("data")) {
+    try {
+      (void)nlohmann::json(*v).dump();  // config.json records the path, as UTF-8 text
+    } catch (const nlohmann::json::type_error&) {
+      throw UsageError(
+          "--data: the file name is not valid UTF-8 text, so the run could not "
+          "record it in config.json; rename the file");
+    }
+    s->data.path = *v;
+  }
   if (a.has("surface") && a.has("depth"))
     throw UsageError("give either --surface or --depth, not both");
   if (a.has("surface")) s->data.surface = true;
@@ -92,7 +102,9 @@ void applyRunOptions(const Args& a, RunSettings* s) {
   s->learner.gamma = a.number("gamma", s->learner.gamma);
   if (a.has("seed")) {
     const double seed = a.number("seed", 0);
-    if (seed < 0 || seed != static_cast<double>(static_cast<std::uint64_t>(seed)))
+    // 2^64 and above do not fit (and their conversion below would be undefined).
+    if (!(seed >= 0 && seed < 18446744073709551616.0) ||
+        seed != static_cast<double>(static_cast<std::uint64_t>(seed)))
       throw UsageError("--seed expects a non-negative whole number");
     s->learner.seed = static_cast<std::uint64_t>(seed);
   }

@@ -44,3 +44,10 @@ endforeach()
 # The installable files (desktop entry, AppStream, MIME type, completion) and the build
 # without Qt.
 add_subdirectory(packaging)
+# Inputs the fuzz targets (fuzz/) once crashed on, fed to the same entry points.
+add_executable(oceanrl_fuzz_regression_tests fuzz-regressions/test_fuzz_regressions.cpp)
+target_link_libraries(oceanrl_fuzz_regression_tests PRIVATE oceanrl_fuzz_inputs GTest::gtest
+  GTest::gtest_main)
+target_compile_definitions(oceanrl_fuzz_regression_tests PRIVATE
+  OCEANRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(oceanrl_fuzz_regression_tests DISCOVERY_TIMEOUT 60)
