@@ -8,6 +8,7 @@
 #include "ocean/OceanReader.h"
 #include "sim/Environment.h"
 #include "sim/Presets.h"
+#include "sim/RunData.h"
 
 namespace oceanrl::cli {
 namespace fs = std::filesystem;
@@ -169,11 +170,7 @@ std::string resolveDataPath(const std::string& path) {
 }
 
 std::shared_ptr<const FlowField> loadField(const RunSettings& s) {
-  SliceRequest request;
-  request.surface = s.data.surface;
-  request.depthMetres = s.data.depthMetres;
-  request.timeIndex = std::nullopt;
-  return std::make_shared<const FlowField>(loadFlowField(resolveDataPath(s.data.path), request));
+  return loadRunField(s, resolveDataPath(s.data.path));
 }
 
 int reportFailure(const char* command) {

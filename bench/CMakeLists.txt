@@ -6,3 +6,5 @@ foreach(src ${OCEANRL_BENCH_SOURCES})
   target_link_libraries(${name} PRIVATE oceanrl_core benchmark::benchmark)
   target_compile_definitions(${name} PRIVATE OCEANRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
+# The large-file benchmark writes its NetCDF input itself.
+target_link_libraries(bench_large_file PRIVATE PkgConfig::NETCDF_CXX4)
