@@ -28,7 +28,8 @@ const std::set<std::string>& runValueOptions() {
                                        "epsilon-final", "alpha-final",
                                        "preset",        "tilings",
                                        "tiles",         "time-tiles",
-                                       "config"};
+                                       "config",        "time-range",
+                                       "grid"};
   return k;
 }
 
@@ -53,6 +54,20 @@ void applyDataOptions(const Args& a, RunSettings* s) {
         "--time-index is the start hour only through --config");
   s->data.timeIndex = a.integer("time-index", s->data.timeIndex);
   if (a.has("time-varying")) s->data.timeVarying = true;
+  if (auto v = a.value("time-range")) {
+    int first = -1, last = -1;
+    char tail = 0;
+    if (std::sscanf(v->c_str(), "%d,%d%c", &first, &last, &tail) != 2 || first < 0 || last < first)
+      throw UsageError(
+          "--time-range expects FIRST,LAST model time indices (0 <= FIRST <= LAST), "
+          "got '" +
+          *v + "'");
+    s->data.timeRangeFirst = first;
+    s->data.timeRangeLast = last;
+    if (!a.has("time-index") && (s->data.timeIndex < first || s->data.timeIndex > last))
+      s->data.timeIndex = first;
+  }
+  if (auto v = a.value("grid")) s->data.grid = *v;
   if (auto v = a.value("past-last-time"))
     if (!parsePastLastTime(*v, &s->data.pastLastTime))
       throw UsageError("--past-last-time must be hold or loop, got '" + *v + "'");
@@ -115,6 +130,9 @@ std::string runOptionsHelp() {
       "  --time-index N          model time to use (default 0)\n"
       "  --time-varying          currents change with time, linear between model steps\n"
       "  --past-last-time R      hold | loop after the last model time (default hold)\n"
+      "  --time-range A,B        read only model times A..B (indices, both included; default:\n"
+      "                          the hours the run can reach)\n"
+      "  --grid FILE.nc          ROMS grid file for a history file without coordinates\n"
       "mission:\n"
       "  --start LON,LAT         (default %.2f,%.2f)\n"
       "  --goal LON,LAT          (default %.2f,%.2f)\n"
@@ -169,8 +187,8 @@ std::string resolveDataPath(const std::string& path) {
   return path;  // the reader reports the missing file by the name the user gave
 }
 
-std::shared_ptr<const FlowField> loadField(const RunSettings& s) {
-  return loadRunField(s, resolveDataPath(s.data.path));
+std::shared_ptr<const FlowField> loadField(const RunSettings& s, bool everyTime) {
+  return loadRunField(s, resolveDataPath(s.data.path), everyTime);
 }
 
 int reportFailure(const char* command) {

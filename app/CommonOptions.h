@@ -26,9 +26,9 @@ std::string runOptionsHelp();
 // prefix, or the source tree's data/ folder).
 std::string resolveDataPath(const std::string& path);
 
-// Reads the slice the settings ask for (every model time of the chosen depth; the
-// environment picks the hour). Throws DataError.
-std::shared_ptr<const FlowField> loadField(const RunSettings& s);
+// Reads the slice the settings ask for: the chosen depth at the hours the run can reach
+// (sliceRequestForRun), or at every model time with `everyTime`. Throws DataError.
+std::shared_ptr<const FlowField> loadField(const RunSettings& s, bool everyTime = false);
 
 // Prints `oceanrl CMD: message` to stderr and returns the exit code for the exception in
 // flight (2 usage, 1 data/settings, 1 anything else). Use inside a catch (...) block.

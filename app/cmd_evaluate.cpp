@@ -83,7 +83,7 @@ int evaluateAllHours(const PolicyData& policy, const RunSettings& base,
   for (const std::string& file : files) {
     RunSettings s = base;
     s.data.path = resolveDataPath(file);
-    const auto field = loadField(s);
+    const auto field = loadField(s, /*everyTime=*/true);
     const std::string name = fs::path(file).filename().string();
     for (int t = 0; t < field->nt(); ++t) {
       s.data.timeIndex = t;

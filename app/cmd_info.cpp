@@ -5,6 +5,7 @@
 #include "CommonOptions.h"
 #include "ocean/DatasetReport.h"
 #include "ocean/OceanReader.h"
+#include "sim/RunData.h"
 
 namespace oceanrl::cli {
 
@@ -45,8 +46,17 @@ int runInfo(int argc, char** argv) {
       throw UsageError("--depth, --surface and --time-index go with --at");
     request.surface = true;
     request.timeIndex = std::nullopt;
+    const int times = std::max<int>(1, static_cast<int>(info.times.size()));
+    const double oneHour = estimatedLoadBytes(info, 1), allHours = estimatedLoadBytes(info, times);
+    // Land fraction and speeds over every time, unless that would take more memory than a
+    // run on one hour by far: then from the first time.
+    const bool firstOnly = allHours > 512e6;
+    if (firstOnly) request.timeIndex = 0;
     const FlowField field = reader->read(request);
     std::printf("%s", describeDataset(info, field).c_str());
+    std::printf("memory to load: about %.0f MB for one hour, %.0f MB for all %d hour(s)\n",
+                oneHour / 1e6, allHours / 1e6, times);
+    if (firstOnly) std::printf("(land fraction and speeds above are from the first time only)\n");
     return 0;
   } catch (...) {
     return reportFailure("info");

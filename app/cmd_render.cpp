@@ -79,15 +79,21 @@ int runRender(int argc, char** argv) {
       s.data.depthMetres = d;
     }
     int timeIndex = args.integer("time-index", run.settings ? s.data.timeIndex : 0);
-    const std::shared_ptr<const FlowField> field = loadField(s);
-    if (timeIndex < 0 || timeIndex >= field->nt())
+    const int fileTimes = std::max<int>(
+        1, static_cast<int>(openOceanFile(s.data.path, s.data.grid)->info().times.size()));
+    if (timeIndex < 0 || timeIndex >= fileTimes)
       throw UsageError("--time-index " + std::to_string(timeIndex) +
-                       " is out of range: the file has " + std::to_string(field->nt()) +
-                       " time(s), 0 to " + std::to_string(field->nt() - 1));
+                       " is out of range: the file has " + std::to_string(fileTimes) +
+                       " time(s), 0 to " + std::to_string(fileTimes - 1));
+    // Only the hour drawn is read.
+    s.data.timeIndex = timeIndex;
+    s.data.timeVarying = false;
+    s.data.timeRangeFirst = s.data.timeRangeLast = -1;
+    const std::shared_ptr<const FlowField> field = loadField(s);
 
     ui::MapView map;
     map.resize(width, height);
-    map.setField(field, timeIndex);
+    map.setField(field, 0);
     if (run.settings) {
       double radius = 0.0;
       try {

@@ -104,8 +104,7 @@ int child(const std::string& path, const std::string& config) {
     } else {
       field = loadRunField(settingsFor(config), path);
     }
-    seconds.push_back(
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     nt = field->nt();
   }
   rusage usage{};
@@ -127,9 +126,9 @@ int main(int argc, char** argv) {
     if (arg == "--hours" && a + 1 < argc) hours = std::atoi(argv[++a]);
     if (arg == "--keep" && a + 1 < argc) keep = argv[++a];
   }
-  const fs::path dir = keep.empty() ? fs::temp_directory_path() /
-                                          ("oceanrl_bench_large_" + std::to_string(getpid()))
-                                    : fs::path(keep);
+  const fs::path dir =
+      keep.empty() ? fs::temp_directory_path() / ("oceanrl_bench_large_" + std::to_string(getpid()))
+                   : fs::path(keep);
   fs::create_directories(dir);
   const std::string path = (dir / "large.nc").string();
   if (!fs::exists(path)) writeLargeFile(path, nx, ny, hours);

@@ -54,6 +54,15 @@ class Reader {
       *out = {(*v)[0].get<double>(), (*v)[1].get<double>()};
     }
   }
+  void timeRange(const char* key, int* first, int* last) {
+    if (const json* v = get(key)) {
+      if (!v->is_array() || v->size() != 2 || !(*v)[0].is_number_integer() ||
+          !(*v)[1].is_number_integer())
+        fail(key, "[first, last] model time indices");
+      *first = (*v)[0].get<int>();
+      *last = (*v)[1].get<int>();
+    }
+  }
   template <typename E>
   void choice(const char* key, E* out, bool (*parse)(const std::string&, E*), const char* names) {
     std::string s;
@@ -92,6 +101,9 @@ json settingsToJson(const RunSettings& s) {
                {"time_index", s.data.timeIndex},
                {"time_varying", s.data.timeVarying},
                {"past_last_time", toString(s.data.pastLastTime)}};
+  if (s.data.timeRangeFirst >= 0)
+    j["data"]["time_range"] = {s.data.timeRangeFirst, s.data.timeRangeLast};
+  if (!s.data.grid.empty()) j["data"]["grid"] = s.data.grid;
   j["mission"] = {{"start", lonLat(s.mission.start)},
                   {"goal", lonLat(s.mission.goal)},
                   {"goal_radius_m", s.mission.goalRadiusMetres},
@@ -139,6 +151,8 @@ RunSettings settingsFromJson(const json& j, const RunSettings& base) {
     r.integer("time_index", &s.data.timeIndex);
     r.boolean("time_varying", &s.data.timeVarying);
     r.choice("past_last_time", &s.data.pastLastTime, parsePastLastTime, "\"hold\" or \"loop\"");
+    r.timeRange("time_range", &s.data.timeRangeFirst, &s.data.timeRangeLast);
+    r.string("grid", &s.data.grid);
     r.finish();
   }
   {

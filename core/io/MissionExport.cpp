@@ -150,7 +150,7 @@ void writePathKml(const fs::path& file, const std::vector<PathPoint>& path,
 
 double missionStartTime(const FlowField& field, const RunSettings& s) {
   const int n = field.nt();
-  const int index = std::clamp(s.data.timeIndex, 0, n - 1);
+  const int index = std::clamp(s.data.timeIndex - field.firstTimeIndex(), 0, n - 1);
   return field.times()[index];
 }
 

@@ -52,6 +52,10 @@ class FlowField {
   // Model times, seconds since 1970-01-01T00:00:00Z, strictly increasing, size nt().
   const std::vector<double>& times() const { return times_; }
   void setTimes(std::vector<double> t) { times_ = std::move(t); }
+  // Index in the data file of the field's time 0 (a field read for hours 12..24 starts at
+  // 12); settings and the command line speak of file indices.
+  int firstTimeIndex() const { return firstTimeIndex_; }
+  void setFirstTimeIndex(int index) { firstTimeIndex_ = index; }
 
   const FieldOrigin& origin() const { return origin_; }
   void setOrigin(FieldOrigin o) { origin_ = std::move(o); }
@@ -120,6 +124,7 @@ class FlowField {
   std::vector<float> uv_;
   std::vector<std::uint8_t> water_;
   std::vector<double> times_;
+  int firstTimeIndex_ = 0;
   FieldOrigin origin_;
 };
 

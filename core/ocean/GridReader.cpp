@@ -305,22 +305,25 @@ NativeSlice GridReader::readNative(const SliceRequest& request) const {
         east = readUnpacked(u, path_, start, count);
         north = readUnpacked(v, path_, start, count);
       } else {
-        count[depthAxis_] = nz_;
-        const auto uAll = readUnpacked(u, path_, start, count);
-        const auto vAll = readUnpacked(v, path_, start, count);
-        // Dimension order is (.., depth, y, x), so level k starts at k*n.
-        east.assign(n, 0.0);
-        north.assign(n, 0.0);
-        std::vector<double> ucol(nz_), vcol(nz_);
-        for (size_t p = 0; p < n; ++p) {
-          for (int k = 0; k < nz_; ++k) {
-            ucol[k] = uAll[static_cast<size_t>(depthOrder_[k]) * n + p];
-            vcol[k] = vAll[static_cast<size_t>(depthOrder_[k]) * n + p];
+        // Only the one or two levels around the depth are read.
+        const detail::DepthBracket b =
+            detail::bracketInDepth(depths_.data(), nz_, request.depthMetres);
+        east.assign(n, std::nan(""));
+        north.assign(n, std::nan(""));
+        if (b.lower >= 0) {
+          start[depthAxis_] = depthOrder_[b.lower];
+          const auto uLow = readUnpacked(u, path_, start, count);
+          const auto vLow = readUnpacked(v, path_, start, count);
+          std::vector<double> uHigh, vHigh;
+          if (b.upper >= 0) {
+            start[depthAxis_] = depthOrder_[b.upper];
+            uHigh = readUnpacked(u, path_, start, count);
+            vHigh = readUnpacked(v, path_, start, count);
           }
-          east[p] =
-              detail::interpolateInDepth(depths_.data(), ucol.data(), nz_, request.depthMetres);
-          north[p] =
-              detail::interpolateInDepth(depths_.data(), vcol.data(), nz_, request.depthMetres);
+          for (size_t p = 0; p < n; ++p) {
+            east[p] = detail::valueInBracket(b, uLow[p], b.upper >= 0 ? uHigh[p] : 0.0);
+            north[p] = detail::valueInBracket(b, vLow[p], b.upper >= 0 ? vHigh[p] : 0.0);
+          }
         }
       }
       if (gridRelative_) rotateToEastNorth(east, north, angle);

@@ -6,19 +6,29 @@
 
 namespace oceanrl {
 
-std::unique_ptr<OceanReader> openOceanFile(const std::string& path) {
+std::unique_ptr<OceanReader> openOceanFile(const std::string& path, const std::string& gridPath) {
   bool roms = false;
   {
     const auto netcdfLock = lockNetcdf();
     auto file = openNetcdf(path);
     try {
-      roms = hasDimension(*file, "xi_rho") && hasDimension(*file, "eta_rho") &&
-             variableNamed(*file, "lon_rho").has_value();
+      const bool romsDims = hasDimension(*file, "xi_rho") && hasDimension(*file, "eta_rho");
+      const bool coordinates = variableNamed(*file, "lon_rho").has_value();
+      if (romsDims && !coordinates && gridPath.empty() && hasDimension(*file, "xi_u"))
+        throw DataError(path +
+                        ": ROMS file without lon_rho/lat_rho coordinates; give the model's grid "
+                        "file with --grid GRID.nc");
+      roms = romsDims && (coordinates || !gridPath.empty());
+      if (!gridPath.empty() && !romsDims)
+        throw DataError(path + ": --grid " + gridPath +
+                        " applies to ROMS files only (no xi_rho/eta_rho dimensions)");
+    } catch (const DataError&) {
+      throw;
     } catch (const std::exception& e) {
       throw DataError(path + ": cannot read the file's structure (" + e.what() + ")");
     }
   }
-  if (roms) return std::make_unique<RomsReader>(path);
+  if (roms) return std::make_unique<RomsReader>(path, gridPath);
   return std::make_unique<GridReader>(path);
 }
 

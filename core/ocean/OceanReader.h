@@ -4,6 +4,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ocean/FlowField.h"
@@ -39,6 +40,8 @@ struct SliceRequest {
   bool surface = true;
   double depthMetres = 0.0;      // used when !surface; positive down
   std::optional<int> timeIndex;  // one model time; nullopt = every time (time-varying)
+  // With timeIndex nullopt: only the model times first..last (indices, both inclusive).
+  std::optional<std::pair<int, int>> timeRange;
 };
 
 // One reader per data family; the rest of the program only sees FlowField.
@@ -53,7 +56,9 @@ class OceanReader {
 
 // Opens a NetCDF file and picks the reader for its family. Throws DataError for a missing
 // file, a non-NetCDF or damaged file, or a file without recognisable velocities.
-std::unique_ptr<OceanReader> openOceanFile(const std::string& path);
+// `gridPath`: a ROMS grid file for a history file without coordinates (--grid).
+std::unique_ptr<OceanReader> openOceanFile(const std::string& path,
+                                           const std::string& gridPath = "");
 
 // Convenience: open and read in one go.
 FlowField loadFlowField(const std::string& path, const SliceRequest& request);

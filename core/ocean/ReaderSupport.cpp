@@ -43,6 +43,13 @@ std::vector<int> selectTimes(const SliceRequest& request, int timeCount, const s
       throw DataError(path + ": time index " + std::to_string(*request.timeIndex) +
                       " out of range (the file has " + std::to_string(timeCount) + " times)");
     out.push_back(*request.timeIndex);
+  } else if (request.timeRange) {
+    const auto [first, last] = *request.timeRange;
+    if (first < 0 || last < first || last >= timeCount)
+      throw DataError(path + ": time range " + std::to_string(first) + "," + std::to_string(last) +
+                      " out of range (the file has " + std::to_string(timeCount) + " times, 0 to " +
+                      std::to_string(timeCount - 1) + ")");
+    for (int t = first; t <= last; ++t) out.push_back(t);
   } else {
     for (int t = 0; t < timeCount; ++t) out.push_back(t);
   }
@@ -80,23 +87,48 @@ FlowField flowFieldOfSlice(const NativeSlice& slice, const DatasetInfo& info,
   try {
     FlowField field = buildFlowField(slice);
     field.setOrigin(makeOrigin(info, request));
+    if (request.timeIndex)
+      field.setFirstTimeIndex(*request.timeIndex);
+    else if (request.timeRange)
+      field.setFirstTimeIndex(request.timeRange->first);
     return field;
   } catch (const DataError& e) {
     throw DataError(path + ": " + e.what());
   }
 }
 
-double interpolateInDepth(const double* depths, const double* values, int n, double target) {
-  if (n <= 0) return std::nan("");
-  if (target <= depths[0]) return values[0];
+DepthBracket bracketInDepth(const double* depths, int n, double target) {
+  DepthBracket b;
+  if (n <= 0) return b;
+  if (target <= depths[0]) {
+    b.lower = 0;
+    return b;
+  }
   for (int k = 0; k + 1 < n; ++k) {
     if (target > depths[k + 1]) continue;
-    if (target == depths[k + 1]) return values[k + 1];
-    if (!std::isfinite(values[k]) || !std::isfinite(values[k + 1])) return std::nan("");
-    const double w = (target - depths[k]) / (depths[k + 1] - depths[k]);
-    return values[k] + w * (values[k + 1] - values[k]);
+    if (target == depths[k + 1]) {
+      b.lower = k + 1;
+      return b;
+    }
+    b.lower = k;
+    b.upper = k + 1;
+    b.weight = (target - depths[k]) / (depths[k + 1] - depths[k]);
+    return b;
   }
-  return std::nan("");
+  return b;
+}
+
+double valueInBracket(const DepthBracket& b, double lowerValue, double upperValue) {
+  if (b.lower < 0) return std::nan("");
+  if (b.upper < 0) return lowerValue;
+  if (!std::isfinite(lowerValue) || !std::isfinite(upperValue)) return std::nan("");
+  return lowerValue + b.weight * (upperValue - lowerValue);
+}
+
+double interpolateInDepth(const double* depths, const double* values, int n, double target) {
+  const DepthBracket b = bracketInDepth(depths, n, target);
+  if (b.lower < 0) return std::nan("");
+  return valueInBracket(b, values[b.lower], b.upper < 0 ? 0.0 : values[b.upper]);
 }
 
 std::string formatDegrees(double angleRadians) {

@@ -38,6 +38,16 @@ FlowField flowFieldOfSlice(const NativeSlice& slice, const DatasetInfo& info,
 double interpolateInDepth(const double* depths, const double* values, int levelCount,
                           double target);
 
+// The levels interpolateInDepth uses for `target`: lower < 0 = none (NaN); upper < 0 = the
+// value at lower as is; else values[lower] + weight * (values[upper] - values[lower]), NaN
+// when either is missing. Lets readers read only those levels.
+struct DepthBracket {
+  int lower = -1, upper = -1;
+  double weight = 0.0;
+};
+DepthBracket bracketInDepth(const double* depths, int levelCount, double target);
+double valueInBracket(const DepthBracket& b, double lowerValue, double upperValue);
+
 // Currents faster than this are treated as undeclared fill (HYCOM-style 1e30, netCDF default
 // fill 9.97e36): no real ocean current comes near it.
 inline constexpr double kImplausibleSpeed = 100.0;

@@ -11,21 +11,42 @@
 namespace oceanrl {
 namespace {
 
-std::vector<double> readOptional(const netCDF::NcFile& file, const std::string& name,
-                                 const std::string& path) {
-  if (auto var = variableNamed(file, name)) return readUnpacked(*var, path);
-  return {};
-}
+// The history file's own variable, else the grid file's (ROMS history files often leave
+// coordinates, masks and the vertical transform to the grid file).
+struct StaticSource {
+  const netCDF::NcFile* file = nullptr;
+  const netCDF::NcFile* grid = nullptr;
+  std::string path, gridPath;
 
-size_t dimSize(const netCDF::NcFile& file, const std::string& name) {
-  return file.getDim(name).getSize();
-}
+  std::optional<netCDF::NcVar> find(const std::string& name) const {
+    if (auto var = variableNamed(*file, name)) return var;
+    if (grid) return variableNamed(*grid, name);
+    return std::nullopt;
+  }
+  // The file a variable comes from, for error messages.
+  const std::string& pathOf(const std::string& name) const {
+    return grid && !variableNamed(*file, name) ? gridPath : path;
+  }
+  std::vector<double> read(const std::string& name) const {
+    if (auto var = find(name)) return readUnpacked(*var, pathOf(name));
+    return {};
+  }
+  size_t dimSize(const std::string& name) const {
+    if (hasDimension(*file, name)) return file->getDim(name).getSize();
+    if (grid && hasDimension(*grid, name)) return grid->getDim(name).getSize();
+    throw DataError(path + ": no dimension '" + name + "'");
+  }
+};
 
 }  // namespace
 
-RomsReader::RomsReader(const std::string& path) : path_(path) {
+RomsReader::RomsReader(const std::string& path, const std::string& gridPath)
+    : path_(path), gridPath_(gridPath) {
   const auto netcdfLock = lockNetcdf();
   auto file = openNetcdf(path);
+  std::unique_ptr<netCDF::NcFile> gridFile;
+  if (!gridPath.empty()) gridFile = openNetcdf(gridPath);
+  const StaticSource src{file.get(), gridFile.get(), path, gridPath};
   info_.path = path;
   info_.family = "ROMS native (C-grid)";
   try {
@@ -52,12 +73,25 @@ RomsReader::RomsReader(const std::string& path) : path_(path) {
     const netCDF::NcVar u = file->getVar(uName_);
     const auto dims = dimensionNames(u);
 
-    nx_ = static_cast<int>(dimSize(*file, "xi_rho"));
-    ny_ = static_cast<int>(dimSize(*file, "eta_rho"));
-    xiU_ = static_cast<int>(dimSize(*file, "xi_u"));
-    etaV_ = static_cast<int>(dimSize(*file, "eta_v"));
-    const int etaU = static_cast<int>(dimSize(*file, "eta_u"));
-    const int xiV = static_cast<int>(dimSize(*file, "xi_v"));
+    nx_ = static_cast<int>(src.dimSize("xi_rho"));
+    ny_ = static_cast<int>(src.dimSize("eta_rho"));
+    xiU_ = static_cast<int>(src.dimSize("xi_u"));
+    etaV_ = static_cast<int>(src.dimSize("eta_v"));
+    const int etaU = static_cast<int>(src.dimSize("eta_u"));
+    const int xiV = static_cast<int>(src.dimSize("xi_v"));
+    if (gridFile) {
+      const auto gridSize = [&](const char* name) {
+        return hasDimension(*gridFile, name) ? static_cast<int>(gridFile->getDim(name).getSize())
+                                             : -1;
+      };
+      if (gridSize("xi_rho") != nx_ || gridSize("eta_rho") != ny_)
+        throw DataError(gridPath + ": grid file does not match " + path + " (xi_rho x eta_rho " +
+                        std::to_string(gridSize("xi_rho")) + " x " +
+                        std::to_string(gridSize("eta_rho")) + ", the data has " +
+                        std::to_string(nx_) + " x " + std::to_string(ny_) + ")");
+      if (!variableNamed(*gridFile, "lon_rho") || !variableNamed(*gridFile, "lat_rho"))
+        throw DataError(gridPath + ": grid file has no lon_rho/lat_rho");
+    }
     if (etaU != ny_ || xiV != nx_ || (xiU_ != nx_ - 1 && xiU_ != nx_) ||
         (etaV_ != ny_ - 1 && etaV_ != ny_))
       throw DataError(path + ": unexpected C-grid sizes (xi_rho " + std::to_string(nx_) +
@@ -74,14 +108,20 @@ RomsReader::RomsReader(const std::string& path) : path_(path) {
 
     for (size_t a = 0; a + 2 < dims.size(); ++a) {
       if (dims[a] == "s_rho")
-        ns_ = static_cast<int>(dimSize(*file, "s_rho"));
+        ns_ = static_cast<int>(src.dimSize("s_rho"));
       else if (timeAxis_ < 0)
         timeAxis_ = static_cast<int>(a);
     }
 
     // Positions from rho points only (lon_u etc. are degenerate in some cut-outs).
-    lon_ = readUnpacked(file->getVar("lon_rho"), path);
-    lat_ = readUnpacked(file->getVar("lat_rho"), path);
+    if (!src.find("lon_rho") || !src.find("lat_rho"))
+      throw DataError(path +
+                      ": ROMS file without lon_rho/lat_rho; give the model's grid file with "
+                      "--grid GRID.nc");
+    lon_ = src.read("lon_rho");
+    lat_ = src.read("lat_rho");
+    if (lon_.size() != static_cast<size_t>(nx_) * ny_ || lat_.size() != lon_.size())
+      throw DataError(src.pathOf("lon_rho") + ": lon_rho/lat_rho do not match the grid");
     info_.lonMin = info_.latMin = std::numeric_limits<double>::infinity();
     info_.lonMax = info_.latMax = -std::numeric_limits<double>::infinity();
     for (size_t k = 0; k < lon_.size(); ++k) {
@@ -91,10 +131,12 @@ RomsReader::RomsReader(const std::string& path) : path_(path) {
       info_.latMin = std::min(info_.latMin, lat_[k]);
       info_.latMax = std::max(info_.latMax, lat_[k]);
     }
-    info_.notes.push_back("positions from lon_rho/lat_rho");
-    maskRho_ = readOptional(*file, "mask_rho", path);
-    maskU_ = readOptional(*file, "mask_u", path);
-    maskV_ = readOptional(*file, "mask_v", path);
+    info_.notes.push_back(variableNamed(*file, "lon_rho")
+                              ? std::string("positions from lon_rho/lat_rho")
+                              : "positions from lon_rho/lat_rho of the grid file " + gridPath);
+    maskRho_ = src.read("mask_rho");
+    maskU_ = src.read("mask_u");
+    maskV_ = src.read("mask_v");
     if (!maskU_.empty() || !maskRho_.empty())
       info_.notes.push_back("masks applied as > 0.5; masked u/v faces count as walls (0 m/s)");
 
@@ -112,8 +154,8 @@ RomsReader::RomsReader(const std::string& path) : path_(path) {
       info_.notes.push_back("missing_value compared on the raw value");
 
     // Rotation to east/north.
-    if (auto angleVar = variableNamed(*file, "angle")) {
-      angle_ = readUnpacked(*angleVar, path);
+    if (auto angleVar = src.find("angle")) {
+      angle_ = readUnpacked(*angleVar, src.pathOf("angle"));
       const std::string units = textAttribute(*angleVar, "units");
       if (units.find("degree") != std::string::npos)
         for (double& a : angle_) a *= kDegToRad;
@@ -127,9 +169,8 @@ RomsReader::RomsReader(const std::string& path) : path_(path) {
     for (double a : angle_)
       if (std::isfinite(a)) sum += a, ++count;
     info_.notes.push_back("grid rotated ~" + detail::formatDegrees(count ? sum / count : 0.0) +
-                          (variableNamed(*file, "angle")
-                               ? std::string(", from 'angle'")
-                               : std::string(", angle computed from lon/lat")));
+                          (src.find("angle") ? std::string(", from 'angle'")
+                                             : std::string(", angle computed from lon/lat")));
 
     // Time.
     if (timeAxis_ >= 0) {
@@ -152,7 +193,7 @@ RomsReader::RomsReader(const std::string& path) : path_(path) {
       info_.depthNote = "surface file ('" + uName_ + "'): no depth levels";
     } else {
       info_.verticalKind = "s-levels";
-      sRho_ = readOptional(*file, "s_rho", path);
+      sRho_ = src.read("s_rho");
       if (sRho_.size() != static_cast<size_t>(ns_)) {
         sRho_.clear();
         surfaceLevel_ = ns_ - 1;
@@ -162,21 +203,22 @@ RomsReader::RomsReader(const std::string& path) : path_(path) {
       }
       info_.levels = sRho_;
       std::vector<std::string> missing;
-      auto csVar = variableNamed(*file, "Cs_r");
-      auto hcVar = variableNamed(*file, "hc");
-      auto hVar = variableNamed(*file, "h");
+      auto csVar = src.find("Cs_r");
+      auto hcVar = src.find("hc");
+      auto hVar = src.find("h");
       if (!csVar) missing.push_back("Cs_r");
       if (!hcVar) missing.push_back("hc");
       if (!hVar) missing.push_back("h");
       if (sRho_.empty()) missing.push_back("s_rho");
       if (missing.empty()) {
-        csR_ = readUnpacked(*csVar, path);
-        h_ = readUnpacked(*hVar, path);
-        hc_ = readScalar(*hcVar, path).value_or(0.0);
-        if (auto vt = variableNamed(*file, "Vtransform")) {
-          vtransform_ = static_cast<int>(std::lround(readScalar(*vt, path).value_or(1.0)));
+        csR_ = readUnpacked(*csVar, src.pathOf("Cs_r"));
+        h_ = readUnpacked(*hVar, src.pathOf("h"));
+        hc_ = readScalar(*hcVar, src.pathOf("hc")).value_or(0.0);
+        if (auto vt = src.find("Vtransform")) {
+          vtransform_ = static_cast<int>(
+              std::lround(readScalar(*vt, src.pathOf("Vtransform")).value_or(1.0)));
         } else {
-          const std::string sn = textAttribute(file->getVar("s_rho"), "standard_name");
+          const std::string sn = textAttribute(*src.find("s_rho"), "standard_name");
           if (sn == "ocean_s_coordinate_g2") {
             vtransform_ = 2;
             info_.notes.push_back("Vtransform missing: 2 from s_rho standard_name");
@@ -269,7 +311,6 @@ NativeSlice RomsReader::readNative(const SliceRequest& request) const {
     const netCDF::NcVar u = file->getVar(uName_), v = file->getVar(vName_);
     const size_t rank = dimensionNames(u).size();
     const size_t n = static_cast<size_t>(nx_) * ny_;
-    const size_t nU = static_cast<size_t>(ny_) * xiU_, nV = static_cast<size_t>(etaV_) * nx_;
     const int sAxis = ns_ > 0 ? static_cast<int>(rank) - 3 : -1;
     NativeSlice slice;
     slice.nx = nx_;
@@ -290,14 +331,6 @@ NativeSlice RomsReader::readNative(const SliceRequest& request) const {
         facesToRho(readUnpacked(u, path_, start, countU), readUnpacked(v, path_, start, countV),
                    east, north);
       } else {
-        countU[sAxis] = countV[sAxis] = ns_;
-        const auto uAll = readUnpacked(u, path_, start, countU);
-        const auto vAll = readUnpacked(v, path_, start, countV);
-        std::vector<std::vector<double>> eLevels(ns_), nLevels(ns_);
-        for (int k = 0; k < ns_; ++k)
-          facesToRho(std::vector<double>(uAll.begin() + k * nU, uAll.begin() + (k + 1) * nU),
-                     std::vector<double>(vAll.begin() + k * nV, vAll.begin() + (k + 1) * nV),
-                     eLevels[k], nLevels[k]);
         std::vector<double> zeta(n, 0.0);
         if (!zetaName_.empty()) {
           const netCDF::NcVar zv = file->getVar(zetaName_);
@@ -314,9 +347,12 @@ NativeSlice RomsReader::readNative(const SliceRequest& request) const {
         std::vector<int> order(ns_);
         for (int k = 0; k < ns_; ++k) order[k] = k;
         std::sort(order.begin(), order.end(), [&](int a, int b) { return sRho_[a] > sRho_[b]; });
-        east.assign(n, std::nan(""));
-        north.assign(n, std::nan(""));
-        std::vector<double> depth(ns_), ue(ns_), vn(ns_);
+        // First the levels each point needs (the one or two around the depth), from the
+        // vertical transform alone; then only those levels are read, one at a time.
+        std::vector<detail::DepthBracket> bracket(n);
+        std::vector<char> levelNeeded(ns_, 0);
+        std::vector<double> depth(ns_);
+        const double target = request.depthMetres;
         for (size_t p = 0; p < n; ++p) {
           const double h = h_[p], eta = zeta[p];
           if (!(h > 0)) continue;
@@ -332,19 +368,34 @@ NativeSlice RomsReader::readNative(const SliceRequest& request) const {
               z = eta + (eta + h) * z0;
             }
             depth[q] = eta - z;
-            ue[q] = eLevels[k][p];
-            vn[q] = nLevels[k][p];
           }
-          const double target = request.depthMetres;
           if (target > h + eta) continue;  // below the seabed
-          if (fullColumn_ && target > depth[ns_ - 1]) {
-            // Between the deepest rho level and the bottom: that level's value.
-            east[p] = ue[ns_ - 1];
-            north[p] = vn[ns_ - 1];
-            continue;
+          detail::DepthBracket& br = bracket[p];
+          if (fullColumn_ && target > depth[ns_ - 1])
+            br.lower = ns_ - 1;  // between the deepest rho level and the bottom: its value
+          else
+            br = detail::bracketInDepth(depth.data(), ns_, target);
+          if (br.lower >= 0) levelNeeded[br.lower] = 1;
+          if (br.upper >= 0) levelNeeded[br.upper] = 1;
+        }
+        std::vector<double> lowE(n, std::nan("")), lowN(n, std::nan(""));
+        std::vector<double> highE(n, std::nan("")), highN(n, std::nan(""));
+        for (int q = 0; q < ns_; ++q) {
+          if (!levelNeeded[q]) continue;
+          start[sAxis] = order[q];
+          std::vector<double> e, nn;
+          facesToRho(readUnpacked(u, path_, start, countU), readUnpacked(v, path_, start, countV),
+                     e, nn);
+          for (size_t p = 0; p < n; ++p) {
+            if (bracket[p].lower == q) lowE[p] = e[p], lowN[p] = nn[p];
+            if (bracket[p].upper == q) highE[p] = e[p], highN[p] = nn[p];
           }
-          east[p] = detail::interpolateInDepth(depth.data(), ue.data(), ns_, target);
-          north[p] = detail::interpolateInDepth(depth.data(), vn.data(), ns_, target);
+        }
+        east.assign(n, std::nan(""));
+        north.assign(n, std::nan(""));
+        for (size_t p = 0; p < n; ++p) {
+          east[p] = detail::valueInBracket(bracket[p], lowE[p], highE[p]);
+          north[p] = detail::valueInBracket(bracket[p], lowN[p], highN[p]);
         }
       }
       slice.east.push_back(std::move(east));

@@ -14,7 +14,9 @@ namespace oceanrl {
 // ROMS vertical transform. Positions are taken only from lon_rho/lat_rho.
 class RomsReader : public OceanReader {
  public:
-  explicit RomsReader(const std::string& path);
+  // `gridPath`: the model's grid file, for the coordinates, masks, angle, h and s-coordinate
+  // parameters the history file lacks (its own variables come first).
+  explicit RomsReader(const std::string& path, const std::string& gridPath = "");
   DatasetInfo info() const override { return info_; }
   FlowField read(const SliceRequest& request) const override;
   // East/north at the file's own horizontal points (before resampling), for tests and tools.
@@ -25,7 +27,7 @@ class RomsReader : public OceanReader {
   void facesToRho(const std::vector<double>& uFaces, const std::vector<double>& vFaces,
                   std::vector<double>& east, std::vector<double>& north) const;
 
-  std::string path_;
+  std::string path_, gridPath_;
   DatasetInfo info_;
   std::string uName_, vName_, zetaName_;
   int nx_ = 0, ny_ = 0;     // rho points

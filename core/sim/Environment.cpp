@@ -67,14 +67,17 @@ Environment::Environment(std::shared_ptr<const FlowField> field, const RunSettin
   timeVarying_ = settings.data.timeVarying && field_->nt() > 1;
   loop_ = settings.data.pastLastTime == PastLastTime::Loop;
   const int nt = field_->nt();
-  timeIndex_ = settings.data.timeVarying ? 0 : std::min(settings.data.timeIndex, nt - 1);
-  if (settings.data.timeIndex < 0 || settings.data.timeIndex >= nt)
+  // settings.data.timeIndex counts in the file; the field may hold only some of its times.
+  const int first = field_->firstTimeIndex();
+  const int hour = settings.data.timeIndex - first;
+  timeIndex_ = settings.data.timeVarying ? 0 : std::min(hour, nt - 1);
+  if (hour < 0 || hour >= nt)
     throw SettingsError("time index " + std::to_string(settings.data.timeIndex) +
-                        " is out of range: the field has " + std::to_string(nt) +
-                        " time(s), 0 to " + std::to_string(nt - 1));
+                        " is out of range: the field has " + std::to_string(nt) + " time(s), " +
+                        std::to_string(first) + " to " + std::to_string(first + nt - 1));
   if (nt == 1 && !settings.data.timeVarying) timeIndex_ = 0;
   const auto& times = field_->times();
-  startOffset_ = timeVarying_ ? times[settings.data.timeIndex] - times.front() : 0.0;
+  startOffset_ = timeVarying_ ? times[hour] - times.front() : 0.0;
   span_ = times.back() - times.front();
   reset();
 }

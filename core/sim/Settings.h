@@ -23,6 +23,10 @@ struct DataSettings {
   int timeIndex = 0;         // the model hour used when !timeVarying, and the start hour
   bool timeVarying = false;  // currents linear in time between model steps
   PastLastTime pastLastTime = PastLastTime::Hold;
+  // --time-range: the model times read, file indices first..last, both inclusive; -1 = the
+  // times the run can reach (one hour, or the start hour to the end of the longest episode).
+  int timeRangeFirst = -1, timeRangeLast = -1;
+  std::string grid;  // --grid: ROMS grid file with the coordinates a history file lacks
 };
 
 struct MissionSettings {
