@@ -5,6 +5,7 @@
 #include "CommonOptions.h"
 #include "ocean/DatasetReport.h"
 #include "ocean/OceanReader.h"
+#include "sim/RunData.h"
 
 namespace oceanrl::cli {
 
@@ -50,11 +51,28 @@ int runInfo(int argc, char** argv) {
       throw UsageError("--depth, --surface and --time-index go with --at");
     request.surface = true;
     request.timeIndex = std::nullopt;
+    const int times = std::max<int>(1, static_cast<int>(info.times.size()));
+    const double oneHour = estimatedLoadBytes(info, 1), allHours = estimatedLoadBytes(info, times);
+    // Land fraction and speeds over every time, unless that would take more memory than a
+    // run on one hour by far: then from the first time.
+    const bool firstOnly = allHours > 512e6;
+    if (firstOnly) request.timeIndex = 0;
     const FlowField field = reader->read(request);
-    if (args.has("json"))
-      std::printf("%s\n", datasetReportJson(info, field).dump(2).c_str());
-    else
-      std::printf("%s", describeDataset(info, field).c_str());
+    if (args.has("json")) {
+      nlohmann::json report = datasetReportJson(info, field);
+      report["memory_bytes_one_hour"] = oneHour;
+      report["memory_bytes_all_hours"] = allHours;
+      report["statistics_from_first_time_only"] = firstOnly;
+      std::printf("%s
+", report.dump(2).c_str());
+      return 0;
+    }
+    std::printf("%s", describeDataset(info, field).c_str());
+    std::printf("memory to load: about %.0f MB for one hour, %.0f MB for all %d hour(s)
+",
+                oneHour / 1e6, allHours / 1e6, times);
+    if (firstOnly) std::printf("(land fraction and speeds above are from the first time only)
+");
     return 0;
   } catch (...) {
     return reportFailure("info");

@@ -230,7 +230,7 @@ void writeMissionPlan(const fs::path& file, const std::vector<Waypoint>& waypoin
 
 double missionStartTime(const FlowField& field, const RunSettings& s) {
   const int n = field.nt();
-  const int index = std::clamp(s.data.timeIndex, 0, n - 1);
+  const int index = std::clamp(s.data.timeIndex - field.firstTimeIndex(), 0, n - 1);
   return field.times()[index];
 }
 
