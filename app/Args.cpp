@@ -1,7 +1,12 @@
 #include "Args.h"
 
+#include <cerrno>
+#include <climits>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
+
+#include "sim/Environment.h"
 
 namespace oceanrl::cli {
 namespace {
@@ -74,10 +79,45 @@ double Args::number(const std::string& name, double fallback) const {
 int Args::integer(const std::string& name, int fallback) const {
   const auto v = value(name);
   if (!v) return fallback;
-  double d = 0;
-  if (!parseDouble(*v, &d) || d != std::floor(d) || std::fabs(d) > 2e9)
-    throw UsageError("--" + name + " expects a whole number, got '" + *v + "'");
-  return static_cast<int>(d);
+  // Digits are read as an integer (no rounding through double); "1e3" is accepted too.
+  errno = 0;
+  char* end = nullptr;
+  long long n = std::strtoll(v->c_str(), &end, 10);
+  const bool integerText = !v->empty() && end == v->c_str() + v->size();
+  if (!integerText) {
+    double d = 0;
+    if (!parseDouble(*v, &d) || d != std::floor(d))
+      throw UsageError("--" + name + " expects a whole number, got '" + *v + "'");
+    if (std::fabs(d) > 9e18)
+      throw SettingsError("--" + name + " " + *v + " is out of range (at most " +
+                          std::to_string(INT_MAX) + ")");
+    n = static_cast<long long>(d);
+  } else if (errno == ERANGE) {
+    throw SettingsError("--" + name + " " + *v + " is out of range (at most " +
+                        std::to_string(INT_MAX) + ")");
+  }
+  if (n < INT_MIN || n > INT_MAX)
+    throw SettingsError("--" + name + " " + *v + " is out of range (" + std::to_string(INT_MIN) +
+                        " to " + std::to_string(INT_MAX) + ")");
+  return static_cast<int>(n);
+}
+
+std::optional<std::uint64_t> Args::unsignedInteger(const std::string& name) const {
+  const auto v = value(name);
+  if (!v) return std::nullopt;
+  const std::string& t = *v;
+  const size_t digits = t.find_first_not_of("0123456789", t[0] == '+' || t[0] == '-' ? 1 : 0);
+  if (t.empty() || digits != std::string::npos || t == "+" || t == "-")
+    throw UsageError("--" + name + " expects a whole number, got '" + t + "'");
+  if (t[0] == '-')
+    throw SettingsError("--" + name + " must be a whole number from 0 to " +
+                        std::to_string(UINT64_MAX) + ", got " + t);
+  errno = 0;
+  const unsigned long long n = std::strtoull(t.c_str(), nullptr, 10);
+  if (errno == ERANGE)
+    throw SettingsError("--" + name + " must be a whole number from 0 to " +
+                        std::to_string(UINT64_MAX) + ", got " + t);
+  return static_cast<std::uint64_t>(n);
 }
 
 std::optional<LonLat> Args::lonLat(const std::string& name) const {

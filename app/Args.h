@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <set>
@@ -29,7 +30,11 @@ class Args {
   std::optional<std::string> value(const std::string& name) const;
   std::string require(const std::string& name) const;
   double number(const std::string& name, double fallback) const;
+  // A whole number; UsageError for text that is not one, SettingsError (exit 1) for one
+  // outside int.
   int integer(const std::string& name, int fallback) const;
+  // A whole number from 0 to UINT64_MAX read exactly (seeds); nullopt when absent.
+  std::optional<std::uint64_t> unsignedInteger(const std::string& name) const;
   std::optional<LonLat> lonLat(const std::string& name) const;
   const std::vector<std::string>& positional() const { return positional_; }
 

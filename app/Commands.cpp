@@ -24,17 +24,16 @@ const Command kCommands[] = {
     {"merge", runMerge, "combine a study's run folders into summary, curves and plots"},
 };
 
+}  // namespace
+
 void printUsage(std::FILE* out) {
-  std::fprintf(out,
-               "oceanrl " OCEANRL_VERSION
-               ": learn to navigate an AUV on real ocean currents\n\n"
-               "usage: oceanrl                 open the desktop app\n"
-               "       oceanrl COMMAND [OPTIONS]\n\ncommands:\n");
+  std::fprintf(out, "oceanrl " OCEANRL_VERSION
+                    ": learn to navigate an AUV on real ocean currents\n\n"
+                    "usage: oceanrl                 open the desktop app\n"
+                    "       oceanrl COMMAND [OPTIONS]\n\ncommands:\n");
   for (const Command& c : kCommands) std::fprintf(out, "  %-10s %s\n", c.name, c.summary);
   std::fprintf(out, "\n`oceanrl COMMAND --help` lists a command's options.\n");
 }
-
-}  // namespace
 
 int dispatch(int argc, char** argv) {
   if (argc < 2) return runDesktop(argc, argv);

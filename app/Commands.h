@@ -1,11 +1,14 @@
 #pragma once
 
+#include <cstdio>
 #include <string>
 
 namespace oceanrl::cli {
 
 // Entry: `oceanrl` alone opens the desktop app; `oceanrl COMMAND ...` runs headless.
 int dispatch(int argc, char** argv);
+// The list of commands (`oceanrl --help`).
+void printUsage(std::FILE* out);
 
 // One function per subcommand, each in its own app/cmd_*.cpp. argv[1] is the command name;
 // options start at argv[2]. Each returns the process exit code (0 ok, 1 failure of the

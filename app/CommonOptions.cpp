@@ -4,6 +4,10 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <ios>
+#include <netcdf>
+#include <new>
+#include <nlohmann/json.hpp>
 
 #include "ocean/OceanReader.h"
 #include "sim/Environment.h"
@@ -87,18 +91,14 @@ void applyRunOptions(const Args& a, RunSettings* s) {
   s->learner.alpha = a.number("alpha", s->learner.alpha);
   s->learner.lambda = a.number("lambda", s->learner.lambda);
   s->learner.gamma = a.number("gamma", s->learner.gamma);
-  if (a.has("seed")) {
-    const double seed = a.number("seed", 0);
-    if (seed < 0 || seed != static_cast<double>(static_cast<std::uint64_t>(seed)))
-      throw UsageError("--seed expects a non-negative whole number");
-    s->learner.seed = static_cast<std::uint64_t>(seed);
-  }
+  if (const auto seed = a.unsignedInteger("seed")) s->learner.seed = *seed;
   s->learner.tilings = a.integer("tilings", s->learner.tilings);
   s->learner.tiles = a.integer("tiles", s->learner.tiles);
   s->learner.timeTiles = a.integer("time-tiles", s->learner.timeTiles);
   s->learner.initialValue = a.number("initial-value", s->learner.initialValue);
-  s->learner.epsilonFinal = a.number("epsilon-final", s->learner.epsilonFinal);
-  s->learner.alphaFinal = a.number("alpha-final", s->learner.alphaFinal);
+  // Given = anneal to this value; validate() refuses values outside the range.
+  if (a.has("epsilon-final")) s->learner.epsilonFinal = a.number("epsilon-final", 0.0);
+  if (a.has("alpha-final")) s->learner.alphaFinal = a.number("alpha-final", 0.0);
   if (a.has("tile-heading")) s->learner.tileHeading = true;
   if (a.has("tile-time")) s->learner.tileTime = true;
 }
@@ -188,8 +188,34 @@ int reportFailure(const char* command) {
   } catch (const SettingsError& e) {
     std::fprintf(stderr, "oceanrl %s: %s\n", command, e.what());
     return 1;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr,
+                 "oceanrl %s: out of memory: the settings or files ask for more memory than "
+                 "this machine has\n",
+                 command);
+    return 1;
+  } catch (const fs::filesystem_error& e) {
+    // The path and the system's reason ("Permission denied"), not the library's wording.
+    std::fprintf(stderr, "oceanrl %s: cannot access %s: %s\n", command, e.path1().string().c_str(),
+                 e.code().message().c_str());
+    return 1;
+  } catch (const netCDF::exceptions::NcException&) {
+    std::fprintf(stderr,
+                 "oceanrl %s: a NetCDF file could not be read or written; it may be truncated, "
+                 "damaged or on a full disk\n",
+                 command);
+    return 1;
+  } catch (const nlohmann::json::exception&) {
+    std::fprintf(stderr, "oceanrl %s: a JSON file holds a value of an unexpected type\n", command);
+    return 1;
+  } catch (const std::ios_base::failure&) {
+    std::fprintf(stderr, "oceanrl %s: a file could not be read or written\n", command);
+    return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "oceanrl %s: %s\n", command, e.what());
+    return 1;
+  } catch (...) {
+    std::fprintf(stderr, "oceanrl %s: unexpected failure\n", command);
     return 1;
   }
 }

@@ -160,7 +160,8 @@ int runEvaluate(int argc, char** argv) {
     exportOptions.writePolicy = false;
     exportOptions.waypointSpacingMetres = args.number("waypoint-spacing", 1000.0);
     if (!(exportOptions.waypointSpacingMetres > 0))
-      throw UsageError("--waypoint-spacing must be > 0 metres");
+      throw SettingsError("--waypoint-spacing must be > 0 metres, got " +
+                          *args.value("waypoint-spacing"));
 
     const PolicyData policy = readPolicyFile(policyPath);
     RunSettings settings = policy.settings;

@@ -1,4 +1,5 @@
 // `oceanrl info`: what a NetCDF file holds as the reader understood it.
+#include <algorithm>
 #include <cstdio>
 
 #include "Commands.h"
@@ -31,12 +32,15 @@ int runInfo(int argc, char** argv) {
     SliceRequest request;
     request.surface = !args.has("depth") || args.number("depth", 0.0) == 0.0;
     request.depthMetres = args.number("depth", 0.0);
-    if (request.depthMetres < 0) throw UsageError("--depth is in metres, positive down");
+    if (!(request.depthMetres >= 0))
+      throw SettingsError("--depth must be >= 0 metres (positive down), got " +
+                          *args.value("depth"));
     const int timeIndex = args.integer("time-index", 0);
     if (timeIndex < 0 || timeIndex >= static_cast<int>(std::max<size_t>(info.times.size(), 1)))
-      throw UsageError("--time-index " + std::to_string(timeIndex) +
-                       " is out of range: the file has " + std::to_string(info.times.size()) +
-                       " time(s)");
+      throw SettingsError(
+          "--time-index " + std::to_string(timeIndex) + " is out of range: " + path + " has " +
+          std::to_string(info.times.size()) + " time(s), 0 to " +
+          std::to_string(std::max<int>(static_cast<int>(info.times.size()), 1) - 1));
     request.timeIndex = timeIndex;
     if (auto at = args.lonLat("at")) {
       const FlowField field = reader->read(request);

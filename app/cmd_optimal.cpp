@@ -76,7 +76,8 @@ int runOptimal(int argc, char** argv) {
     PlannerOptions options;
     options.resolution = args.integer("resolution", options.resolution);
     if (options.resolution < 10 || options.resolution > 4000)
-      throw UsageError("--resolution must be between 10 and 4000 cells");
+      throw SettingsError("--resolution must be between 10 and 4000 cells, got " +
+                          std::to_string(options.resolution));
     const auto problems = settings.validate();
     if (!problems.empty()) throw SettingsError(problems.front());
 

@@ -51,8 +51,11 @@ int runRender(int argc, char** argv) {
         throw SettingsError(out + " already exists; choose another --out or pass --overwrite");
     }
     const int width = args.integer("width", 1400), height = args.integer("height", 1000);
-    if (width < 200 || height < 150 || width > 20000 || height > 20000)
-      throw UsageError("--width and --height must be between 200x150 and 20000x20000 pixels");
+    if (width < 200 || height < 150 || width > 10000 || height > 10000)
+      throw SettingsError(
+          "--width and --height must be between 200x150 and 10000x10000 pixels, "
+          "got " +
+          std::to_string(width) + "x" + std::to_string(height));
 
     if (qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY") &&
         qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
@@ -74,16 +77,16 @@ int runRender(int argc, char** argv) {
     if (args.has("surface")) s.data.surface = true;
     if (args.has("depth")) {
       const double d = args.number("depth", 0.0);
-      if (d < 0) throw UsageError("--depth is in metres, positive down");
+      if (d < 0) throw SettingsError("--depth must be >= 0 metres (positive down)");
       s.data.surface = d == 0.0;
       s.data.depthMetres = d;
     }
     int timeIndex = args.integer("time-index", run.settings ? s.data.timeIndex : 0);
     const std::shared_ptr<const FlowField> field = loadField(s);
     if (timeIndex < 0 || timeIndex >= field->nt())
-      throw UsageError("--time-index " + std::to_string(timeIndex) +
-                       " is out of range: the file has " + std::to_string(field->nt()) +
-                       " time(s), 0 to " + std::to_string(field->nt() - 1));
+      throw SettingsError("--time-index " + std::to_string(timeIndex) +
+                          " is out of range: the file has " + std::to_string(field->nt()) +
+                          " time(s), 0 to " + std::to_string(field->nt() - 1));
 
     ui::MapView map;
     map.resize(width, height);

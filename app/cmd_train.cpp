@@ -69,7 +69,8 @@ int runTrain(int argc, char** argv) {
     RunExportOptions exportOptions;
     exportOptions.waypointSpacingMetres = args.number("waypoint-spacing", 1000.0);
     if (!(exportOptions.waypointSpacingMetres > 0))
-      throw UsageError("--waypoint-spacing must be > 0 metres");
+      throw SettingsError("--waypoint-spacing must be > 0 metres, got " +
+                          *args.value("waypoint-spacing"));
     std::optional<PolicyData> initPolicy;
     if (auto p = args.value("init-policy")) initPolicy = readPolicyFile(*p);
     OutputFolder out(args.require("out"), args.has("overwrite"));
@@ -79,7 +80,8 @@ int runTrain(int argc, char** argv) {
     TrainingRun run(field, settings);
     if (initPolicy) {
       const std::string path = *args.value("init-policy");
-      requireSameShape(*initPolicy, run.trainer().tileCoder(), kNumActions, path);
+      requireSameLayout(*initPolicy, run.trainer().tileCoder(), field->projection(), kNumActions,
+                        path);
       run.trainer().learner().setWeights(initPolicy->weights);
     }
     const bool quiet = args.has("quiet");

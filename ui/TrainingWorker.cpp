@@ -123,7 +123,7 @@ void TrainingWorker::run() {
   try {
     trainer = std::make_unique<Trainer>(field_, settings_);
     if (!initialWeights_.empty()) {
-      if (static_cast<int>(initialWeights_.size()) != trainer->learner().numWeights())
+      if (initialWeights_.size() != trainer->learner().numWeights())
         throw SettingsError("the policy has " + std::to_string(initialWeights_.size()) +
                             " weights, this run's tile coder needs " +
                             std::to_string(trainer->learner().numWeights()));

@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <set>
 
@@ -64,21 +65,49 @@ SweepPlan SweepPlan::fromJson(const json& config) {
                                              "seeds", "conditions", "parameters",  "caption"};
     if (!kKeys.count(item.key())) throw SettingsError("sweep: unknown key '" + item.key() + "'");
   }
+  for (const char* key : {"name", "title", "description", "caption"})
+    if (config.contains(key) && !config[key].is_string())
+      throw SettingsError(std::string("sweep: ") + key + " must be a string");
   SweepPlan plan;
   plan.config_ = config;
   plan.name_ = config.value("name", std::string("sweep"));
   RunSettings base;
-  if (config.contains("base")) base = settingsFromJson(config["base"]);
+  if (config.contains("base")) {
+    try {
+      base = settingsFromJson(config["base"]);
+    } catch (const SettingsError& e) {
+      throw SettingsError(std::string("sweep: base: ") + e.what());
+    }
+  }
 
   if (config.contains("seeds")) {
     const json& s = config["seeds"];
-    if (s.is_number_integer() && s.get<long long>() >= 1) {
-      for (int k = 1; k <= s.get<int>(); ++k) plan.seeds_.push_back(static_cast<std::uint64_t>(k));
+    if (s.is_number_integer()) {
+      // A count: seeds 1..n. Checked in 64 bits before anything is allocated.
+      const bool positive =
+          s.is_number_unsigned() ? s.get<std::uint64_t>() >= 1 : s.get<std::int64_t>() >= 1;
+      if (!positive) throw SettingsError("sweep: seeds must be a count >= 1 or a list of seeds");
+      if (s.get<std::uint64_t>() > std::uint64_t(kMaxSweepRuns))
+        throw SettingsError("sweep: seeds " + s.dump() + " is more than the " +
+                            std::to_string(kMaxSweepRuns) + " runs a study may have");
+      const auto count = static_cast<int>(s.get<std::uint64_t>());
+      for (int k = 1; k <= count; ++k) plan.seeds_.push_back(static_cast<std::uint64_t>(k));
     } else if (s.is_array() && !s.empty()) {
+      if (s.size() > static_cast<size_t>(kMaxSweepRuns))
+        throw SettingsError("sweep: " + std::to_string(s.size()) + " seeds are more than the " +
+                            std::to_string(kMaxSweepRuns) + " runs a study may have");
+      std::set<std::uint64_t> seen;
       for (const json& v : s) {
-        if (!v.is_number_integer() || v.get<long long>() < 0)
-          throw SettingsError("sweep: seeds must be non-negative whole numbers");
-        plan.seeds_.push_back(v.get<std::uint64_t>());
+        // nlohmann keeps integers above INT64_MAX as uint64: every seed is taken exactly.
+        if (!v.is_number_unsigned() && !(v.is_number_integer() && v.get<std::int64_t>() >= 0))
+          throw SettingsError("sweep: seeds must be whole numbers from 0 to " +
+                              std::to_string(UINT64_MAX) + ", got " + v.dump());
+        const std::uint64_t seed = v.get<std::uint64_t>();
+        if (!seen.insert(seed).second)
+          throw SettingsError("sweep: seed " + std::to_string(seed) +
+                              " is listed twice; each seed names a run folder, so give each "
+                              "once");
+        plan.seeds_.push_back(seed);
       }
     } else {
       throw SettingsError("sweep: seeds must be a count >= 1 or a list of seeds");
@@ -156,8 +185,18 @@ SweepPlan SweepPlan::fromJson(const json& config) {
         throw SettingsError("sweep: point " + p.name + ": " + problems.front());
       plan.points_.push_back(std::move(p));
     };
+    auto checkSize = [&](size_t morePoints) {
+      const std::uint64_t runs =
+          (std::uint64_t(plan.points_.size()) + morePoints) * std::uint64_t(plan.seeds_.size());
+      if (runs > std::uint64_t(kMaxSweepRuns))
+        throw SettingsError("sweep: the study expands to " + std::to_string(runs) +
+                            " runs or more (points x seeds); a study may have at most " +
+                            std::to_string(kMaxSweepRuns));
+    };
+    checkSize(parameters.empty() ? 1 : 0);
     if (parameters.empty()) addPoint("", "", nullptr);
     for (const Parameter& param : parameters) {
+      checkSize(param.values.size());
       const auto [section, key] = resolveParameter(param.name, conditionJson);
       for (const json& v : param.values) addPoint(section, key, v);
     }
@@ -190,14 +229,21 @@ std::vector<int> SweepPlan::runsOfPoint(int point) const {
 }
 
 void SweepPlan::overrideEpisodes(int episodes) {
-  if (episodes < 1) throw SettingsError("sweep: episodes must be >= 1");
+  if (episodes < 1 || episodes > SettingsLimits::kMaxEpisodes)
+    throw SettingsError("sweep: --episodes must be between 1 and " +
+                        std::to_string(SettingsLimits::kMaxEpisodes) + ", got " +
+                        std::to_string(episodes));
   for (SweepPoint& p : points_) p.settings.learner.episodes = episodes;
   config_["base"]["learner"]["episodes"] = episodes;
   buildRuns();
 }
 
 void SweepPlan::overrideSeeds(int count) {
-  if (count < 1) throw SettingsError("sweep: seeds must be >= 1");
+  if (count < 1) throw SettingsError("sweep: --seeds must be >= 1, got " + std::to_string(count));
+  if (std::uint64_t(count) * points_.size() > std::uint64_t(kMaxSweepRuns))
+    throw SettingsError("sweep: --seeds " + std::to_string(count) + " expands the study to " +
+                        std::to_string(std::uint64_t(count) * points_.size()) +
+                        " runs; a study may have at most " + std::to_string(kMaxSweepRuns));
   seeds_.clear();
   for (int k = 1; k <= count; ++k) seeds_.push_back(static_cast<std::uint64_t>(k));
   config_["seeds"] = count;

@@ -26,6 +26,9 @@ namespace oceanrl {
 // A parameter name is "section.key" of config.json, or a key alone when only one section
 // has it ("epsilon", "vmax_mps"). No parameters = one point per condition (seeds only).
 
+// The most runs (points x seeds) a study may expand to; more is refused at parse time.
+inline constexpr int kMaxSweepRuns = 100000;
+
 // One point of the study: a condition and one value of one parameter.
 struct SweepPoint {
   int index = 0;

@@ -1,7 +1,11 @@
 #include "io/ConfigJson.h"
 
+#include <climits>
+#include <filesystem>
 #include <fstream>
+#include <optional>
 #include <set>
+#include <sstream>
 
 #include "sim/Environment.h"
 
@@ -26,12 +30,32 @@ class Reader {
   void integer(const char* key, int* out) {
     if (const json* v = get(key)) {
       if (!v->is_number_integer()) fail(key, "a whole number");
-      *out = v->get<int>();
+      // Unsigned values above INT64_MAX and signed ones outside int: named, never wrapped.
+      const bool fits = v->is_number_unsigned() ? v->get<std::uint64_t>() <= std::uint64_t(INT_MAX)
+                                                : v->get<std::int64_t>() >= INT_MIN &&
+                                                      v->get<std::int64_t>() <= INT_MAX;
+      if (!fits)
+        throw SettingsError("config: " + prefix() + key + " " + v->dump() +
+                            " is out of range (at most " + std::to_string(INT_MAX) + ")");
+      *out = static_cast<int>(v->get<std::int64_t>());
+    }
+  }
+  // A number, or absent / null for "not set".
+  void optionalNumber(const char* key, std::optional<double>* out) {
+    if (const json* v = get(key)) {
+      if (v->is_null()) {
+        out->reset();
+        return;
+      }
+      if (!v->is_number()) fail(key, "a number, or null (or left out) for none");
+      *out = v->get<double>();
     }
   }
   void seed(const char* key, std::uint64_t* out) {
     if (const json* v = get(key)) {
-      if (!v->is_number_unsigned()) fail(key, "a non-negative whole number");
+      // nlohmann keeps integers above INT64_MAX as uint64: every seed reads back exactly.
+      if (!v->is_number_unsigned() && !(v->is_number_integer() && v->get<std::int64_t>() >= 0))
+        fail(key, "a whole number from 0 to 18446744073709551615");
       *out = v->get<std::uint64_t>();
     }
   }
@@ -103,20 +127,22 @@ json settingsToJson(const RunSettings& s) {
                   {"heading_mode", toString(s.vehicle.headingMode)}};
   j["environment"] = {{"max_steps", s.environment.maxSteps},
                       {"obstacle_rule", toString(s.environment.obstacleRule)}};
-  j["learner"] = {{"episodes", s.learner.episodes},
-                  {"epsilon", s.learner.epsilon},
-                  {"alpha", s.learner.alpha},
-                  {"lambda", s.learner.lambda},
-                  {"gamma", s.learner.gamma},
-                  {"seed", s.learner.seed},
-                  {"tilings", s.learner.tilings},
-                  {"tiles", s.learner.tiles},
-                  {"tile_heading", s.learner.tileHeading},
-                  {"tile_time", s.learner.tileTime},
-                  {"time_tiles", s.learner.timeTiles},
-                  {"initial_value", s.learner.initialValue},
-                  {"epsilon_final", s.learner.epsilonFinal},
-                  {"alpha_final", s.learner.alphaFinal}};
+  j["learner"] = {
+      {"episodes", s.learner.episodes},
+      {"epsilon", s.learner.epsilon},
+      {"alpha", s.learner.alpha},
+      {"lambda", s.learner.lambda},
+      {"gamma", s.learner.gamma},
+      {"seed", s.learner.seed},
+      {"tilings", s.learner.tilings},
+      {"tiles", s.learner.tiles},
+      {"tile_heading", s.learner.tileHeading},
+      {"tile_time", s.learner.tileTime},
+      {"time_tiles", s.learner.timeTiles},
+      {"initial_value", s.learner.initialValue},
+      // null: no annealing (the key is kept so studies can sweep it)
+      {"epsilon_final", s.learner.epsilonFinal ? json(*s.learner.epsilonFinal) : json(nullptr)},
+      {"alpha_final", s.learner.alphaFinal ? json(*s.learner.alphaFinal) : json(nullptr)}};
   return j;
 }
 
@@ -128,6 +154,18 @@ RunSettings settingsFromJson(const json& j, const RunSettings& base) {
     const auto it = j.find(name);
     return it == j.end() ? kEmpty : *it;
   };
+  if (const auto v = j.find("version"); v != j.end()) {
+    const bool known = v->is_number_unsigned()  ? v->get<std::uint64_t>() == kConfigVersion
+                       : v->is_number_integer() ? v->get<std::int64_t>() == kConfigVersion
+                                                : false;
+    if (!known)
+      throw SettingsError("config: version " + v->dump() +
+                          " is not known; this oceanrl reads "
+                          "version " +
+                          std::to_string(kConfigVersion) + " (written by another oceanrl?)");
+  }
+  if (const auto v = j.find("program"); v != j.end() && !v->is_string())
+    throw SettingsError("config: program must be a string");
   for (const char* name : {"data", "mission", "vehicle", "environment", "learner"})
     if (j.contains(name) && !j[name].is_object())
       throw SettingsError(std::string("config: ") + name + " must be an object");
@@ -180,8 +218,8 @@ RunSettings settingsFromJson(const json& j, const RunSettings& base) {
     r.boolean("tile_time", &s.learner.tileTime);
     r.integer("time_tiles", &s.learner.timeTiles);
     r.number("initial_value", &s.learner.initialValue);
-    r.number("epsilon_final", &s.learner.epsilonFinal);
-    r.number("alpha_final", &s.learner.alphaFinal);
+    r.optionalNumber("epsilon_final", &s.learner.epsilonFinal);
+    r.optionalNumber("alpha_final", &s.learner.alphaFinal);
     r.finish();
   }
   for (const auto& item : j.items()) {
@@ -194,12 +232,42 @@ RunSettings settingsFromJson(const json& j, const RunSettings& base) {
 }
 
 json readJsonFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw SettingsError("cannot open config file " + path);
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw SettingsError("cannot open config file " + path + ": not found");
+  if (fs::is_directory(path, ec))
+    throw SettingsError("cannot open config file " + path + ": it is a folder");
+  const auto size = fs::file_size(path, ec);
+  if (!ec && size > kMaxJsonFileBytes)
+    throw SettingsError("config file " + path + " is " + formatBytes(double(size)) +
+                        "; a config or study file is at most " +
+                        formatBytes(double(kMaxJsonFileBytes)));
+  std::string text;
+  {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw SettingsError("cannot open config file " + path);
+    std::ostringstream buf;
+    buf << in.rdbuf();
+    if (in.bad()) throw SettingsError("cannot read config file " + path);
+    text = buf.str();
+  }
   try {
-    return json::parse(in);
+    return json::parse(text);
   } catch (const json::parse_error& e) {
-    throw SettingsError("config file " + path + " is not valid JSON: " + e.what());
+    // e.byte is 1-based; name the line and column rather than nlohmann's own text.
+    size_t line = 1, column = 1;
+    for (size_t k = 0; k + 1 < e.byte && k < text.size(); ++k) {
+      if (text[k] == '\n') {
+        ++line;
+        column = 1;
+      } else {
+        ++column;
+      }
+    }
+    throw SettingsError("config file " + path + " is not valid JSON (line " + std::to_string(line) +
+                        ", column " + std::to_string(column) + ")");
+  } catch (const json::exception&) {
+    throw SettingsError("config file " + path + " is not valid JSON");
   }
 }
 

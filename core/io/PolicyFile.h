@@ -52,6 +52,12 @@ PolicyData readPolicyFile(const std::string& path);
 // weights can seed a learner built with `coder`.
 void requireSameShape(const PolicyData& policy, const TileCoder& coder, int numActions,
                       const std::string& path);
+// As above, and the tiles must cover the same places: the policy's tile layout (its region,
+// in lon/lat through its own plane, and its time span) must be that of `coder` on a field
+// with `fieldProjection`. Throws SettingsError naming both regions otherwise.
+void requireSameLayout(const PolicyData& policy, const TileCoder& coder,
+                       const LocalProjection& fieldProjection, int numActions,
+                       const std::string& path);
 
 // The greedy path of a stored policy on `field` with `settings` (the policy's own settings,
 // possibly with another data slice or file): no exploration, ties to the lowest action,

@@ -3,7 +3,12 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "sim/Settings.h"
+
 namespace oceanrl {
+
+static_assert(SarsaLambda::kBytesPerFeature == SettingsLimits::kLearnerBytesPerFeature,
+              "the settings' memory limit must count what the learner allocates");
 
 SarsaLambda::SarsaLambda(int numFeatures, int numActions, int activePerState, double alpha,
                          double gamma, double lambda, double initialValue)
@@ -12,9 +17,12 @@ SarsaLambda::SarsaLambda(int numFeatures, int numActions, int activePerState, do
       stepPerWeight_(alpha / activePerState),
       gamma_(gamma),
       gammaLambda_(gamma * lambda),
-      blocks_(static_cast<size_t>(std::max(numFeatures, 0))) {
-  if (numFeatures < 1 || numActions < 1 || numActions > kLanes || activePerState < 1)
-    throw std::invalid_argument("SarsaLambda needs features, 1 to 8 actions and active features");
+      blocks_() {
+  if (numFeatures < 1 || numFeatures > kMaxFeatures || numActions < 1 || numActions > kLanes ||
+      activePerState < 1)
+    throw std::invalid_argument("SarsaLambda needs 1 to " + std::to_string(kMaxFeatures) +
+                                " features, 1 to 8 actions and active features");
+  blocks_.resize(static_cast<size_t>(numFeatures));
   live_.reserve(blocks_.size() * kLanes);
   for (Block& b : blocks_)
     for (int a = 0; a < numActions_; ++a) b.base[a] = initialValue / activePerState;
@@ -53,13 +61,13 @@ void SarsaLambda::resetTraces() {
 }
 
 std::vector<double> SarsaLambda::weights() const {
-  std::vector<double> w(static_cast<size_t>(numWeights()));
-  for (size_t i = 0; i < w.size(); ++i) w[i] = weight(static_cast<int>(i));
+  std::vector<double> w(numWeights());
+  for (size_t i = 0; i < w.size(); ++i) w[i] = weight(i);
   return w;
 }
 
 void SarsaLambda::setWeights(const std::vector<double>& w) {
-  if (w.size() != static_cast<size_t>(numWeights()))
+  if (w.size() != numWeights())
     throw std::invalid_argument("weight vector has " + std::to_string(w.size()) +
                                 " entries, the learner needs " + std::to_string(numWeights()));
   resetTraces();

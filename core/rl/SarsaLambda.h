@@ -26,14 +26,14 @@ class SarsaLambda {
               double lambda, double initialValue = 0.0);
 
   int numActions() const { return numActions_; }
-  int numWeights() const { return static_cast<int>(blocks_.size()) * numActions_; }
+  std::size_t numWeights() const { return blocks_.size() * static_cast<std::size_t>(numActions_); }
   int activePerState() const { return active_; }
   // Changes alpha from the next update on (annealing between episodes).
   void setAlpha(double alpha) { stepPerWeight_ = alpha / active_; }
 
-  double weight(int i) const {
-    const Block& b = blocks_[i / numActions_];
-    const int a = i % numActions_;
+  double weight(std::size_t i) const {
+    const Block& b = blocks_[i / static_cast<std::size_t>(numActions_)];
+    const int a = static_cast<int>(i % static_cast<std::size_t>(numActions_));
     return b.base[a] + (acc_ - b.mark[a]) * b.zhat[a];
   }
 
@@ -83,6 +83,11 @@ class SarsaLambda {
   void setWeights(const std::vector<double>& w);
 
   static constexpr int kLanes = 8;  // most actions a learner takes
+  // Memory per feature (weights, marks, traces and the live-trace list's reserve).
+  static constexpr std::size_t kBytesPerFeature =
+      3 * kLanes * sizeof(double) + kLanes * sizeof(int);
+  // Features a learner can index: live_ holds block * kLanes + action as int.
+  static constexpr int kMaxFeatures = 0x7fffffff / kLanes;
   static constexpr double kRenormalise = 1e-4;
   static constexpr double kNegligibleTrace = 1e-16;
 
@@ -94,6 +99,7 @@ class SarsaLambda {
     double mark[kLanes] = {};
     double zhat[kLanes] = {};
   };
+  static_assert(sizeof(Block) + kLanes * sizeof(int) == kBytesPerFeature);
 
   void setTraces(const int* features, int action) {
     const double zhat = 1.0 / scale_;

@@ -4,16 +4,36 @@
 
 namespace oceanrl {
 
+std::uint64_t TileCoder::featureCount(int tilings, const std::vector<Dimension>& dims) {
+  constexpr std::uint64_t kMax = std::numeric_limits<std::uint64_t>::max();
+  if (tilings < 1) return 0;
+  std::uint64_t n = static_cast<std::uint64_t>(tilings);
+  for (const Dimension& d : dims) {
+    if (d.tiles < 1) return 0;
+    const std::uint64_t size = static_cast<std::uint64_t>(d.tiles) + (d.wrap ? 0 : 1);
+    n = n > kMax / size ? kMax : n * size;
+  }
+  return n;
+}
+
 TileCoder::TileCoder(int tilings, std::vector<Dimension> dims)
     : tilings_(tilings), dims_(std::move(dims)) {
   if (tilings < 1) throw std::invalid_argument("tile coder needs at least one tiling");
   if (dims_.empty() || dims_.size() > kMaxDims)
     throw std::invalid_argument("tile coder takes 1 to " + std::to_string(kMaxDims) +
                                 " dimensions");
+  for (const Dimension& d : dims_) {
+    if (d.tiles < 1 || !std::isfinite(d.lo) || !std::isfinite(d.hi) || !(d.hi > d.lo) ||
+        !std::isfinite(d.tiles / (d.hi - d.lo)))
+      throw std::invalid_argument("tile coder dimension needs tiles >= 1 and finite lo < hi");
+  }
+  const std::uint64_t features = featureCount(tilings, dims_);
+  if (features > static_cast<std::uint64_t>(kMaxFeatures))
+    throw std::invalid_argument("tile coder would have " + std::to_string(features) +
+                                " features; at most " + std::to_string(kMaxFeatures) +
+                                " are possible");
   tilesPerTiling_ = 1;
   for (const Dimension& d : dims_) {
-    if (d.tiles < 1 || !(d.hi > d.lo))
-      throw std::invalid_argument("tile coder dimension needs tiles >= 1 and hi > lo");
     scale_.push_back(d.tiles / (d.hi - d.lo));
     // Just inside the range, so hi itself falls in the last tile of the undisplaced tiling.
     maxU_.push_back(static_cast<double>(d.tiles) * (1.0 - 1e-12));

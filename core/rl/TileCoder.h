@@ -1,6 +1,8 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -29,8 +31,12 @@ class TileCoder {
   int numTilings() const { return tilings_; }
   int numDimensions() const { return static_cast<int>(dims_.size()); }
   const std::vector<Dimension>& dimensions() const { return dims_; }
-  // Features per action: tilings * tiles per tiling.
+  // Features per action: tilings * tiles per tiling (at most kMaxFeatures, so per-step
+  // indices stay int).
   int numFeatures() const { return tilings_ * tilesPerTiling_; }
+  // The feature count `tilings` over `dims` would give, in 64 bits, saturating at
+  // UINT64_MAX: for checking a shape before building (and allocating for) it.
+  static std::uint64_t featureCount(int tilings, const std::vector<Dimension>& dims);
 
   // Writes the numTilings() active feature indices for `state` (numDimensions() values).
   // Values outside [lo, hi] are clamped to the edge tiles (non-wrapping dimensions).
@@ -62,6 +68,7 @@ class TileCoder {
   }
 
   static constexpr int kMaxDims = 6;
+  static constexpr std::int64_t kMaxFeatures = std::numeric_limits<int>::max();
 
  private:
   int tilings_ = 0;

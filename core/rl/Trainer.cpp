@@ -52,8 +52,8 @@ PathPoint pathPointOf(const Environment& env, int step, int action) {
 void Trainer::applySchedule() {
   const LearnerSettings& l = settings_.learner;
   const double progress = l.episodes > 1 ? std::min(1.0, episodes_ / (l.episodes - 1.0)) : 1.0;
-  if (l.epsilonFinal >= 0.0) epsilon_ = l.epsilon + (l.epsilonFinal - l.epsilon) * progress;
-  if (l.alphaFinal > 0.0) learner_.setAlpha(l.alpha + (l.alphaFinal - l.alpha) * progress);
+  if (l.epsilonFinal) epsilon_ = l.epsilon + (*l.epsilonFinal - l.epsilon) * progress;
+  if (l.alphaFinal) learner_.setAlpha(l.alpha + (*l.alphaFinal - l.alpha) * progress);
 }
 
 EpisodeStats Trainer::runEpisode(std::vector<PathPoint>* path) {

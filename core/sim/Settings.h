@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -63,9 +64,23 @@ struct LearnerSettings {
   // it optimistic, which explores every action systematically and converges faster.
   double initialValue = 0.0;
   // Annealing: epsilon and alpha move linearly from the values above (first episode) to
-  // these (last episode). Negative = no annealing (the paper's constant values).
-  double epsilonFinal = -1.0;
-  double alphaFinal = -1.0;
+  // these (last episode). Absent = no annealing (the paper's constant values).
+  std::optional<double> epsilonFinal;
+  std::optional<double> alphaFinal;
+};
+
+// Limits that keep every input inside what one run can allocate. validate() refuses
+// settings beyond them before anything is allocated, so the command line, config files,
+// studies, policies and the app all get the same message.
+struct SettingsLimits {
+  static constexpr int kMaxEpisodes = 1'000'000;
+  static constexpr int kMaxSteps = 1'000'000;  // per episode; a path holds one point per step
+  static constexpr int kMaxTilings = 64;
+  static constexpr int kMaxTiles = 65536;  // per dimension; the memory limit comes first
+  static constexpr int kMaxTimeTiles = 65536;
+  // The learner keeps one block of weights, accumulator marks and traces per feature.
+  static constexpr std::uint64_t kLearnerBytesPerFeature = 3 * 8 * 8 + 8 * 4;
+  static constexpr std::uint64_t kLearnerMemoryLimit = std::uint64_t{2} << 30;  // 2 GiB
 };
 
 struct RunSettings {
@@ -79,6 +94,12 @@ struct RunSettings {
   // range; empty when the settings are usable.
   std::vector<std::string> validate() const;
 };
+
+// Features of the tile coder the learner settings ask for: tilings x (tiles+1)^2 for x and
+// y, x tiles for heading (periodic), x (time tiles + 1) for time. Saturates at UINT64_MAX.
+std::uint64_t learnerFeatureCount(const RunSettings& s);
+// "4.1 TB", "512 MiB": a byte count for messages.
+std::string formatBytes(double bytes);
 
 const char* toString(HeadingMode m);
 const char* toString(ObstacleRule r);

@@ -200,7 +200,7 @@ TEST(Trainer, AnnealsEpsilonLinearlyToTheFinalValue) {
   EXPECT_DOUBLE_EQ(eps.front(), 0.4);
   EXPECT_DOUBLE_EQ(eps[2], 0.2);
   EXPECT_DOUBLE_EQ(eps.back(), 0.0);
-  s.learner.epsilonFinal = -1;  // no annealing: the paper's constant rate
+  s.learner.epsilonFinal.reset();  // no annealing: the paper's constant rate
   Trainer constant(f, s);
   constant.run();
   EXPECT_DOUBLE_EQ(constant.epsilon(), 0.4);
