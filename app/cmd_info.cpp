@@ -6,6 +6,7 @@
 #include "CommonOptions.h"
 #include "ocean/DatasetReport.h"
 #include "ocean/OceanReader.h"
+#include "sim/Environment.h"
 
 namespace oceanrl::cli {
 

@@ -83,9 +83,9 @@ std::unique_ptr<netCDF::NcFile> openNetcdf(const std::string& path) {
   std::unique_ptr<netCDF::NcFile> file;
   try {
     file = std::make_unique<netCDF::NcFile>(path, netCDF::NcFile::read);
-  } catch (const std::exception& e) {
-    throw DataError(path + ": cannot open as NetCDF (" + e.what() +
-                    "); the file may be truncated or damaged");
+  } catch (const std::exception&) {
+    // netCDF's own text names its source file and line, not the user's problem.
+    throw DataError(path + ": cannot open as NetCDF; the file may be truncated or damaged");
   }
   checkClassicFileComplete(*file, path);
   return file;

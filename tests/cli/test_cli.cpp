@@ -200,7 +200,7 @@ TEST(CliInfo, BadInputs) {
   EXPECT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("outside"), std::string::npos) << r.output;
   r = runCli("info " + dataFile(kScb) + " --at -118.5,33.5 --time-index 99");
-  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_EQ(r.exitCode, 1);  // a setting out of range for the data, not command-line syntax
   EXPECT_NE(r.output.find("out of range"), std::string::npos) << r.output;
 }
 

@@ -49,7 +49,18 @@ void expectNoInternalText(const std::string& output) {
         << output;
 }
 
-size_t lines(const std::string& s) { return std::count(s.begin(), s.end(), '\n'); }
+// Lines of output, leaving out Qt's note about the runtime folder of a root session
+// (render starts Qt before it reads its options' data).
+size_t lines(const std::string& s) {
+  size_t n = 0;
+  for (size_t start = 0; start < s.size();) {
+    const size_t end = s.find('\n', start);
+    if (s.compare(start, 15, "QStandardPaths:") != 0) ++n;
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  return n;
+}
 
 struct Case {
   std::string name;
@@ -246,12 +257,15 @@ TEST_F(CliCraftedPolicy, InitPolicyOfAnotherRegionIsRefusedNamingBothRegions) {
   // The same tile coder shape on another file: its tiles stand for other places.
   const auto r = runCli("train --quiet --episodes 3 --max-steps 300 --data " +
                         dataFile("roms_wcofs_ncal_offshore_surface_20220728.nc") +
-                        " --start -125.2,40.6 --goal -124.8,40.9 --init-policy " +
+                        " --start -126.6,38.05 --goal -126.45,38.25 --init-policy " +
                         *dir_ / "run/policy.nc" + " --out " + *dir_ / "other");
   EXPECT_EQ(r.exitCode, 1) << r.output;
-  EXPECT_NE(r.output.find("the policy's tiles cover the region lon -11"), std::string::npos)
+  EXPECT_NE(r.output.find("the policy's tiles cover the region lon -118.7400 to -117.6300"),
+            std::string::npos)
       << r.output;
-  EXPECT_NE(r.output.find("but this field's region is lon -12"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("but this field's region is lon -126.8105 to -126.3089"),
+            std::string::npos)
+      << r.output;
   EXPECT_EQ(lines(r.output), 1u) << r.output;
   EXPECT_FALSE(fs::exists(*dir_ / "other"));
 }
