@@ -40,7 +40,9 @@ class Reader {
       *out = static_cast<int>(v->get<std::int64_t>());
     }
   }
-  // A number, or absent / null for "not set".
+  // A number, or absent / null for "not set". Exactly -1 is how config.json and policy.nc
+  // files written before null spelled "not set"; they still read as such. Any other value
+  // is kept, so validate() refuses a negative one.
   void optionalNumber(const char* key, std::optional<double>* out) {
     if (const json* v = get(key)) {
       if (v->is_null()) {
@@ -48,9 +50,14 @@ class Reader {
         return;
       }
       if (!v->is_number()) fail(key, "a number, or null (or left out) for none");
-      *out = v->get<double>();
+      const double x = v->get<double>();
+      if (x == kLegacyUnset)
+        out->reset();
+      else
+        *out = x;
     }
   }
+  static constexpr double kLegacyUnset = -1.0;
   void seed(const char* key, std::uint64_t* out) {
     if (const json* v = get(key)) {
       // nlohmann keeps integers above INT64_MAX as uint64: every seed reads back exactly.

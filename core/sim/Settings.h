@@ -73,8 +73,8 @@ struct LearnerSettings {
 // settings beyond them before anything is allocated, so the command line, config files,
 // studies, policies and the app all get the same message.
 struct SettingsLimits {
-  static constexpr int kMaxEpisodes = 1'000'000;
-  static constexpr int kMaxSteps = 1'000'000;  // per episode; a path holds one point per step
+  static constexpr int kMaxEpisodes = 10'000'000;  // each keeps a 56-byte record
+  static constexpr int kMaxSteps = 1'000'000;      // per episode; a path holds one point per step
   static constexpr int kMaxTilings = 64;
   static constexpr int kMaxTiles = 65536;  // per dimension; the memory limit comes first
   static constexpr int kMaxTimeTiles = 65536;

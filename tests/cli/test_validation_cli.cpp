@@ -74,7 +74,7 @@ struct Case {
 void writeFixtures(const TempDir& tmp) {
   std::ofstream(tmp / "v2.json") << R"({"version": 2, "learner": {"episodes": 5}})";
   std::ofstream(tmp / "bigint.json") << R"({"learner": {"episodes": 99999999999}})";
-  std::ofstream(tmp / "negfinal.json") << R"({"learner": {"alpha_final": -1}})";
+  std::ofstream(tmp / "negfinal.json") << R"({"learner": {"alpha_final": -0.5}})";
   std::ofstream(tmp / "broken.json") << "{\n  \"learner\": {\"alpha\": }\n}\n";
   std::ofstream(tmp / "dupseeds.json")
       << R"({"name": "d", "seeds": [4, 7, 4], "base": {"learner": {"episodes": 5}}})";
@@ -132,8 +132,8 @@ INSTANTIATE_TEST_SUITE_P(
         // Bounds, checked before anything is allocated.
         Case{"EpisodesBeyondInt", quick("--episodes 99999999999 --out {tmp}/out"), 1,
              "--episodes 99999999999 is out of range"},
-        Case{"EpisodesBeyondLimit", quick("--episodes 5000000 --out {tmp}/out"), 1,
-             "episodes must be at most 1000000"},
+        Case{"EpisodesBeyondLimit", quick("--episodes 50000000 --out {tmp}/out"), 1,
+             "episodes must be at most 10000000"},
         Case{"MaxStepsBeyondLimit", quick("--max-steps 50000000 --out {tmp}/out"), 1,
              "max steps must be between 1 and 1000000"},
         Case{"TilesBeyondMemory", quick("--tiles 60000 --tilings 8 --out {tmp}/out"), 1,

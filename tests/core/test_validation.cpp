@@ -73,8 +73,14 @@ TEST(SettingsValidation, AbsentFinalValuesMeanNoAnnealingInJson) {
   given["learner"]["alpha_final"] = 0.02;
   EXPECT_DOUBLE_EQ(*settingsFromJson(given).learner.alphaFinal, 0.02);
   json negative = j;
-  negative["learner"]["epsilon_final"] = -1.0;
+  negative["learner"]["epsilon_final"] = -0.5;
   EXPECT_FALSE(settingsFromJson(negative).validate().empty());
+  // Files written before null said -1 for "none"; they still read so.
+  json legacy = j;
+  legacy["learner"]["epsilon_final"] = -1.0;
+  legacy["learner"]["alpha_final"] = -1.0;
+  EXPECT_FALSE(settingsFromJson(legacy).learner.epsilonFinal.has_value());
+  EXPECT_TRUE(settingsFromJson(legacy).validate().empty());
 }
 
 TEST(SettingsValidation, EverySeedRoundTripsExactlyThroughConfigJson) {
@@ -113,7 +119,7 @@ TEST(SettingsValidation, EpisodesStepsAndTilesAreBounded) {
   s.environment.maxSteps = SettingsLimits::kMaxSteps + 1;
   s.learner.tiles = SettingsLimits::kMaxTiles + 1;
   const auto p = s.validate();
-  EXPECT_TRUE(mentions(p, "episodes must be at most 1000000")) << p.front();
+  EXPECT_TRUE(mentions(p, "episodes must be at most 10000000")) << p.front();
   EXPECT_TRUE(mentions(p, "max steps must be between 1 and 1000000"));
   EXPECT_TRUE(mentions(p, "tiles must be between 1 and 65536"));
 }

@@ -89,7 +89,7 @@ TEST_F(MainWindowTest, StartFromThePanelPlotsTheTrainersValues) {
 }
 
 TEST_F(MainWindowTest, PauseStopsTheCountResumeContinuesStopEndsTheThread) {
-  setSmallRun(100000000, 100);
+  setSmallRun(10000000, 100);
   ASSERT_TRUE(window->startTraining());
   ASSERT_TRUE(test::waitFor([&] { return episodesShown() > 0; }));
   QTest::mouseClick(window->panel()->pauseButton(), Qt::LeftButton);
@@ -115,7 +115,7 @@ TEST_F(MainWindowTest, PauseStopsTheCountResumeContinuesStopEndsTheThread) {
 }
 
 TEST_F(MainWindowTest, ClosingDuringTrainingExitsCleanly) {
-  setSmallRun(100000000, 100);
+  setSmallRun(10000000, 100);
   ASSERT_TRUE(window->startTraining());
   ASSERT_TRUE(test::waitFor([&] { return episodesShown() > 0; }));
   QElapsedTimer t;

@@ -72,7 +72,7 @@ TEST(TrainingWorker, DeliversEveryEpisodeWithTheTrainersValues) {
 
 TEST(TrainingWorker, SnapshotRateIsBoundedHoweverFastTrainingRuns) {
   const auto field = test::bundledField();
-  RunSettings s = smallRun(100000000);
+  RunSettings s = smallRun(10000000);
   s.environment.maxSteps = 5;  // ~1 microsecond episodes
   QThread thread;
   TrainingWorker worker(field, s);
