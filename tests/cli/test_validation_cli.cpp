@@ -8,6 +8,7 @@
 #include <netcdf>
 #include <nlohmann/json.hpp>
 
+#include "../core/PolicyCraft.h"
 #include "CliRunner.h"
 
 namespace oceanrl {
@@ -202,6 +203,7 @@ class CliCraftedPolicy : public ::testing::Test {
   std::string craft(const std::string& name) {
     const std::string path = *dir_ / name;
     fs::copy_file(*dir_ / "run/policy.nc", path, fs::copy_options::overwrite_existing);
+    testing::makeEditablePolicy(path);
     return path;
   }
   static TempDir* dir_;

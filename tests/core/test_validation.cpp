@@ -8,6 +8,7 @@
 #include <limits>
 #include <netcdf>
 
+#include "PolicyCraft.h"
 #include "SyntheticFields.h"
 #include "experiments/Sweep.h"
 #include "io/ConfigJson.h"
@@ -204,6 +205,7 @@ class CraftedPolicy : public ::testing::Test {
     t.run();
     path_ = (dir_ / "policy.nc").string();
     writePolicyFile(path_, t, "test", "0");
+    testing::makeEditablePolicy(path_);
   }
   void TearDown() override { fs::remove_all(dir_); }
 
