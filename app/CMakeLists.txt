@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The `oceanrl` executable: headless subcommands, or the desktop window with no arguments.
 file(GLOB OCEANRL_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 # Pictures.h has two implementations: with Qt (the window, `render`, plots via ui/) or without.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // `oceanrl bench`: training speed in environment steps per second, on one core.
 #include <chrono>
 #include <cstdio>

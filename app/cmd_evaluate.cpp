@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // `oceanrl evaluate`: replay a saved policy greedily on its field or another hour, depth
 // or file, writing the path files and a summary as `train` does.
 #include <cstdio>

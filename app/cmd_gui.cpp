@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // `oceanrl` with no arguments: the desktop window on the bundled Southern California Bight
 // field (or the last file opened).
 #include <sys/socket.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // `oceanrl info`: what a NetCDF file holds as the reader understood it.
 #include <algorithm>
 #include <cstdio>

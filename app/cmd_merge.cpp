@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // `oceanrl merge DIR`: combine the run folders of a study (run in one process or many) into
 // summary.csv, curves.csv and the Fig. 7-style plots.
 #include <cstdio>

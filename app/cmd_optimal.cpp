@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // `oceanrl optimal`: the time-optimal baseline for a mission, written as a run folder.
 #include <chrono>
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // `oceanrl render`: the app's map of a current field as an image, with a run folder's paths.
 #include <QApplication>
 #include <QFileInfo>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // `oceanrl sweep`: a parameter study (paper Fig. 7) on all cores, or one point of it.
 #include <atomic>
 #include <chrono>

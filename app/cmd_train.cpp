@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // `oceanrl train`: headless training from the command line, writing a run folder.
 #include <chrono>
 #include <csignal>

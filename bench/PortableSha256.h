@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The FIPS 180-4 SHA-256 written out in plain C++ that oceanrl used before it called
 // OpenSSL's EVP; kept for bench_sha256 only, to compare the two on the same input.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Loading a user's model output at its real size: a 1000 x 1000 regular grid with 48 hourly
 // float u/v fields (384 MB of currents), written to a temporary folder at run time.
 // For each configuration a child process loads the field three times; the parent reports

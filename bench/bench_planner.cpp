@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Time-optimal planner speed: one full solve (grid search, shortcut, relaxation) on a
 // 500 x 500 planner grid. The target is under one second on the 2-core build machine.
 #include <benchmark/benchmark.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // SHA-256 of a data file: OpenSSL's EVP (what oceanrl uses, io/Sha256) against the plain C++
 // implementation it replaced (bench/PortableSha256.h), on the same 100 MiB file read in
 // 1 MiB chunks as sha256OfFile does. Run with --benchmark_repetitions=5 for medians.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Training speed: environment steps per second of the whole SARSA(lambda) loop on the
 // bundled Southern California Bight field with the paper's settings, on one core.
 // Run: ./build/bench/bench_training   (items_per_second = environment steps per second)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The engine: data, physics, learning, planning and files. No Qt Widgets, no display.
 file(GLOB_RECURSE OCEANRL_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(oceanrl_core STATIC ${OCEANRL_CORE_SOURCES})

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # libFuzzer targets (configure with -DOCEANRL_FUZZ=ON and clang; see packaging/fuzz.sh).
 # The whole tree is compiled with -fsanitize=fuzzer-no-link,address,undefined (top-level
 # CMakeLists); only these executables link libFuzzer's main.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // libFuzzer driver for one of the inputs of FuzzInputs.h, chosen at build time by
 // OCEANRL_FUZZ_INPUT. OCEANRL_FUZZ_FORMAT 1 or 2 tries only netCDF-3 ("CDF") or only
 // netCDF-4/HDF5 ("\x89HDF") inputs: the NetCDF targets are built once for each, so that

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Seed inputs for the fuzz targets that are generated rather than committed, into OUT/<target>/:
 # the bundled data/*.nc up to 256 KiB, each also converted to the other NetCDF format
 # (netCDF-3 classic <-> netCDF-4, uncompressed), cut-down copies (the first 4 KiB, the first

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The checks CI runs after the README's test command (packaging/test.sh):
 #   1. the whole suite under AddressSanitizer + UndefinedBehaviorSanitizer (build-asan/;
 #      UBSan halts on the first report),

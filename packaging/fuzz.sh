@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Builds the libFuzzer targets of fuzz/ (clang, ASan + UBSan) into build-fuzz/ and runs each
 # for SECONDS. Exits non-zero when any target finds a crash, a sanitizer report, an
 # unexpected exception, a leak, a timeout or an out-of-memory input.

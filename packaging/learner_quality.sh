@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The learner-quality study of the README: runs resources/sweeps/learner_quality.json (the
 # paper's settings, two intermediate steps and the `best` preset, 10 seeds each, on the
 # bundled SCB mission) and prints, per setting, how many greedy paths reach the goal, their

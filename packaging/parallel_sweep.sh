@@ -1,4 +1,5 @@
 #!/bin/bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Runs the points of an oceanrl study as separate processes with GNU parallel (on this
 # machine, or on several with --sshlogin), then merges them.
 #

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The main job: install what is missing, build, and open the desktop app on the bundled
 # Southern California Bight field. Without a display, train headless with the paper's
 # settings instead and draw the map and learning curves into runs/scb/.

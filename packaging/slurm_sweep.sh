@@ -1,4 +1,5 @@
 #!/bin/bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # One Slurm array task per point of an oceanrl study, then one merge job.
 #
 #   N=$(oceanrl sweep --config study.json --list | wc -l)

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Install what is missing, build, and run the whole test suite (no display needed: the
 # UI tests run on Qt's offscreen platform).
 set -euo pipefail

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The desktop views and the training worker thread.
 # Qt6 Svg (Debian: qt6-svg-dev) writes the SVG exports of the map and the plots.
 find_package(Qt6 REQUIRED COMPONENTS Svg)

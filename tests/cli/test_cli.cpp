@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The command line as a user runs it: real executable, real files, exit codes and messages.
 #include <gtest/gtest.h>
 

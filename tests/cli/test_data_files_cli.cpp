@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Which data file a command uses, and files whose axes cannot serve, as a user meets them.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Nothing a user owns is ever lost, as a user sees it: the real executable on real folders,
 // killed, run twice at once, on a full disk.
 #include <gtest/gtest.h>

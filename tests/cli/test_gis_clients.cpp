@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The run folder's geodata as the field's own tools read it: GDAL/OGR (gdalinfo, ogrinfo)
 // and xarray. A test whose client is not installed is skipped and says which one to install
 // (packaging/install-deps.sh installs them all).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // --json: the summary as one JSON document on stdout, for scripts; progress and messages
 // stay on stderr.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // `sweep --only` with ranges and lists, as job arrays give them.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Every bad setting, config, study file or policy, run through the real executable: the
 // exit code (1 data and settings, 2 command-line syntax), one message naming the setting or
 // file, and none of the libraries' internal text.

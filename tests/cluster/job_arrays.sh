@@ -1,4 +1,5 @@
 #!/bin/bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Runs a tiny study through a job-array script of packaging/ as the scheduler would (one
 # process per array index, with the index in SLURM_ARRAY_TASK_ID or PBS_ARRAY_INDEX), or
 # through GNU parallel, then `oceanrl merge`, and checks that summary.csv holds every run

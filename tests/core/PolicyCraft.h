@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
 // Tests alter policy files as a crafted or damaged file would be. The program writes them

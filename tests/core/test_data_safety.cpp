@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Nothing a user owns is ever lost: output folders replace only what oceanrl wrote, one
 // writer at a time, leftovers of killed runs are cleaned, every file is written whole or not
 // at all, a full disk is one message, and HDF5 never prints to the terminal.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Reading only what a run needs (one hour, the reachable hours, the levels around a depth),
 // and ROMS history files whose coordinates live in a separate grid file.
 #include <gtest/gtest.h>

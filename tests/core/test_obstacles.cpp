@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Land between the ends of a step: the environment and the planner share one obstacle test
 // (FlowField::segmentIsClear), so a learned path can never slip through land the optimum
 // has to go round, and a training run can never "beat" the optimum.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Longitude conventions, CF calendars and malformed axes of real-world files.
 #include <gtest/gtest.h>
 

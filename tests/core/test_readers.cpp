@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Reader tests against the bundled real files. Expected values are computed here from the raw
 // numbers printed by `ncdump -v VAR FILE` (quoted in comments), unpacked and rotated by hand.
 #include <gtest/gtest.h>

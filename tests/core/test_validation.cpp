@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Bad settings, configs, study files and policies: each is refused with one message naming
 // the setting or file, before anything large is allocated.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Every input the fuzz targets (fuzz/) ever crashed on, kept under
 // tests/fuzz-regressions/<target>/, fed to the same entry point in a normal build: each must
 // now be read or refused with the program's own DataError / SettingsError / UsageError.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Entry of the UI tests: one QApplication (offscreen unless a platform is set) for all tests.
 #include <QApplication>
 #include <QSettings>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The app's saves (File > Save policy, the map and plot exports, the learning curve) are
 // written whole or not at all: on a full disk they fail with the reason and the previous
 // file of that name is kept.

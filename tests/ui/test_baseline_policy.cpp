@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The time-optimal baseline and policy files in the app: the plan for the bundled SCB
 // mission drawn on the map and on the steps plot (compared with a direct core call), the
 // optimality gap at the end of training, and Save policy -> Load policy giving the trained

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The Experiments panel as a user drives it: a tiny study (2 values x 2 seeds x 20 episodes)
 // runs to completion with a live table whose rows match the written summary.csv; Cancel
 // stops a long study; closing the window during a study exits cleanly.

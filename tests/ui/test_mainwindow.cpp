@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The window as a user drives it: training from the panel, pause/resume/stop, closing during
 // training, mission clicks on the map, files, depth choices, exports and settings.
 #include <QComboBox>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The map drawn from the bundled SCB field matches the data: land cells in the land colour,
 // the fastest current in the colour map's top colour, true aspect, arrows that follow zoom.
 #include <QImage>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // TrainingWorker on its own thread: snapshots carry every episode exactly once, with the
 // values the same Trainer gives headless, at a bounded rate.
 #include <QSignalSpy>

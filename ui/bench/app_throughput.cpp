@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Training speed inside the app against headless training on the same settings, the rate of
 // snapshots and redraws, and the longest stall of the GUI event loop while training.
 //
