@@ -52,7 +52,12 @@ tsan() {
     QT_QPA_PLATFORM=offscreen ctest --output-on-failure -j"$jobs" --timeout 1200 -R "$tsan_tests")
 }
 
-fuzz() { bash packaging/fuzz.sh "${FUZZ_SECONDS:-60}"; }
+# CI's campaign is bounded by run count with a fixed seed, so it repeats exactly; the time
+# bound only guards against a slow machine.
+fuzz() {
+  FUZZ_SEED=${FUZZ_SEED:-1} FUZZ_RUNS_TEXT=${FUZZ_RUNS_TEXT:-20000} \
+    FUZZ_RUNS_NETCDF=${FUZZ_RUNS_NETCDF:-40} bash packaging/fuzz.sh "${FUZZ_SECONDS:-600}"
+}
 
 for s in "${stages[@]}"; do
   case $s in

@@ -59,6 +59,12 @@ run_target() {
   case $t in netcdf* | policy*) max_len=262144 ;; esac
   local options=(-max_total_time="$seconds" -timeout=60 -rss_limit_mb=3072 -malloc_limit_mb=8192 -max_len="$max_len"
                  -print_final_stats=1 -artifact_prefix="build-fuzz/findings/$t/")
+  # A fixed seed and run count (FUZZ_SEED, FUZZ_RUNS_TEXT, FUZZ_RUNS_NETCDF) make a campaign
+  # repeat exactly, so a CI gate gives the same answer on every machine; SECONDS still caps it.
+  if [ -n "${FUZZ_SEED:-}" ]; then options+=(-seed="$FUZZ_SEED"); fi
+  local runs=${FUZZ_RUNS_TEXT:-}
+  case $t in netcdf* | policy*) runs=${FUZZ_RUNS_NETCDF:-} ;; esac
+  if [ -n "$runs" ]; then options+=(-runs="$runs"); fi
   local dict=fuzz/$t.dict
   [ "$t" = study ] && dict=fuzz/config.dict
   if [ -f "$dict" ]; then options+=(-dict="$dict"); fi
