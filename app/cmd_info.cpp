@@ -69,16 +69,13 @@ int runInfo(int argc, char** argv) {
       report["memory_bytes_one_hour"] = oneHour;
       report["memory_bytes_all_hours"] = allHours;
       report["statistics_from_first_time_only"] = firstOnly;
-      std::printf("%s
-", report.dump(2).c_str());
+      std::printf("%s\n", report.dump(2).c_str());
       return 0;
     }
     std::printf("%s", describeDataset(info, field).c_str());
-    std::printf("memory to load: about %.0f MB for one hour, %.0f MB for all %d hour(s)
-",
+    std::printf("memory to load: about %.0f MB for one hour, %.0f MB for all %d hour(s)\n",
                 oneHour / 1e6, allHours / 1e6, times);
-    if (firstOnly) std::printf("(land fraction and speeds above are from the first time only)
-");
+    if (firstOnly) std::printf("(land fraction and speeds above are from the first time only)\n");
     return 0;
   } catch (...) {
     return reportFailure("info");
