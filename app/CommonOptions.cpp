@@ -5,14 +5,15 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <mutex>
-#include <set>
 #include <ios>
+#include <mutex>
 #include <netcdf>
 #include <new>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "ocean/DataFiles.h"
+#include "ocean/FileSeries.h"
 #include "ocean/OceanReader.h"
 #include "sim/Environment.h"
 #include "sim/Presets.h"
@@ -138,7 +139,9 @@ std::string runOptionsHelp() {
   std::snprintf(
       buf, sizeof buf,
       "data:\n"
-      "  --data FILE.nc          current field (default: bundled Southern California Bight)\n"
+      "  --data FILE.nc          current field (default: bundled Southern California Bight);\n"
+      "                          A.nc,B.nc or 'his_*.nc' (quoted): a time series split over\n"
+      "                          files of one grid, joined by time (no gaps or overlaps)\n"
       "  --surface | --depth M   layer (default surface; M metres, positive down)\n"
       "  --time-index N          model time to use (default 0)\n"
       "  --time-varying          currents change with time, linear between model steps\n"
@@ -196,6 +199,12 @@ std::string resolveDataPath(const std::string& path, const std::string& baseDir)
 #endif
     return dirs;
   }();
+  if (isFileSeries(path)) {  // each listed file by the same rule; globs as given
+    std::string joined;
+    for (const std::string& part : seriesFiles(path))
+      joined += (joined.empty() ? "" : ",") + resolveDataPath(part, baseDir);
+    return joined;
+  }
   const DataFileChoice choice = resolveDataFile(path, bundledDirs, baseDir);
   if (choice.bundled) {  // said once per name, however often a command resolves it
     static std::mutex mutex;

@@ -7,8 +7,8 @@
 #include "CommonOptions.h"
 #include "ocean/DatasetReport.h"
 #include "ocean/OceanReader.h"
-#include "sim/RunData.h"
 #include "sim/Environment.h"
+#include "sim/RunData.h"
 
 namespace oceanrl::cli {
 
@@ -17,19 +17,20 @@ int runInfo(int argc, char** argv) {
     const Args args(argc, argv, 2, {"at", "depth", "time-index"}, {"surface", "help", "json"});
     if (args.has("help") || args.positional().empty()) {
       std::printf(
-          "usage: oceanrl info FILE.nc [--at LON,LAT [--depth M | --surface] [--time-index N]]\n"
+          "usage: oceanrl info FILE.nc... [--at LON,LAT [--depth M | --surface] [--time-index N]]\n"
           "                            [--json]\n\n"
           "Describes the file: data family, velocity variables, grid, region, depths, times,\n"
           "land fraction and current speeds. With --at, prints the interpolated east and north\n"
           "current at that point in m/s (or says it is land). --json prints the same as one\n"
-          "JSON object on stdout.\n");
+          "JSON object on stdout. Several files (A.nc B.nc, A.nc,B.nc or 'his_*.nc') are\n"
+          "described as one time series split over those files.\n");
       return args.has("help") ? 0 : 2;
     }
-    if (args.positional().size() > 1)
-      throw UsageError("give one file, got '" + args.positional()[1] + "' as well");
     if (args.has("surface") && args.has("depth"))
       throw UsageError("give either --surface or --depth, not both");
-    const std::string path = args.positional().front();
+    // Several files (a list, or a glob the shell expanded) describe one series of files.
+    std::string path;
+    for (const std::string& p : args.positional()) path += (path.empty() ? "" : ",") + p;
     const auto reader = openOceanFile(path);
     const DatasetInfo info = reader->info();
     SliceRequest request;

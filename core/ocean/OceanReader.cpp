@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ocean/OceanReader.h"
 
+#include "ocean/FileSeries.h"
 #include "ocean/GridReader.h"
 #include "ocean/NcVariable.h"
 #include "ocean/RomsReader.h"
@@ -8,6 +9,7 @@
 namespace oceanrl {
 
 std::unique_ptr<OceanReader> openOceanFile(const std::string& path, const std::string& gridPath) {
+  if (isFileSeries(path)) return openFileSeries(seriesFiles(path), gridPath);
   bool roms = false;
   {
     const auto netcdfLock = lockNetcdf();

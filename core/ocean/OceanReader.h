@@ -58,7 +58,8 @@ class OceanReader {
 
 // Opens a NetCDF file and picks the reader for its family. Throws DataError for a missing
 // file, a non-NetCDF or damaged file, or a file without recognisable velocities.
-// `gridPath`: a ROMS grid file for a history file without coordinates (--grid).
+// `gridPath`: a ROMS grid file for a history file without coordinates (--grid). A list or
+// glob of files ("a.nc,b.nc", "his_*.nc") opens as one series (ocean/FileSeries.h).
 std::unique_ptr<OceanReader> openOceanFile(const std::string& path,
                                            const std::string& gridPath = "");
 
