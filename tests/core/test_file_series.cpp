@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // A time series split over several files: joined by time, gaps and overlaps refused.
 #include <gtest/gtest.h>
-#include <netcdf.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include "SplitTimes.h"
 #include "ocean/CfTime.h"
 #include "ocean/FileSeries.h"
 #include "ocean/OceanReader.h"
@@ -17,73 +17,10 @@
 namespace oceanrl {
 namespace {
 namespace fs = std::filesystem;
+using testing_support::writeTimes;
 
 const std::string kSource =
     OCEANRL_SOURCE_DIR "/data/caroms_scb_san_pedro_bay_surface_20220101.nc";  // 25 hours
-
-void check(int rc) { ASSERT_EQ(rc, NC_NOERR) << nc_strerror(rc); }
-
-// Copies `src` to `dst` keeping only the records (times) `keep`, in that order.
-void writeTimes(const std::string& src, const std::string& dst, const std::vector<int>& keep) {
-  int in = 0, out = 0;
-  check(nc_open(src.c_str(), NC_NOWRITE, &in));
-  check(nc_create(dst.c_str(), NC_CLOBBER | NC_NETCDF4, &out));
-  int ndims = 0, nvars = 0, natts = 0, unlimited = -1;
-  check(nc_inq(in, &ndims, &nvars, &natts, &unlimited));
-  for (int d = 0; d < ndims; ++d) {
-    char name[NC_MAX_NAME + 1];
-    size_t len = 0;
-    check(nc_inq_dim(in, d, name, &len));
-    int id = 0;
-    check(nc_def_dim(out, name, d == unlimited ? NC_UNLIMITED : len, &id));
-  }
-  for (int a = 0; a < natts; ++a) {
-    char name[NC_MAX_NAME + 1];
-    check(nc_inq_attname(in, NC_GLOBAL, a, name));
-    check(nc_copy_att(in, NC_GLOBAL, name, out, NC_GLOBAL));
-  }
-  for (int v = 0; v < nvars; ++v) {
-    char name[NC_MAX_NAME + 1];
-    nc_type type;
-    int nd = 0, dims[NC_MAX_VAR_DIMS], na = 0, id = 0;
-    check(nc_inq_var(in, v, name, &type, &nd, dims, &na));
-    check(nc_def_var(out, name, type, nd, dims, &id));
-    for (int a = 0; a < na; ++a) {
-      char att[NC_MAX_NAME + 1];
-      check(nc_inq_attname(in, v, a, att));
-      check(nc_copy_att(in, v, att, out, id));
-    }
-  }
-  check(nc_enddef(out));
-  for (int v = 0; v < nvars; ++v) {
-    nc_type type;
-    int nd = 0, dims[NC_MAX_VAR_DIMS];
-    check(nc_inq_var(in, v, nullptr, &type, &nd, dims, nullptr));
-    size_t typeSize = 0;
-    check(nc_inq_type(in, type, nullptr, &typeSize));
-    std::vector<size_t> count(nd), start(nd, 0);
-    size_t record = typeSize;
-    for (int k = 0; k < nd; ++k) {
-      check(nc_inq_dimlen(in, dims[k], &count[k]));
-      if (k > 0 || dims[0] != unlimited) record *= count[k];
-    }
-    std::vector<char> buf(record == 0 ? 1 : record);
-    if (nd == 0 || dims[0] != unlimited) {
-      check(nc_get_var(in, v, buf.data()));
-      check(nc_put_var(out, v, buf.data()));
-      continue;
-    }
-    count[0] = 1;
-    for (size_t r = 0; r < keep.size(); ++r) {
-      start[0] = keep[r];
-      check(nc_get_vara(in, v, start.data(), count.data(), buf.data()));
-      start[0] = r;
-      check(nc_put_vara(out, v, start.data(), count.data(), buf.data()));
-    }
-  }
-  check(nc_close(out));
-  check(nc_close(in));
-}
 
 std::string timeOf(int t) { return isoUtc(openOceanFile(kSource)->info().times.at(t)); }
 
