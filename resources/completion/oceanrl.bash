@@ -4,7 +4,7 @@
 # Installed as share/bash-completion/completions/oceanrl; tests/packaging/check.sh keeps the
 # option lists equal to what the program accepts and documents.
 
-_oceanrl_run_values='--data --depth --time-index --past-last-time --start --goal --goal-radius
+_oceanrl_run_values='--data --grid --time-range --depth --time-index --past-last-time --start --goal --goal-radius
   --goal-radius-fraction --vmax --dt --turn --substeps --heading-mode --max-steps --obstacle
   --episodes --epsilon --alpha --lambda --gamma --seed --initial-value --epsilon-final
   --alpha-final --preset --tilings --tiles --time-tiles --config'
@@ -49,7 +49,7 @@ _oceanrl() {
   fi
   local cmd=${COMP_WORDS[1]}
   case $prev in
-    --data | --policy | --init-policy) _oceanrl_files nc nc4; return ;;
+    --data | --grid | --policy | --init-policy) _oceanrl_files nc nc4; return ;;
     --config) _oceanrl_files json; return ;;
     --run) compopt -o filenames 2>/dev/null; COMPREPLY=($(compgen -d -- "$cur")); return ;;
     --out)
@@ -64,7 +64,7 @@ _oceanrl() {
     --past-last-time) COMPREPLY=($(compgen -W 'hold loop' -- "$cur")); return ;;
     --heading-mode) COMPREPLY=($(compgen -W 'goal-relative incremental' -- "$cur")); return ;;
     --obstacle) COMPREPLY=($(compgen -W 'stay end' -- "$cur")); return ;;
-    --at | --depth | --time-index | --start | --goal | --goal-radius | --goal-radius-fraction | \
+    --at | --depth | --time-index | --time-range | --start | --goal | --goal-radius | --goal-radius-fraction | \
       --vmax | --dt | --turn | --substeps | --max-steps | --episodes | --epsilon | --alpha | \
       --lambda | --gamma | --seed | --initial-value | --epsilon-final | --alpha-final | \
       --tilings | --tiles | --time-tiles | --waypoint-spacing | --repeat | --width | --height | \
