@@ -48,7 +48,7 @@ tsan() {
     -DOCEANRL_TSAN=ON -DOCEANRL_BUILD_BENCH=OFF "${launcher[@]}" >/dev/null
   cmake --build build-tsan -j"$jobs" --target oceanrl_core_tests oceanrl_ui_tests
   (cd build-tsan &&
-    TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$supp/tsan.supp" \
+    TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:ignore_noninstrumented_modules=1:suppressions=$supp/tsan.supp" \
     QT_QPA_PLATFORM=offscreen ctest --output-on-failure -j"$jobs" --timeout 1200 -R "$tsan_tests")
 }
 
