@@ -235,9 +235,13 @@ TEST(GisOgr, GeoJsonAndKmlOpenWithThePathAndItsEnds) {
   ASSERT_EQ(geo.exitCode, 0);
   EXPECT_NE(geo.out.find("using driver `GeoJSON'"), std::string::npos);
   EXPECT_EQ(featureCount(geo.out), 3);
-  std::smatch m;
-  ASSERT_TRUE(std::regex_search(geo.out, m, std::regex("LINESTRING \\(([^)]*)\\)")));
-  const std::string coords = m[1];
+  // Found by hand, not std::regex: libstdc++'s regex recurses per character and a path of a
+  // few hundred points overflows the stack under AddressSanitizer.
+  const size_t open = geo.out.find("LINESTRING (");
+  ASSERT_NE(open, std::string::npos);
+  const size_t close = geo.out.find(')', open);
+  ASSERT_NE(close, std::string::npos);
+  const std::string coords = geo.out.substr(open + 12, close - open - 12);
   EXPECT_EQ(static_cast<size_t>(std::count(coords.begin(), coords.end(), ',')) + 1, points);
   EXPECT_NE(geo.out.find("heading_deg (RealList)"), std::string::npos);
   EXPECT_NE(geo.out.find("POINT (-118.7 33.38)"), std::string::npos);
