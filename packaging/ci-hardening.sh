@@ -55,8 +55,8 @@ tsan() {
 # CI's campaign is bounded by run count with a fixed seed, so it repeats exactly; the time
 # bound only guards against a slow machine.
 fuzz() {
-  FUZZ_SEED=${FUZZ_SEED:-1} FUZZ_RUNS_TEXT=${FUZZ_RUNS_TEXT:-20000} \
-    FUZZ_RUNS_NETCDF=${FUZZ_RUNS_NETCDF:-40} bash packaging/fuzz.sh "${FUZZ_SECONDS:-600}"
+  FUZZ_SEED=${FUZZ_SEED:-1} FUZZ_RUNS_TEXT=${FUZZ_RUNS_TEXT:-100000} \
+    FUZZ_RUNS_NETCDF=${FUZZ_RUNS_NETCDF:-300} bash packaging/fuzz.sh "${FUZZ_SECONDS:-600}"
 }
 
 for s in "${stages[@]}"; do
