@@ -11,6 +11,7 @@
 #include "MapView.h"
 #include "PlotExport.h"
 #include "RunFiles.h"
+#include "io/RunFolder.h"
 #include "ocean/OceanReader.h"
 #include "sim/Environment.h"
 
@@ -116,6 +117,7 @@ int runRender(int argc, char** argv) {
       std::fprintf(stderr, "oceanrl render: %s\n", error.toStdString().c_str());
       return 1;
     }
+    recordFileInRunFolder(out);  // a map drawn into a run folder belongs to that run
     std::printf("wrote %s (%dx%d)\n", out.c_str(), width, height);
     return 0;
   } catch (...) {

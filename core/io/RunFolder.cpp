@@ -418,6 +418,19 @@ void writePathGeoJson(const fs::path& file, const std::vector<PathPoint>& path,
   writeTextFile(file, fc.dump(1) + "\n");
 }
 
+void recordFileInRunFolder(const fs::path& file) {
+  const fs::path folder = file.parent_path().empty() ? fs::path(".") : file.parent_path();
+  std::optional<nlohmann::json> marker = readMarker(folder);
+  if (!marker || marker->value("kind", "") != "run") return;
+  nlohmann::json& files = (*marker)["files"];
+  if (!files.is_array()) return;
+  const std::string name = file.filename().generic_string();
+  for (const auto& f : files)
+    if (f.is_string() && f.get<std::string>() == name) return;
+  files.push_back(name);
+  writeJson(folder / kFolderMarker, *marker);
+}
+
 void writeJson(const fs::path& file, const nlohmann::json& j) {
   writeTextFile(file, j.dump(2) + "\n");
 }

@@ -23,6 +23,11 @@ inline constexpr const char* kFolderMarker = ".oceanrl-run";
 // only files oceanrl wrote (so replacing it loses nothing of the user's).
 void requireReplaceable(const std::filesystem::path& folder);
 
+// After oceanrl wrote `file` into a finished run folder (e.g. `render --out RUN/map.png`),
+// lists it in the folder's marker, so a later --overwrite of that run still replaces the
+// folder whole. Does nothing when the file's folder is not an oceanrl run folder.
+void recordFileInRunFolder(const std::filesystem::path& file);
+
 // `--out dir/`, `--out ./dir` and `--out dir` are the same folder; "." and ".." become the
 // absolute folder. Throws SettingsError for an empty path or the root.
 std::filesystem::path normaliseFolderPath(const std::filesystem::path& folder);

@@ -200,6 +200,22 @@ TEST(CliRender, AnExistingImageIsReplacedOnlyWithOverwrite) {
   EXPECT_TRUE(hiddenEntries(tmp.path()).empty());
 }
 
+// The README's headless main job: train into runs/scb, draw runs/scb/map.png, and the next
+// `train --overwrite` into runs/scb replaces the folder, map included.
+TEST(CliRender, AMapDrawnIntoARunFolderIsReplacedWithTheRun) {
+  TempDir tmp("runmap");
+  const std::string run = tmp / "scb";
+  ASSERT_EQ(runCli(quick("--out " + run)).exitCode, 0);
+  const auto drawn = runCli("render --data " + dataFile(kScb) + " --run " + run +
+                            " --width 300 --height 200 --out " + run + "/map.png");
+  ASSERT_EQ(drawn.exitCode, 0) << drawn.output;
+  const auto again = runCli(quick("--overwrite --out " + run));
+  ASSERT_EQ(again.exitCode, 0) << again.output;
+  EXPECT_FALSE(fs::exists(fs::path(run) / "map.png"));
+  EXPECT_TRUE(fs::exists(fs::path(run) / "summary.json"));
+  EXPECT_TRUE(hiddenEntries(tmp.path()).empty());
+}
+
 TEST(CliTrain, OutWithATrailingSlashIsTheFolder) {
   TempDir tmp("slash");
   const auto r = runCli(quick("--out " + tmp / "run/"));
