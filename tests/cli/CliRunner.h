@@ -35,6 +35,14 @@ inline std::string dataFile(const std::string& name) {
   return std::string(OCEANRL_SOURCE_DIR) + "/data/" + name;
 }
 
+// The bundled Southern California Bight field, the default of every command.
+inline constexpr const char* kScb = "caroms_scb_san_pedro_bay_surface_20220101.nc";
+
+// A quick training run on the bundled field, with `extra` options.
+inline std::string quick(const std::string& extra = "") {
+  return "train --data " + dataFile(kScb) + " --episodes 30 --max-steps 400 --quiet " + extra;
+}
+
 // A fresh empty folder under the system temp dir, removed when the object dies.
 class TempDir {
  public:

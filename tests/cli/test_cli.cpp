@@ -17,12 +17,8 @@ using testing::runCli;
 using testing::TempDir;
 namespace fs = std::filesystem;
 
-const char* kScb = "caroms_scb_san_pedro_bay_surface_20220101.nc";
-
-// A quick training run on the bundled field.
-std::string quick(const std::string& extra = "") {
-  return "train --data " + dataFile(kScb) + " --episodes 30 --max-steps 400 --quiet " + extra;
-}
+using testing::kScb;
+using testing::quick;
 
 TEST(CliInfo, DescribesTheBundledField) {
   const auto r = runCli("info " + dataFile(kScb));

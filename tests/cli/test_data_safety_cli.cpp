@@ -24,11 +24,8 @@ using testing::runCli;
 using testing::TempDir;
 namespace fs = std::filesystem;
 
-const char* kScb = "caroms_scb_san_pedro_bay_surface_20220101.nc";
-
-std::string quick(const std::string& extra) {
-  return "train --data " + dataFile(kScb) + " --episodes 30 --max-steps 400 --quiet " + extra;
-}
+using testing::kScb;
+using testing::quick;
 
 // A training run long enough to act on while it runs (it is interrupted or killed).
 std::string slow(const std::string& extra) {

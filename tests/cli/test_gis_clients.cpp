@@ -26,8 +26,7 @@ using testing::runCli;
 using testing::TempDir;
 namespace fs = std::filesystem;
 
-const char* kScb = "caroms_scb_san_pedro_bay_surface_20220101.nc";
-
+using testing::kScb;
 struct Shell {
   int exitCode = -1;
   std::string out;  // stdout only

@@ -19,8 +19,7 @@ using testing::readFile;
 using testing::TempDir;
 namespace fs = std::filesystem;
 
-const char* kScb = "caroms_scb_san_pedro_bay_surface_20220101.nc";
-
+using testing::kScb;
 struct Split {
   int exitCode = -1;
   std::string out, err;

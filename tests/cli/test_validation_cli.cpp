@@ -21,8 +21,7 @@ using testing::runCli;
 using testing::TempDir;
 namespace fs = std::filesystem;
 
-const char* kScb = "caroms_scb_san_pedro_bay_surface_20220101.nc";
-
+using testing::kScb;
 std::string quick(const std::string& extra = "") {
   return "train --data " + dataFile(kScb) + " --episodes 20 --max-steps 300 --quiet " + extra;
 }
