@@ -273,16 +273,7 @@ OutputFolder::OutputFolder(fs::path target, bool overwrite)
                         " does not exist");
   claim_ = std::make_unique<FolderClaim>(target_);
   cleanLeftovers(parent / target_.filename());
-  if (fs::exists(target_, ec)) {
-    if (!fs::is_directory(target_, ec))
-      throw SettingsError("output " + target_.string() + " exists and is not a folder");
-    if (!fs::is_empty(target_, ec)) {
-      if (!overwrite_)
-        throw SettingsError("output folder " + target_.string() +
-                            " already holds files; choose another --out or pass --overwrite");
-      requireReplaceable(target_);
-    }
-  }
+  requireTargetMayBeReplaced();
   staging_ =
       parent / ("." + target_.filename().string() + ".partial-" + std::to_string(::getpid()));
   removeStagingFolder(staging_);
@@ -299,6 +290,18 @@ OutputFolder::OutputFolder(fs::path target, bool overwrite)
     fs::remove_all(staging_, ec);
     throw;
   }
+}
+
+void OutputFolder::requireTargetMayBeReplaced() const {
+  std::error_code ec;
+  if (!fs::exists(target_, ec)) return;
+  if (!fs::is_directory(target_, ec))
+    throw SettingsError("output " + target_.string() + " exists and is not a folder");
+  if (fs::is_empty(target_, ec)) return;
+  if (!overwrite_)
+    throw SettingsError("output folder " + target_.string() +
+                        " already holds files; choose another --out or pass --overwrite");
+  requireReplaceable(target_);
 }
 
 OutputFolder::~OutputFolder() {
@@ -318,14 +321,7 @@ void OutputFolder::commit() {
   fs::path old;
   if (fs::exists(target_, ec)) {
     // Checked again: the folder may have appeared or changed while the run trained.
-    if (!fs::is_directory(target_, ec))
-      throw SettingsError("output " + target_.string() + " exists and is not a folder");
-    if (!fs::is_empty(target_, ec)) {
-      if (!overwrite_)
-        throw SettingsError("output folder " + target_.string() +
-                            " already holds files; choose another --out or pass --overwrite");
-      requireReplaceable(target_);
-    }
+    requireTargetMayBeReplaced();
     old = staging_.parent_path() /
           ("." + target_.filename().string() + ".old-" + std::to_string(::getpid()));
     fs::rename(target_, old, ec);

@@ -70,6 +70,10 @@ class OutputFolder {
   void commit();
 
  private:
+  // Throws SettingsError unless `target_` is absent, empty, or (with overwrite_) a run
+  // folder oceanrl wrote that holds only its own files.
+  void requireTargetMayBeReplaced() const;
+
   std::filesystem::path target_;
   std::unique_ptr<FolderClaim> claim_;  // released last
   std::filesystem::path staging_;
