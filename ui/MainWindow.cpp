@@ -89,8 +89,9 @@ void MainWindow::buildActions() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   QAction* open = file->addAction(tr("&Open NetCDF…"), this, [this] {
     const QString start = path_.isEmpty() ? QDir::currentPath() : QFileInfo(path_).absolutePath();
-    const QString p = QFileDialog::getOpenFileName(this, tr("Open a current field"), start,
-                                                   tr("NetCDF files (*.nc *.nc4 *.cdf);;All files (*)"));
+    const QString p =
+        QFileDialog::getOpenFileName(this, tr("Open a current field"), start,
+                                     tr("NetCDF files (*.nc *.nc4 *.cdf);;All files (*)"));
     if (!p.isEmpty()) openFile(p);
   });
   open->setShortcut(QKeySequence::Open);
@@ -112,20 +113,23 @@ void MainWindow::buildActions() {
   });
   file->addSeparator();
   savePolicy_ = file->addAction(tr("Save &policy…"), this, [this] {
-    const QString start = QDir(path_.isEmpty() ? QDir::currentPath() : QFileInfo(path_).absolutePath())
-                              .filePath("policy.nc");
-    const QString p = QFileDialog::getSaveFileName(this, tr("Save policy"), start,
-                                                   tr("Policy files (*.nc)"));
+    const QString start =
+        QDir(path_.isEmpty() ? QDir::currentPath() : QFileInfo(path_).absolutePath())
+            .filePath("policy.nc");
+    const QString p =
+        QFileDialog::getSaveFileName(this, tr("Save policy"), start, tr("Policy files (*.nc)"));
     if (p.isEmpty()) return;
     QString error;
     if (!savePolicy(QFileInfo(p).suffix().isEmpty() ? p + ".nc" : p, &error))
       showError(tr("Cannot save the policy"), error);
   });
-  savePolicy_->setToolTip(tr("Write the learned policy as policy.nc (replay it with Load policy "
-                             "or `oceanrl evaluate --policy`)"));
+  savePolicy_->setToolTip(
+      tr("Write the learned policy as policy.nc (replay it with Load policy "
+         "or `oceanrl evaluate --policy`)"));
   file->addAction(tr("&Load policy…"), this, [this] {
     const QString p = QFileDialog::getOpenFileName(
-        this, tr("Load policy"), path_.isEmpty() ? QDir::currentPath() : QFileInfo(path_).absolutePath(),
+        this, tr("Load policy"),
+        path_.isEmpty() ? QDir::currentPath() : QFileInfo(path_).absolutePath(),
         tr("Policy files (*.nc);;All files (*)"));
     if (!p.isEmpty()) loadPolicy(p);
   });
@@ -160,8 +164,9 @@ void MainWindow::buildActions() {
   showOptimal_ = view->addAction(tr("&Time-optimal path"));
   showOptimal_->setCheckable(true);
   showOptimal_->setChecked(true);
-  showOptimal_->setToolTip(tr("The fastest path at full speed for this mission (the baseline of "
-                              "the optimality gap)"));
+  showOptimal_->setToolTip(
+      tr("The fastest path at full speed for this mission (the baseline of "
+         "the optimality gap)"));
   connect(showOptimal_, &QAction::toggled, map_, &MapView::setOptimalPathVisible);
   view->addSeparator();
   QAction* fit = view->addAction(tr("&Fit map"), map_, [this] { map_->fitToField(); });
@@ -332,7 +337,8 @@ void MainWindow::fillDepthChoices() {
   if (info_.depthInterpolation) {
     // Round depths a user thinks in, down to the deepest level of a z-level file.
     double deepest = 1e9;
-    const bool zLevels = QString::fromStdString(info_.verticalKind).contains("z", Qt::CaseInsensitive);
+    const bool zLevels =
+        QString::fromStdString(info_.verticalKind).contains("z", Qt::CaseInsensitive);
     if (zLevels && !info_.levels.empty())
       deepest = *std::max_element(info_.levels.begin(), info_.levels.end());
     std::vector<double> depths;
@@ -421,17 +427,17 @@ void MainWindow::requestBaseline(const RunSettings& settings) {
   // Nothing to plan again when mission, vehicle and current rule are those planned.
   if (have && !baselinePending()) {
     const RunSettings& a = have->settings;
-    const bool same =
-        a.mission.start.lon == settings.mission.start.lon &&
-        a.mission.start.lat == settings.mission.start.lat &&
-        a.mission.goal.lon == settings.mission.goal.lon &&
-        a.mission.goal.lat == settings.mission.goal.lat &&
-        a.mission.goalRadiusMetres == settings.mission.goalRadiusMetres &&
-        a.mission.goalRadiusFraction == settings.mission.goalRadiusFraction &&
-        a.vehicle.vmax == settings.vehicle.vmax && a.vehicle.dt == settings.vehicle.dt &&
-        a.data.timeIndex == settings.data.timeIndex &&
-        a.data.timeVarying == settings.data.timeVarying &&
-        a.data.pastLastTime == settings.data.pastLastTime;
+    const bool same = a.mission.start.lon == settings.mission.start.lon &&
+                      a.mission.start.lat == settings.mission.start.lat &&
+                      a.mission.goal.lon == settings.mission.goal.lon &&
+                      a.mission.goal.lat == settings.mission.goal.lat &&
+                      a.mission.goalRadiusMetres == settings.mission.goalRadiusMetres &&
+                      a.mission.goalRadiusFraction == settings.mission.goalRadiusFraction &&
+                      a.vehicle.vmax == settings.vehicle.vmax &&
+                      a.vehicle.dt == settings.vehicle.dt &&
+                      a.data.timeIndex == settings.data.timeIndex &&
+                      a.data.timeVarying == settings.data.timeVarying &&
+                      a.data.pastLastTime == settings.data.pastLastTime;
     if (same) return;
   }
   baseline_.reset();
@@ -466,11 +472,11 @@ void MainWindow::updateResultText() {
   QStringList lines;
   if (lastGreedy_) {
     const RolloutResult& r = *lastGreedy_;
-    lines << (r.reachedGoal ? tr("Greedy policy reaches the goal in %1 steps (%2 h of travel).")
-                                  .arg(r.steps)
-                                  .arg(r.travelTime / 3600.0, 0, 'f', 1)
-                            : tr("Greedy policy does not reach the goal within %1 steps.")
-                                  .arg(r.steps));
+    lines << (r.reachedGoal
+                  ? tr("Greedy policy reaches the goal in %1 steps (%2 h of travel).")
+                        .arg(r.steps)
+                        .arg(r.travelTime / 3600.0, 0, 'f', 1)
+                  : tr("Greedy policy does not reach the goal within %1 steps.").arg(r.steps));
   }
   if (baseline_) {
     if (!baseline_->error.isEmpty())
@@ -568,8 +574,9 @@ void MainWindow::chooseMissionForField() {
     };
     m.start = nearestWater(0.25, 0.5);
     m.goal = nearestWater(0.75, 0.5);
-    showStatus(tr("The saved mission is not in open water here: start and goal were placed "
-                  "automatically; click the map to change them"));
+    showStatus(
+        tr("The saved mission is not in open water here: start and goal were placed "
+           "automatically; click the map to change them"));
   }
   applyMission(m);
 }
@@ -621,14 +628,15 @@ bool MainWindow::startTraining() {
   connect(worker_, &TrainingWorker::greedyPath, this, &MainWindow::onGreedyPath);
   connect(worker_, &TrainingWorker::failed, this,
           [this](const QString& m) { showError(tr("Training failed"), m); });
-  connect(worker_, &TrainingWorker::paused, this, [this](int done) {
-    showStatus(tr("Paused after %1 episodes").arg(done));
-  });
+  connect(worker_, &TrainingWorker::paused, this,
+          [this](int done) { showStatus(tr("Paused after %1 episodes").arg(done)); });
   connect(worker_, &TrainingWorker::finished, this, &MainWindow::onWorkerFinished);
   connect(worker_, &TrainingWorker::policySaved, this,
           [this](const QString& path, const QString& error) {
-            if (error.isEmpty()) showStatus(tr("Saved the policy to %1").arg(path));
-            else showError(tr("Cannot save the policy"), error);
+            if (error.isEmpty())
+              showStatus(tr("Saved the policy to %1").arg(path));
+            else
+              showError(tr("Cannot save the policy"), error);
           });
   updateOverlayRequest();
   stopping_ = false;
@@ -636,11 +644,10 @@ bool MainWindow::startTraining() {
   panel_->setProgress(0, s.learner.episodes, 0, 0);
   map_->setMarkersEditable(false);
   thread_->start();
-  showStatus(initialWeights.empty()
-                 ? tr("Training %1 episodes…").arg(s.learner.episodes)
-                 : tr("Training %1 episodes from the policy %2…")
-                       .arg(s.learner.episodes)
-                       .arg(QFileInfo(loadedPolicyPath_).fileName()));
+  showStatus(initialWeights.empty() ? tr("Training %1 episodes…").arg(s.learner.episodes)
+                                    : tr("Training %1 episodes from the policy %2…")
+                                          .arg(s.learner.episodes)
+                                          .arg(QFileInfo(loadedPolicyPath_).fileName()));
   return true;
 }
 
@@ -829,9 +836,8 @@ bool MainWindow::loadPolicy(const QString& path) {
          {std::pair{tr("start"), s.mission.start}, std::pair{tr("goal"), s.mission.goal}}) {
       const QString why = landCheck(p);
       if (!why.isEmpty())
-        throw SettingsError(tr("the policy's %1 does not fit this field: %2")
-                                .arg(what, why)
-                                .toStdString());
+        throw SettingsError(
+            tr("the policy's %1 does not fit this field: %2").arg(what, why).toStdString());
     }
     replay = greedyRolloutOfPolicy(*policy, field_, s);
   } catch (const std::exception& e) {
@@ -873,15 +879,17 @@ void MainWindow::exportDialog(const QString& title,
                               const QString& baseName) {
   QString selected;
   const QString p = QFileDialog::getSaveFileName(
-      this, title, baseName + ".png", tr("PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)"),
-      &selected);
+      this, title, baseName + ".png",
+      tr("PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)"), &selected);
   if (p.isEmpty()) return;
   QString target = p;
   if (QFileInfo(target).suffix().isEmpty())
     target += selected.contains("svg") ? ".svg" : selected.contains("pdf") ? ".pdf" : ".png";
   QString error;
-  if ((this->*fn)(target, &error)) showStatus(tr("Saved %1").arg(target));
-  else showError(tr("Export failed"), error);
+  if ((this->*fn)(target, &error))
+    showStatus(tr("Saved %1").arg(target));
+  else
+    showError(tr("Export failed"), error);
 }
 
 void MainWindow::addRecentFile(const QString& path) {
@@ -914,8 +922,9 @@ void MainWindow::loadSettings() {
   parseHeadingMode(q.value("headingMode", toString(s.vehicle.headingMode)).toString().toStdString(),
                    &s.vehicle.headingMode);
   s.environment.maxSteps = q.value("maxSteps", s.environment.maxSteps).toInt();
-  parseObstacleRule(q.value("obstacle", toString(s.environment.obstacleRule)).toString().toStdString(),
-                    &s.environment.obstacleRule);
+  parseObstacleRule(
+      q.value("obstacle", toString(s.environment.obstacleRule)).toString().toStdString(),
+      &s.environment.obstacleRule);
   s.data.timeVarying = q.value("timeVarying", s.data.timeVarying).toBool();
   parsePastLastTime(q.value("pastLastTime", toString(s.data.pastLastTime)).toString().toStdString(),
                     &s.data.pastLastTime);

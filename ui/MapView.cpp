@@ -54,8 +54,8 @@ class CachedItem : public QCPAbstractItem {
     }
     const double dpr = parentPlot()->bufferDevicePixelRatio();
     const QCPRange xr = parentPlot()->xAxis->range(), yr = parentPlot()->yAxis->range();
-    const bool same = !dirty_ && !cache_.isNull() && r == rect_ && xr == xRange_ && yr == yRange_ &&
-                      dpr == dpr_;
+    const bool same =
+        !dirty_ && !cache_.isNull() && r == rect_ && xr == xRange_ && yr == yRange_ && dpr == dpr_;
     if (!same) {
       cache_ = QImage((QSizeF(r.size()) * dpr).toSize(), QImage::Format_ARGB32_Premultiplied);
       cache_.setDevicePixelRatio(dpr);
@@ -129,7 +129,8 @@ class VectorFieldItem : public CachedItem {
     painter->setBrush(Qt::NoBrush);
     painter->setPen(QPen(QColor(20, 20, 30, 170), 3.0, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
     painter->drawPath(path);
-    painter->setPen(QPen(QColor(255, 255, 255, 235), 1.3, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+    painter->setPen(
+        QPen(QColor(255, 255, 255, 235), 1.3, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
     painter->drawPath(path);
   }
 
@@ -442,8 +443,8 @@ void MapView::rebuildSpeedMap() {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (int j = 0; j < f.ny(); ++j)
     for (int i = 0; i < f.nx(); ++i)
-      d->setCell(i, j, f.waterNode(j, i) ? std::hypot(f.u(timeIndex_, j, i), f.v(timeIndex_, j, i))
-                                         : nan);
+      d->setCell(
+          i, j, f.waterNode(j, i) ? std::hypot(f.u(timeIndex_, j, i), f.v(timeIndex_, j, i)) : nan);
   speedMap_->setData(d, false);
   speedMap_->setDataRange(QCPRange(0.0, speedScaleMax_));
   currents_->setField(field_, timeIndex_, speedScaleMax_);
@@ -573,7 +574,8 @@ void MapView::clearTrainingResults() {
 
 void MapView::setPolicyOverlay(const PolicyOverlay& o) {
   if (o.nx < 1 || o.ny < 1) return;
-  auto* d = new QCPColorMapData(o.nx, o.ny, QCPRange(o.lonMin, o.lonMax), QCPRange(o.latMin, o.latMax));
+  auto* d =
+      new QCPColorMapData(o.nx, o.ny, QCPRange(o.lonMin, o.lonMax), QCPRange(o.latMin, o.latMax));
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (int j = 0; j < o.ny; ++j)
     for (int i = 0; i < o.nx; ++i) {
@@ -692,8 +694,10 @@ void MapView::mouseReleaseEvent(QMouseEvent* event) {
     drag_ = Drag::None;
     unsetCursor();
     updateMissionItems();  // snap back until the owner accepts the new position
-    if (d == Drag::Start) emit startPicked(p);
-    else emit goalPicked(p);
+    if (d == Drag::Start)
+      emit startPicked(p);
+    else
+      emit goalPicked(p);
     replot(rpQueuedReplot);
     event->accept();
     return;
@@ -701,8 +705,10 @@ void MapView::mouseReleaseEvent(QMouseEvent* event) {
   QCustomPlot::mouseReleaseEvent(event);
   const bool click = wasPressed && (event->pos() - pressPos_).manhattanLength() <= 4;
   if (!click || !axisRect()->rect().contains(event->pos())) return;
-  if (event->button() == Qt::LeftButton) emit startPicked(p);
-  else if (event->button() == Qt::RightButton) emit goalPicked(p);
+  if (event->button() == Qt::LeftButton)
+    emit startPicked(p);
+  else if (event->button() == Qt::RightButton)
+    emit goalPicked(p);
 }
 
 void MapView::wheelEvent(QWheelEvent* event) {

@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <qcustomplot.h>
+
 #include <QColor>
 #include <QImage>
 #include <QString>
 #include <memory>
-#include <qcustomplot.h>
 #include <vector>
 
 #include "TrainingWorker.h"
@@ -28,8 +29,8 @@ class EndPointsItem;
 // corner names the paths that are drawn.
 //
 // Mouse: left click = set start, right click = set goal, drag a marker to move it, drag
-// elsewhere to pan, wheel to zoom; fitToField() restores the full view. The view only proposes positions
-// (startPicked/goalPicked); the owner validates them and calls setMission().
+// elsewhere to pan, wheel to zoom; fitToField() restores the full view. The view only proposes
+// positions (startPicked/goalPicked); the owner validates them and calls setMission().
 //
 // Threading: GUI thread only. It shares the FlowField read-only with the training worker.
 class MapView : public QCustomPlot {

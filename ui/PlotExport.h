@@ -27,8 +27,8 @@ namespace ui {
 // Saves a plot as PNG, SVG or PDF, chosen by the file suffix (case-insensitive). width and
 // height 0 = the widget's size. Returns false with *error set on failure.
 // scale multiplies the pixel size of PNG output (2 = sharp on high-density screens).
-bool savePlot(QCustomPlot* plot, const QString& path, QString* error, int width = 0,
-              int height = 0, double scale = 1.0);
+bool savePlot(QCustomPlot* plot, const QString& path, QString* error, int width = 0, int height = 0,
+              double scale = 1.0);
 
 // The run's episodes.csv, written by the same code as `oceanrl train` (io/RunFolder.h):
 // episode,steps,return,reached_goal,end_lon,end_lat,optimality_gap. The gap column is

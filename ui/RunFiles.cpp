@@ -38,7 +38,8 @@ bool readCsv(const QString& path, const QStringList& wanted, QList<int>* columns
     if (text.isEmpty()) continue;
     const QStringList fields = text.split(',');
     if (!row(fields, line)) {
-      if (error) *error = QStringLiteral("%1 line %2 is malformed: %3").arg(path).arg(line).arg(text);
+      if (error)
+        *error = QStringLiteral("%1 line %2 is malformed: %3").arg(path).arg(line).arg(text);
       return false;
     }
   }
@@ -69,35 +70,37 @@ bool readRunFolder(const QString& dir, RunOverlay* out, QString* error) {
   }
   QList<int> c;
   if (haveEpisodes &&
-      !readCsv(episodes, {"episode", "steps", "return", "reached_goal", "end_lon", "end_lat"}, &c,
-               [&](const QStringList& f, int) {
-                 double v[6];
-                 for (int k = 0; k < 6; ++k)
-                   if (!number(f, c[k], &v[k])) return false;
-                 EpisodeStats e;
-                 e.episode = static_cast<int>(v[0]);
-                 e.steps = static_cast<int>(v[1]);
-                 e.ret = v[2];
-                 e.reachedGoal = v[3] != 0.0;
-                 e.end = {v[4], v[5]};
-                 out->episodes.push_back(e);
-                 return true;
-               },
-               error))
+      !readCsv(
+          episodes, {"episode", "steps", "return", "reached_goal", "end_lon", "end_lat"}, &c,
+          [&](const QStringList& f, int) {
+            double v[6];
+            for (int k = 0; k < 6; ++k)
+              if (!number(f, c[k], &v[k])) return false;
+            EpisodeStats e;
+            e.episode = static_cast<int>(v[0]);
+            e.steps = static_cast<int>(v[1]);
+            e.ret = v[2];
+            e.reachedGoal = v[3] != 0.0;
+            e.end = {v[4], v[5]};
+            out->episodes.push_back(e);
+            return true;
+          },
+          error))
     return false;
-  if (haveGreedy && !readCsv(greedy, {"step", "time_s", "lon", "lat"}, &c,
-                             [&](const QStringList& f, int) {
-                               double v[4];
-                               for (int k = 0; k < 4; ++k)
-                                 if (!number(f, c[k], &v[k])) return false;
-                               PathPoint p;
-                               p.step = static_cast<int>(v[0]);
-                               p.elapsed = v[1];
-                               p.position = {v[2], v[3]};
-                               out->greedyPath.push_back(p);
-                               return true;
-                             },
-                             error))
+  if (haveGreedy && !readCsv(
+                        greedy, {"step", "time_s", "lon", "lat"}, &c,
+                        [&](const QStringList& f, int) {
+                          double v[4];
+                          for (int k = 0; k < 4; ++k)
+                            if (!number(f, c[k], &v[k])) return false;
+                          PathPoint p;
+                          p.step = static_cast<int>(v[0]);
+                          p.elapsed = v[1];
+                          p.position = {v[2], v[3]};
+                          out->greedyPath.push_back(p);
+                          return true;
+                        },
+                        error))
     return false;
   const QString config = d.filePath("config.json");
   if (QFileInfo(config).isFile()) {

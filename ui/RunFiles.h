@@ -12,9 +12,9 @@ namespace oceanrl::ui {
 
 // What a run folder written by `oceanrl train` holds that the map can draw.
 struct RunOverlay {
-  std::vector<EpisodeStats> episodes;  // from episodes.csv (episode, steps, return, ends)
-  std::vector<PathPoint> greedyPath;   // from greedy_path.csv (lon, lat; step and time)
-  std::optional<RunSettings> settings; // from config.json, when present
+  std::vector<EpisodeStats> episodes;   // from episodes.csv (episode, steps, return, ends)
+  std::vector<PathPoint> greedyPath;    // from greedy_path.csv (lon, lat; step and time)
+  std::optional<RunSettings> settings;  // from config.json, when present
 };
 
 // Reads DIR/episodes.csv, DIR/greedy_path.csv and DIR/config.json (each optional, but at

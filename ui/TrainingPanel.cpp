@@ -98,7 +98,8 @@ TrainingPanel::TrainingPanel(QWidget* parent) : QWidget(parent) {
   hint->setWordWrap(true);
   hint->setStyleSheet(QStringLiteral("color: palette(mid);"));
   mf->addRow(hint);
-  for (QDoubleSpinBox* b : {startLon_, startLat_, goalLon_, goalLat_, radiusFraction_, radiusMetres_})
+  for (QDoubleSpinBox* b :
+       {startLon_, startLat_, goalLon_, goalLat_, radiusFraction_, radiusMetres_})
     connect(b, &QDoubleSpinBox::editingFinished, this, &TrainingPanel::missionEdited);
 
   auto* vehicle = new QGroupBox(tr("Vehicle"));
@@ -110,8 +111,9 @@ TrainingPanel::TrainingPanel(QWidget* parent) : QWidget(parent) {
   heading_ = new QComboBox;
   heading_->addItem(tr("goal-relative"), static_cast<int>(HeadingMode::GoalRelative));
   heading_->addItem(tr("incremental"), static_cast<int>(HeadingMode::Incremental));
-  heading_->setToolTip(tr("Goal-relative: turn relative to the goal bearing (paper Eq. 2). "
-                          "Incremental: turn relative to the current heading."));
+  heading_->setToolTip(
+      tr("Goal-relative: turn relative to the goal bearing (paper Eq. 2). "
+         "Incremental: turn relative to the current heading."));
   vf->addRow(tr("Top speed vmax"), vmax_);
   vf->addRow(tr("Decision step dt"), dt_);
   vf->addRow(tr("Turn angle Δφ"), turn_);
@@ -200,8 +202,8 @@ TrainingPanel::TrainingPanel(QWidget* parent) : QWidget(parent) {
   top->addWidget(episode);
   top->addStretch(1);
 
-  settingWidgets_ = {vehicle, episode, learner, defaults_, radiusFraction_, radiusMetres_,
-                     startLon_, startLat_, goalLon_, goalLat_};
+  settingWidgets_ = {vehicle,       episode,   learner,   defaults_, radiusFraction_,
+                     radiusMetres_, startLon_, startLat_, goalLon_,  goalLat_};
   connect(start_, &QPushButton::clicked, this, &TrainingPanel::startRequested);
   connect(pause_, &QPushButton::clicked, this, &TrainingPanel::pauseRequested);
   connect(resume_, &QPushButton::clicked, this, &TrainingPanel::resumeRequested);

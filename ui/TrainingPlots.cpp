@@ -23,7 +23,8 @@ void MovingAverage::clear() {
 
 void styleLearningPlot(QCustomPlot* plot, const QString& title, const QString& yLabel) {
   plot->plotLayout()->insertRow(0);
-  auto* t = new QCPTextElement(plot, title, QFont(plot->font().family(), plot->font().pointSize() + 1, QFont::Bold));
+  auto* t = new QCPTextElement(
+      plot, title, QFont(plot->font().family(), plot->font().pointSize() + 1, QFont::Bold));
   plot->plotLayout()->addElement(0, 0, t);
   plot->xAxis->setLabel(QObject::tr("Episode"));
   plot->yAxis->setLabel(yLabel);
@@ -56,8 +57,10 @@ LearningCurve::LearningCurve(QCustomPlot* plot, const QString& title, const QStr
   ref_->setVisible(false);
   ref_->removeFromLegend();
   plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
-  QObject::connect(plot, &QCustomPlot::mousePress, plot, [this](QMouseEvent*) { autoRange = false; });
-  QObject::connect(plot, &QCustomPlot::mouseWheel, plot, [this](QWheelEvent*) { autoRange = false; });
+  QObject::connect(plot, &QCustomPlot::mousePress, plot,
+                   [this](QMouseEvent*) { autoRange = false; });
+  QObject::connect(plot, &QCustomPlot::mouseWheel, plot,
+                   [this](QWheelEvent*) { autoRange = false; });
   QObject::connect(plot, &QCustomPlot::mouseDoubleClick, plot, [this](QMouseEvent*) {
     autoRange = true;
     updateRanges();

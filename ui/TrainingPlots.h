@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <qcustomplot.h>
+
 #include <QWidget>
 #include <algorithm>
 #include <deque>
-#include <qcustomplot.h>
 #include <vector>
 
 #include "rl/Trainer.h"
@@ -30,8 +31,8 @@ class MovingAverage {
 // Threading: GUI thread (or any single thread that owns the QCustomPlot).
 class LearningCurve {
  public:
-  LearningCurve(QCustomPlot* plot, const QString& title, const QString& yLabel,
-                const QColor& color, int window = 50);
+  LearningCurve(QCustomPlot* plot, const QString& title, const QString& yLabel, const QColor& color,
+                int window = 50);
   void clear();
   void append(double episode, double value);
   // Sizes the average to the run: a window of max(50, n/200) episodes (so it stays a readable

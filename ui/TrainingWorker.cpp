@@ -96,7 +96,8 @@ PolicyOverlay TrainingWorker::sampleOverlay(const Trainer& trainer, int maxCells
     const double y = f.yMin() + height * j / (o.ny - 1);
     for (int i = 0; i < o.nx; ++i) {
       const double x = f.xMin() + width * i / (o.nx - 1);
-      if (f.isWater(x, y)) o.value[static_cast<size_t>(j) * o.nx + i] = trainer.stateValue(stateAt(x, y));
+      if (f.isWater(x, y))
+        o.value[static_cast<size_t>(j) * o.nx + i] = trainer.stateValue(stateAt(x, y));
     }
   }
   const double spacing = longest / std::max(2, arrowsAcross);
@@ -141,8 +142,8 @@ void TrainingWorker::run() {
   buffer.reserve(1024);
   std::vector<PathPoint> path;
   int pathEpisode = 0;
-  bool pathFresh = false;   // path recorded since the last snapshot
-  bool recordNext = true;   // record the next episode's path
+  bool pathFresh = false;  // path recorded since the last snapshot
+  bool recordNext = true;  // record the next episode's path
   double trainedSeconds = 0.0;
   Clock::time_point segmentStart = Clock::now();
   Clock::time_point lastEmit = segmentStart;

@@ -26,9 +26,9 @@ struct TrainingSnapshot {
   int episodesDone = 0;
   int episodesTotal = 0;
   std::int64_t totalSteps = 0;
-  double stepsPerSecond = 0.0;     // over the time spent training (pauses excluded)
+  double stepsPerSecond = 0.0;  // over the time spent training (pauses excluded)
   double episodesPerSecond = 0.0;
-  double trainingSeconds = 0.0;    // wall time spent training, pauses excluded
+  double trainingSeconds = 0.0;  // wall time spent training, pauses excluded
 };
 
 // One arrow of the greedy-policy overlay: the heading the policy commands at a point.
@@ -39,11 +39,11 @@ struct PolicyArrow {
 
 // The learned policy sampled on a grid of the field (computed on the worker thread).
 struct PolicyOverlay {
-  int nx = 0, ny = 0;               // value raster size; node (i, j) at lon0 + i*dLon ...
+  int nx = 0, ny = 0;  // value raster size; node (i, j) at lon0 + i*dLon ...
   double lonMin = 0, lonMax = 0, latMin = 0, latMax = 0;  // centres of the corner cells
-  std::vector<double> value;        // ny*nx, row-major [j][i]; NaN over land
-  std::vector<PolicyArrow> arrows;  // water points only
-  int episode = 0;                  // episodes learned when sampled
+  std::vector<double> value;                              // ny*nx, row-major [j][i]; NaN over land
+  std::vector<PolicyArrow> arrows;                        // water points only
+  int episode = 0;                                        // episodes learned when sampled
 };
 
 // Runs a Trainer on its own thread.
@@ -117,7 +117,7 @@ class TrainingWorker : public QObject {
   std::unique_ptr<Trainer> trainer_;
   void savePolicyIfAsked();
   std::mutex saveMutex_;
-  QString savePath_;                 // guarded by saveMutex_
+  QString savePath_;  // guarded by saveMutex_
   std::atomic<bool> saveWanted_{false};
   std::atomic<int> intervalMs_{33};
   std::atomic<int> overlayIntervalMs_{400};

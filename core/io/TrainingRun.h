@@ -4,9 +4,8 @@
 #include <atomic>
 #include <functional>
 #include <memory>
-#include <vector>
-
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "io/MissionExport.h"
 #include "io/RunFolder.h"
@@ -37,7 +36,10 @@ class TrainingRun {
   const std::vector<EpisodeStats>& episodes() const { return episodes_; }
   const RolloutResult& greedy() const { return greedy_; }
   // The time-optimal baseline; runs that share a field and mission can share one plan.
-  void setOptimal(const OptimalPath& plan) { optimal_ = plan; haveOptimal_ = true; }
+  void setOptimal(const OptimalPath& plan) {
+    optimal_ = plan;
+    haveOptimal_ = true;
+  }
   const OptimalPath& optimal() const { return optimal_; }
   int optimalSteps() const;
   // Greedy steps / optimal steps; 0 when either did not reach the goal.

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The window as a user drives it: training from the panel, pause/resume/stop, closing during
 // training, mission clicks on the map, files, depth choices, exports and settings.
+#include <gtest/gtest.h>
+
 #include <QComboBox>
 #include <QDir>
 #include <QFile>
@@ -12,7 +14,6 @@
 #include <QSpinBox>
 #include <QStatusBar>
 #include <QTemporaryDir>
-#include <gtest/gtest.h>
 
 #include "MainWindow.h"
 #include "MapView.h"
@@ -202,7 +203,8 @@ TEST_F(MainWindowTest, ABrokenFileIsReportedAndTheFieldKept) {
 }
 
 TEST_F(MainWindowTest, DepthIsOfferedWhereTheFileInterpolatesIt) {
-  const QString z = QStringLiteral(OCEANRL_SOURCE_DIR "/data/glorys12_north_atlantic_zlevels_2012.nc");
+  const QString z =
+      QStringLiteral(OCEANRL_SOURCE_DIR "/data/glorys12_north_atlantic_zlevels_2012.nc");
   ASSERT_TRUE(window->openFile(z)) << window->lastError().toStdString();
   ASSERT_TRUE(window->datasetInfo().depthInterpolation);
   ASSERT_GT(window->depthBox()->count(), 1);

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The map drawn from the bundled SCB field matches the data: land cells in the land colour,
 // the fastest current in the colour map's top colour, true aspect, arrows that follow zoom.
-#include <QImage>
 #include <gtest/gtest.h>
+
+#include <QImage>
 
 #include "MapView.h"
 #include "UiTestSupport.h"
@@ -70,7 +71,9 @@ TEST(MapView, RenderingOfTheBundledFieldMatchesTheData) {
   // Land is not a colour of the speed ramp.
   for (int k = 0; k <= 20; ++k)
     EXPECT_GT(colourDistance(map.speedColor(k / 20.0), MapView::landColor()), 40);
-  if (!ok) ADD_FAILURE() << "actual image saved to " << saveActual(image, "map_render_actual.png").toStdString();
+  if (!ok)
+    ADD_FAILURE() << "actual image saved to "
+                  << saveActual(image, "map_render_actual.png").toStdString();
 }
 
 TEST(MapView, KeepsTheTrueAspectOnResizeAndZoom) {

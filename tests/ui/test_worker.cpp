@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // TrainingWorker on its own thread: snapshots carry every episode exactly once, with the
 // values the same Trainer gives headless, at a bounded rate.
+#include <gtest/gtest.h>
+
 #include <QSignalSpy>
 #include <QThread>
-#include <gtest/gtest.h>
 
 #include "TrainingWorker.h"
 #include "UiTestSupport.h"
@@ -34,7 +35,8 @@ void runWorker(TrainingWorker* w, Collected* c, QThread* thread, QObject* ctx) {
     ++c->snapshots;
     w->acknowledgeSnapshot();
   });
-  QObject::connect(w, &TrainingWorker::greedyPath, ctx, [c](const RolloutResult& r) { c->greedy = r; });
+  QObject::connect(w, &TrainingWorker::greedyPath, ctx,
+                   [c](const RolloutResult& r) { c->greedy = r; });
   QObject::connect(w, &TrainingWorker::overlay, ctx, [c](const PolicyOverlay&) { ++c->overlays; });
   QObject::connect(w, &TrainingWorker::finished, ctx, [c](bool done) {
     c->completed = done;

@@ -5,26 +5,26 @@
 //   oceanrl_app_throughput [--episodes N] [--max-steps N] [--rounds N]
 //
 // Runs offscreen unless QT_QPA_PLATFORM is set. Prints one line per figure.
+#include <time.h>
+
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QSignalSpy>
+#include <QSpinBox>
 #include <QTest>
+#include <QThread>
 #include <QTimer>
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <string>
-#include <time.h>
-
-#include <QThread>
 
 #include "MainWindow.h"
-#include "TrainingWorker.h"
 #include "MapView.h"
 #include "TrainingPanel.h"
 #include "TrainingPlots.h"
-#include <QSpinBox>
+#include "TrainingWorker.h"
 
 using namespace oceanrl;
 
@@ -37,9 +37,12 @@ static double threadCpuSeconds() {
 int main(int argc, char** argv) {
   int episodes = 20000, maxSteps = 3000, rounds = 3;
   for (int k = 1; k + 1 < argc; k += 2) {
-    if (!std::strcmp(argv[k], "--episodes")) episodes = std::atoi(argv[k + 1]);
-    else if (!std::strcmp(argv[k], "--max-steps")) maxSteps = std::atoi(argv[k + 1]);
-    else if (!std::strcmp(argv[k], "--rounds")) rounds = std::max(1, std::atoi(argv[k + 1]));
+    if (!std::strcmp(argv[k], "--episodes"))
+      episodes = std::atoi(argv[k + 1]);
+    else if (!std::strcmp(argv[k], "--max-steps"))
+      maxSteps = std::atoi(argv[k + 1]);
+    else if (!std::strcmp(argv[k], "--rounds"))
+      rounds = std::max(1, std::atoi(argv[k + 1]));
     else {
       std::fprintf(stderr, "usage: %s [--episodes N] [--max-steps N] [--rounds N]\n", argv[0]);
       return 2;
@@ -55,7 +58,8 @@ int main(int argc, char** argv) {
   window.resize(1600, 1000);
   const QString data = ui::MainWindow::bundledDataPath();
   if (data.isEmpty() || !window.openFile(data)) {
-    std::fprintf(stderr, "cannot open the bundled data: %s\n", window.lastError().toStdString().c_str());
+    std::fprintf(stderr, "cannot open the bundled data: %s\n",
+                 window.lastError().toStdString().c_str());
     return 1;
   }
   window.show();
@@ -77,7 +81,8 @@ int main(int argc, char** argv) {
       Trainer trainer(window.field(), s);
       const auto t0 = std::chrono::steady_clock::now();
       trainer.run();
-      const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double secs =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       headlessSteps = static_cast<double>(trainer.totalSteps());
       bestHeadless = std::max(bestHeadless, headlessSteps / secs);
     }
@@ -89,7 +94,8 @@ int main(int argc, char** argv) {
       QObject ctx;
       QObject::connect(&worker, &ui::TrainingWorker::snapshot, &ctx,
                        [&](const ui::TrainingSnapshot&) { worker.acknowledgeSnapshot(); });
-      QObject::connect(&worker, &ui::TrainingWorker::finished, &ctx, [&](bool) { finished = true; });
+      QObject::connect(&worker, &ui::TrainingWorker::finished, &ctx,
+                       [&](bool) { finished = true; });
       QObject::connect(&thread, &QThread::started, &worker, &ui::TrainingWorker::run);
       QElapsedTimer w;
       w.start();
@@ -143,7 +149,8 @@ int main(int argc, char** argv) {
               episodes, maxSteps, rounds);
   std::printf("headless steps/s:    %.0f  (%.0f steps per run)\n", bestHeadless, headlessSteps);
   std::printf("worker alone steps/s: %.0f  (thread, no window)\n", bestWorker);
-  std::printf("app steps/s:         %.0f  (wall time from Start to the finished signal)\n", bestApp);
+  std::printf("app steps/s:         %.0f  (wall time from Start to the finished signal)\n",
+              bestApp);
   std::printf("app / headless:      %.1f %%\n", 100.0 * bestApp / bestHeadless);
   std::printf("same results:        %s\n", same ? "yes" : "NO");
   std::printf("snapshots per s:     %.1f\n", snapshotRate);
