@@ -8,7 +8,7 @@ add_executable(oceanrl_core_tests ${OCEANRL_CORE_TEST_SOURCES})
 target_link_libraries(oceanrl_core_tests PRIVATE oceanrl_core GTest::gtest GTest::gtest_main)
 target_compile_definitions(oceanrl_core_tests PRIVATE
   OCEANRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(oceanrl_core_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(oceanrl_core_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
 
 # Command-line tests run the real executable as a user would (with its pictures: GUI builds).
 file(GLOB OCEANRL_CLI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
@@ -18,7 +18,7 @@ if(OCEANRL_CLI_TEST_SOURCES AND OCEANRL_GUI)
   target_compile_definitions(oceanrl_cli_tests PRIVATE
     OCEANRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" OCEANRL_EXE="$<TARGET_FILE:oceanrl>")
   add_dependencies(oceanrl_cli_tests oceanrl)
-  gtest_discover_tests(oceanrl_cli_tests DISCOVERY_TIMEOUT 60
+  gtest_discover_tests(oceanrl_cli_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES
     PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 endif()
 
@@ -29,7 +29,7 @@ if(OCEANRL_UI_TEST_SOURCES AND OCEANRL_GUI)
   target_link_libraries(oceanrl_ui_tests PRIVATE oceanrl_ui Qt6::Test GTest::gtest)
   target_compile_definitions(oceanrl_ui_tests PRIVATE
     OCEANRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(oceanrl_ui_tests DISCOVERY_TIMEOUT 60
+  gtest_discover_tests(oceanrl_ui_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES
     PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 endif()
 
@@ -51,4 +51,4 @@ target_link_libraries(oceanrl_fuzz_regression_tests PRIVATE oceanrl_fuzz_inputs 
   GTest::gtest_main)
 target_compile_definitions(oceanrl_fuzz_regression_tests PRIVATE
   OCEANRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(oceanrl_fuzz_regression_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(oceanrl_fuzz_regression_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)

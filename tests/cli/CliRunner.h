@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <string>
 
+#include "../support/FreshDir.h"
+
 namespace oceanrl::testing {
 
 struct CliResult {
@@ -16,10 +18,9 @@ struct CliResult {
   std::string output;  // stdout and stderr together
 };
 
-// Runs the real `oceanrl` executable with `args` (a shell-quoted string) and captures what a
-// user would see in the terminal.
-inline CliResult runCli(const std::string& args) {
-  const std::string command = std::string("\"") + OCEANRL_EXE + "\" " + args + " 2>&1";
+// Runs a shell command line and captures its standard output (redirect stderr in `command`
+// to keep it) and exit code; -1 when the command did not exit normally.
+inline CliResult runShell(const std::string& command) {
   CliResult r;
   FILE* pipe = ::popen(command.c_str(), "r");
   if (!pipe) return r;
@@ -29,6 +30,17 @@ inline CliResult runCli(const std::string& args) {
   const int status = ::pclose(pipe);
   r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+// The real `oceanrl` executable with `args` (a shell-quoted string), as a command line.
+inline std::string oceanrlCommand(const std::string& args) {
+  return std::string("\"") + OCEANRL_EXE + "\" " + args;
+}
+
+// Runs the real `oceanrl` executable with `args` and captures what a user would see in the
+// terminal (stdout and stderr together).
+inline CliResult runCli(const std::string& args) {
+  return runShell(oceanrlCommand(args) + " 2>&1");
 }
 
 inline std::string dataFile(const std::string& name) {
@@ -43,21 +55,11 @@ inline std::string quick(const std::string& extra = "") {
   return "train --data " + dataFile(kScb) + " --episodes 30 --max-steps 400 --quiet " + extra;
 }
 
-// A fresh empty folder under the system temp dir, removed when the object dies.
-class TempDir {
+// A fresh empty folder whose entries are named as strings for command lines.
+class TempDir : public FreshDir {
  public:
-  explicit TempDir(const std::string& name)
-      : path_(std::filesystem::temp_directory_path() /
-              ("oceanrl_cli_" + name + "_" + std::to_string(::getpid()))) {
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() { std::filesystem::remove_all(path_); }
-  std::string operator/(const std::string& name) const { return (path_ / name).string(); }
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
+  explicit TempDir(const std::string& name) : FreshDir("cli_" + name) {}
+  std::string operator/(const std::string& name) const { return (path() / name).string(); }
 };
 
 inline std::string readFile(const std::string& path) {

@@ -11,14 +11,8 @@
 namespace oceanrl {
 namespace {
 
-using testing::dataFile;
-using testing::readFile;
-using testing::runCli;
-using testing::TempDir;
+using namespace testing;  // CliRunner.h
 namespace fs = std::filesystem;
-
-using testing::kScb;
-using testing::quick;
 
 TEST(CliInfo, DescribesTheBundledField) {
   const auto r = runCli("info " + dataFile(kScb));

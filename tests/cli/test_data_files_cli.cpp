@@ -11,10 +11,8 @@
 
 namespace oceanrl {
 namespace {
+using namespace testing;  // CliRunner.h
 namespace fs = std::filesystem;
-using testing::dataFile;
-using testing::runCli;
-using testing::TempDir;
 
 const std::string kScb = "caroms_scb_san_pedro_bay_surface_20220101.nc";
 
@@ -45,15 +43,9 @@ TEST(CliDataFile, ABareNameUsesTheBundledFileAndSaysWhich) {
   // A file of that name in the current folder is used as given, without a note.
   fs::copy_file(dataFile(kScb), tmp / kScb);
   const std::string cd = "cd '" + tmp.path().string() + "' && ";
-  const std::string command = cd + "'" + OCEANRL_EXE + "' info " + kScb + " 2>&1";
-  FILE* pipe = ::popen(command.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  std::string out;
-  char buf[4096];
-  size_t n = 0;
-  while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) out.append(buf, n);
-  EXPECT_EQ(::pclose(pipe), 0) << out;
-  EXPECT_EQ(out.find("bundled"), std::string::npos) << out;
+  const auto here = testing::runShell(cd + testing::oceanrlCommand("info " + kScb) + " 2>&1");
+  EXPECT_EQ(here.exitCode, 0) << here.output;
+  EXPECT_EQ(here.output.find("bundled"), std::string::npos) << here.output;
 }
 
 // A 3 x 3 regular grid whose axes are chosen by the test.

@@ -13,19 +13,14 @@
 #include <fstream>
 #include <thread>
 
+#include "../support/SmallDisk.h"
 #include "CliRunner.h"
 
 namespace oceanrl {
 namespace {
 
-using testing::dataFile;
-using testing::readFile;
-using testing::runCli;
-using testing::TempDir;
+using namespace testing;  // CliRunner.h
 namespace fs = std::filesystem;
-
-using testing::kScb;
-using testing::quick;
 
 // A training run long enough to act on while it runs (it is interrupted or killed).
 std::string slow(const std::string& extra) {
@@ -248,38 +243,9 @@ TEST(CliSweep, AnInterruptedSweepNamesResumeAndResumeFinishesIt) {
 }
 
 // A small file system that fills up; skipped where mounting is not permitted.
-class CliFullDisk : public ::testing::Test {
+class CliFullDisk : public testing::SmallDisk {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("oceanrl_cli_fulldisk_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-    if (::mount("tmpfs", dir_.c_str(), "tmpfs", 0, "size=1m") != 0) {
-      const int e = errno;
-      fs::remove(dir_);
-      GTEST_SKIP() << "cannot mount a small tmpfs here (" << std::strerror(e)
-                   << "); needs root or CAP_SYS_ADMIN";
-    }
-    mounted_ = true;
-  }
-  void TearDown() override {
-    if (mounted_) ::umount2(dir_.c_str(), MNT_DETACH);
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
-  // Fills the file system, then frees `leave` bytes.
-  void fill(std::uintmax_t leave) {
-    {
-      std::ofstream f(dir_ / "filler", std::ios::binary);
-      const std::string block(4096, 'x');
-      while (f.write(block.data(), block.size())) {
-      }
-    }
-    const std::uintmax_t size = fs::file_size(dir_ / "filler");
-    fs::resize_file(dir_ / "filler", size > leave ? size - leave : 0);
-  }
-  std::string d(const std::string& name) const { return (dir_ / name).string(); }
-  fs::path dir_;
-  bool mounted_ = false;
+  CliFullDisk() : SmallDisk("1m", "cli") {}
 };
 
 TEST_F(CliFullDisk, TrainAndSweepFailWithOneMessageExitOneAndKeepEarlierResults) {

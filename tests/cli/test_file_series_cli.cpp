@@ -10,9 +10,8 @@
 
 namespace oceanrl {
 namespace {
-using testing::dataFile;
-using testing::runCli;
-using testing::TempDir;
+using namespace testing;  // CliRunner.h
+namespace fs = std::filesystem;
 using testing_support::writeTimes;
 
 std::vector<int> hours(int first, int last) {

@@ -20,28 +20,17 @@
 namespace oceanrl {
 namespace {
 
-using testing::dataFile;
-using testing::readFile;
-using testing::runCli;
-using testing::TempDir;
+using namespace testing;  // CliRunner.h
 namespace fs = std::filesystem;
 
-using testing::kScb;
 struct Shell {
   int exitCode = -1;
   std::string out;  // stdout only
 };
 
 Shell shell(const std::string& command) {
-  Shell r;
-  FILE* p = ::popen((command + " 2>/dev/null").c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  size_t n = 0;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int status = ::pclose(p);
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  const auto r = testing::runShell(command + " 2>/dev/null");
+  return {r.exitCode, r.output};
 }
 
 bool haveCommand(const std::string& name) { return shell("command -v " + name).exitCode == 0; }

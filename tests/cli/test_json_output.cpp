@@ -14,12 +14,9 @@
 namespace oceanrl {
 namespace {
 
-using testing::dataFile;
-using testing::readFile;
-using testing::TempDir;
+using namespace testing;  // CliRunner.h
 namespace fs = std::filesystem;
 
-using testing::kScb;
 struct Split {
   int exitCode = -1;
   std::string out, err;
@@ -28,18 +25,8 @@ struct Split {
 // Runs oceanrl with stdout and stderr apart.
 Split runSplit(const std::string& args, const TempDir& tmp) {
   const std::string errFile = tmp / "stderr.txt";
-  const std::string command =
-      std::string("\"") + OCEANRL_EXE + "\" " + args + " 2>\"" + errFile + "\"";
-  Split r;
-  FILE* p = ::popen(command.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  size_t n = 0;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int status = ::pclose(p);
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.err = readFile(errFile);
-  return r;
+  const auto r = testing::runShell(testing::oceanrlCommand(args) + " 2>\"" + errFile + "\"");
+  return {r.exitCode, r.output, readFile(errFile)};
 }
 
 nlohmann::json parsed(const Split& r) {

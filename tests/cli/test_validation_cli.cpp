@@ -15,29 +15,12 @@
 namespace oceanrl {
 namespace {
 
-using testing::dataFile;
-using testing::readFile;
-using testing::runCli;
-using testing::TempDir;
+using namespace testing;  // CliRunner.h
 namespace fs = std::filesystem;
-
-using testing::kScb;
-std::string quick(const std::string& extra = "") {
-  return "train --data " + dataFile(kScb) + " --episodes 20 --max-steps 300 --quiet " + extra;
-}
 
 // As runCli, with environment changes before the executable (`env -u DISPLAY ...`).
 testing::CliResult runWithEnv(const std::string& env, const std::string& args) {
-  const std::string command = env + " \"" + OCEANRL_EXE + "\" " + args + " 2>&1";
-  testing::CliResult r;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (!pipe) return r;
-  char buf[4096];
-  size_t n = 0;
-  while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) r.output.append(buf, n);
-  const int status = ::pclose(pipe);
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return testing::runShell(env + " " + testing::oceanrlCommand(args) + " 2>&1");
 }
 
 // Text that must never reach a user: library locations, exception names, HDF5 dumps.

@@ -13,6 +13,8 @@
 #include <sstream>
 #include <thread>
 
+#include "../support/SmallDisk.h"
+#include "CoreTestSupport.h"
 #include "experiments/SweepRunner.h"
 #include "io/AtomicFile.h"
 #include "io/PolicyFile.h"
@@ -25,35 +27,10 @@ namespace oceanrl {
 namespace {
 namespace fs = std::filesystem;
 
-const std::string kScb =
-    std::string(OCEANRL_SOURCE_DIR) + "/data/caroms_scb_san_pedro_bay_surface_20220101.nc";
+const std::string& kScb = testing::kScbPath;
 
-// A fresh folder, removed with everything in it when the test ends.
-class Scratch {
- public:
-  explicit Scratch(const std::string& name)
-      : path_(fs::temp_directory_path() /
-              ("oceanrl_test_safety_" + name + "_" + std::to_string(::getpid()))) {
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~Scratch() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  fs::path operator/(const std::string& name) const { return path_ / name; }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
-
-std::string readText(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::readText;
+using testing::Scratch;
 
 void writeText(const fs::path& p, const std::string& text) {
   std::ofstream(p, std::ios::binary) << text;
@@ -96,18 +73,8 @@ pid_t deadPid() {
   return child;
 }
 
-std::shared_ptr<const FlowField> scbField() {
-  static const auto field = std::make_shared<const FlowField>(loadFlowField(kScb, SliceRequest{}));
-  return field;
-}
-
-RunSettings smallRun() {
-  RunSettings s;
-  s.data.path = kScb;
-  s.learner.episodes = 20;
-  s.environment.maxSteps = 200;
-  return s;
-}
+std::shared_ptr<const FlowField> scbField() { return testing::scbSurface(); }
+RunSettings smallRun() { return testing::shortRun(20, 200); }
 
 TEST(OverwriteSafety, AFolderOceanrlDidNotWriteIsRefusedAndKeptWhole) {
   Scratch tmp("foreign");
@@ -343,37 +310,9 @@ TEST(Hdf5Diagnostics, NoHdf5DiagFromWorkerThreads) {
 }
 
 // A small file system that fills up; skipped where mounting is not permitted.
-class FullDisk : public ::testing::Test {
+class FullDisk : public testing::SmallDisk {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("oceanrl_test_fulldisk_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-    if (::mount("tmpfs", dir_.c_str(), "tmpfs", 0, "size=400k") != 0) {
-      const int e = errno;
-      fs::remove(dir_);
-      GTEST_SKIP() << "cannot mount a small tmpfs here (" << std::strerror(e)
-                   << "); needs root or CAP_SYS_ADMIN";
-    }
-    mounted_ = true;
-  }
-  void TearDown() override {
-    if (mounted_) ::umount2(dir_.c_str(), MNT_DETACH);
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
-  // Fills the file system, then frees `leave` bytes.
-  void fill(std::uintmax_t leave) {
-    {
-      std::ofstream f(dir_ / "filler", std::ios::binary);
-      const std::string block(4096, 'x');
-      while (f.write(block.data(), block.size())) {
-      }
-    }
-    const std::uintmax_t size = fs::file_size(dir_ / "filler");
-    fs::resize_file(dir_ / "filler", size > leave ? size - leave : 0);
-  }
-  fs::path dir_;
-  bool mounted_ = false;
+  FullDisk() : SmallDisk("400k", "test") {}
 };
 
 TEST_F(FullDisk, RunFolderAndPolicyWritesFailWithOneMessageAndKeepEarlierResults) {

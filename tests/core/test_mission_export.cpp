@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "CoreTestSupport.h"
 #include "io/MissionExport.h"
 #include "io/RunFolder.h"
 #include "ocean/OceanReader.h"
@@ -15,8 +16,8 @@ namespace oceanrl {
 namespace {
 namespace fs = std::filesystem;
 
-const std::string kScb =
-    std::string(OCEANRL_SOURCE_DIR) + "/data/caroms_scb_san_pedro_bay_surface_20220101.nc";
+const std::string& kScb = testing::kScbPath;
+using testing::readText;
 
 // A trained run's greedy path on the bundled field.
 struct Fixture {
@@ -37,13 +38,6 @@ const Fixture& fixture() {
     return x;
   }();
   return f;
-}
-
-std::string readText(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 fs::path exportAll(const std::string& name) {
