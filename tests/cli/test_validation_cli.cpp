@@ -76,6 +76,7 @@ TEST_P(CliValidation, ExitCodeAndOneMessageNamingTheSetting) {
   std::string args = GetParam().args;
   for (size_t p; (p = args.find("{tmp}")) != std::string::npos;)
     args.replace(p, 5, tmp.path().string());
+  for (size_t p; (p = args.find("{quick}")) != std::string::npos;) args.replace(p, 7, quick());
   for (size_t p; (p = args.find("{scb}")) != std::string::npos;) args.replace(p, 5, dataFile(kScb));
   const auto r = runCli(args);
   EXPECT_EQ(r.exitCode, GetParam().exitCode) << args << "\n" << r.output;
@@ -88,67 +89,31 @@ TEST_P(CliValidation, ExitCodeAndOneMessageNamingTheSetting) {
   EXPECT_FALSE(fs::exists(tmp / "out")) << "output folder left behind";
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    BadInputs, CliValidation,
-    ::testing::Values(
-        // Annealing: absent = none; a negative value is refused, not read as "none".
-        Case{"NegativeAlphaFinal", quick("--alpha-final -1 --out {tmp}/out"), 1,
-             "final alpha must be > 0 (leave it out for no annealing), got -1"},
-        Case{"NegativeEpsilonFinal", quick("--epsilon-final -0.5 --out {tmp}/out"), 1,
-             "final epsilon must be in [0, 1]"},
-        Case{"NegativeFinalInConfig", quick("--config {tmp}/negfinal.json --out {tmp}/out"), 1,
-             "final alpha must be > 0"},
-        // Seeds: any uint64 exactly; beyond it or negative is a setting, text is syntax.
-        Case{"SeedBeyondUint64", quick("--seed 18446744073709551616 --out {tmp}/out"), 1,
-             "--seed must be a whole number from 0 to 18446744073709551615"},
-        Case{"NegativeSeed", quick("--seed -3 --out {tmp}/out"), 1, "--seed must be a whole"},
-        Case{"SeedNotANumber", quick("--seed lucky --out {tmp}/out"), 2,
-             "--seed expects a whole number, got 'lucky'"},
-        // Config files.
-        Case{"ConfigOfAnotherVersion", quick("--config {tmp}/v2.json --out {tmp}/out"), 1,
-             "config: version 2 is not known"},
-        Case{"ConfigIsAFolder", quick("--config {tmp}/folder.json --out {tmp}/out"), 1,
-             "folder.json: it is a folder"},
-        Case{"ConfigWithSyntaxError", quick("--config {tmp}/broken.json --out {tmp}/out"), 1,
-             "broken.json is not valid JSON (line 2"},
-        Case{"ConfigIntegerBeyondInt", quick("--config {tmp}/bigint.json --out {tmp}/out"), 1,
-             "learner.episodes 99999999999 is out of range"},
-        // Bounds, checked before anything is allocated.
-        Case{"EpisodesBeyondInt", quick("--episodes 99999999999 --out {tmp}/out"), 1,
-             "--episodes 99999999999 is out of range"},
-        Case{"EpisodesBeyondLimit", quick("--episodes 50000000 --out {tmp}/out"), 1,
-             "episodes must be at most 10000000"},
-        Case{"MaxStepsBeyondLimit", quick("--max-steps 50000000 --out {tmp}/out"), 1,
-             "max steps must be between 1 and 1000000"},
-        Case{"TilesBeyondMemory", quick("--tiles 60000 --tilings 8 --out {tmp}/out"), 1,
-             "tiles 60000 x 60000 with 8 tilings needs 6.5 TB for the weights; the limit is "
-             "2.0 GiB"},
-        Case{"WaypointSpacingZero", quick("--waypoint-spacing 0 --out {tmp}/out"), 1,
-             "--waypoint-spacing must be > 0 metres"},
-        Case{"ResolutionZero", "optimal --data {scb} --resolution 0 --out {tmp}/out", 1,
-             "--resolution must be between 10 and 4000 cells, got 0"},
-        Case{"InfoTimeIndexOutOfRange", "info {scb} --at -118.5,33.5 --time-index 99", 1,
-             "--time-index 99 is out of range"},
-        Case{"RenderTimeIndexOutOfRange", "render --data {scb} --time-index 99 --out {tmp}/m.png",
-             1, "--time-index 99 is out of range"},
-        Case{"RenderTooLarge", "render --data {scb} --width 50000 --out {tmp}/m.png", 1,
-             "--width and --height must be between 200x150 and 10000x10000 pixels"},
-        // Study files: refused at parse time, before a folder is made.
-        Case{"StudyWithDuplicateSeed", "sweep --config {tmp}/dupseeds.json --out {tmp}/out", 1,
-             "sweep: seed 4 is listed twice"},
-        Case{"StudyWithTooManyRuns", "sweep --config {tmp}/manyseeds.json --out {tmp}/out", 1,
-             "more than the 100000 runs a study may have"},
-        Case{"StudyNameNotText", "sweep --config {tmp}/badname.json --list", 1,
-             "sweep: name must be a string"},
-        // Policies.
-        Case{"PolicyIsAFolder", "evaluate --policy {tmp}/folder.nc --out {tmp}/out", 1,
-             "folder.nc"},
-        // Syntax stays exit 2.
-        Case{"UnknownFlag", quick("--tilez 8 --out {tmp}/out"), 2, "unknown option --tilez"},
-        Case{"MissingValue", quick("--out {tmp}/out --seed"), 2, "--seed needs a value"},
-        Case{"NotANumber", "optimal --data {scb} --resolution fine --out {tmp}/out", 2,
-             "--resolution expects a whole number, got 'fine'"}),
-    [](const ::testing::TestParamInfo<Case>& info) { return info.param.name; });
+// The table of bad inputs: tests/cli/bad_inputs.txt.
+std::vector<Case> badInputs() {
+  std::vector<Case> cases;
+  std::ifstream in(std::string(OCEANRL_SOURCE_DIR) + "/tests/cli/bad_inputs.txt");
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> f;
+    for (size_t start = 0;;) {
+      const size_t bar = line.find(" | ", start);
+      f.push_back(line.substr(start, bar - start));
+      if (bar == std::string::npos) break;
+      start = bar + 3;
+    }
+    if (f.size() == 4)
+      cases.push_back(Case{f[0], f[1], std::stoi(f[2]), f[3]});
+    else
+      ADD_FAILURE() << "bad_inputs.txt: not 4 fields: " << line;
+  }
+  return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(BadInputs, CliValidation, ::testing::ValuesIn(badInputs()),
+                         [](const ::testing::TestParamInfo<Case>& info) {
+                           return info.param.name;
+                         });
 
 TEST(CliValidationSeeds, AnyUint64SeedIsTakenAndWrittenBackExactly) {
   TempDir tmp("seed");
