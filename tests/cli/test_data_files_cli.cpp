@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/NcFiles.h"
 #include "CliRunner.h"
 
 namespace oceanrl {
@@ -48,28 +49,12 @@ TEST(CliDataFile, ABareNameUsesTheBundledFileAndSaysWhich) {
   EXPECT_EQ(here.output.find("bundled"), std::string::npos) << here.output;
 }
 
-// A 3 x 3 regular grid whose axes are chosen by the test.
+// A regular grid whose axes are chosen by the test, with a uniform current.
 void writeGrid(const std::string& path, const std::vector<double>& lon,
                const std::vector<double>& lat, const std::vector<double>& times) {
-  netCDF::NcFile out(path, netCDF::NcFile::replace);
-  auto t = out.addDim("time", times.empty() ? 0 : times.size());  // 0: unlimited, no records
-  auto y = out.addDim("lat", lat.size());
-  auto x = out.addDim("lon", lon.size());
-  auto tv = out.addVar("time", netCDF::ncDouble, {t});
-  tv.putAtt("units", "hours since 2020-01-01 00:00:00");
-  auto yv = out.addVar("lat", netCDF::ncDouble, {y});
-  yv.putAtt("units", "degrees_north");
-  auto xv = out.addVar("lon", netCDF::ncDouble, {x});
-  xv.putAtt("units", "degrees_east");
-  auto u = out.addVar("u", netCDF::ncFloat, {t, y, x});
-  auto v = out.addVar("v", netCDF::ncFloat, {t, y, x});
-  yv.putVar(lat.data());
-  xv.putVar(lon.data());
-  if (times.empty()) return;
-  tv.putVar(times.data());
-  const std::vector<float> values(times.size() * lat.size() * lon.size(), 0.2f);
-  u.putVar(values.data());
-  v.putVar(values.data());
+  testing::writeGrid(
+      path, lon, lat, times, [](double, double) { return 0.2; }, "hours since 2020-01-01 00:00:00",
+      times.empty());
 }
 
 TEST(CliInfo, BadAxesAreRefusedNamingTheFileAndTheProblem) {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/NcFiles.h"
 #include "ocean/CfTime.h"
 #include "ocean/DatasetReport.h"
 #include "ocean/OceanReader.h"
@@ -29,54 +30,15 @@ fs::path scratch() {
   return dir;
 }
 
-// Text attributes as text, numeric ones through double in the attribute's own type.
-template <class Target>
-void copyAttribute(const netCDF::NcAtt& att, Target& to) {
-  if (att.getType().getId() == NC_CHAR) {
-    std::string text;
-    att.getValues(text);
-    to.putAtt(att.getName(), text);
-    return;
-  }
-  std::vector<double> values(att.getAttLength());
-  att.getValues(values.data());
-  to.putAtt(att.getName(), netCDF::NcType(att.getType().getId()), values.size(), values.data());
-}
-
 // A copy of `from` (netCDF-4) with every value of variable `lonName` shifted by `shift`.
 void copyWithLongitudes(const std::string& from, const std::string& to, const std::string& lonName,
                         double shift) {
-  netCDF::NcFile in(from, netCDF::NcFile::read);
-  netCDF::NcFile out(to, netCDF::NcFile::replace);
-  for (const auto& [name, dim] : in.getDims())
-    out.addDim(name, dim.isUnlimited() ? 0 : dim.getSize());
-  for (const auto& [name, att] : in.getAtts()) copyAttribute(att, out);
-  for (const auto& [name, var] : in.getVars()) {
-    std::vector<netCDF::NcDim> dims;
-    size_t count = 1;
-    for (const auto& d : var.getDims()) {
-      dims.push_back(out.getDim(d.getName()));
-      count *= d.getSize();
-    }
-    netCDF::NcVar o = out.addVar(name, var.getType(), dims);
-    for (const auto& [attName, att] : var.getAtts()) copyAttribute(att, o);
-    if (name == lonName) {
-      std::vector<double> v(count);
-      var.getVar(v.data());
-      for (double& x : v) x += shift;
-      o.putVar(v.data());
-    } else if (count > 0) {
-      std::vector<char> buf(count * var.getType().getSize());
-      var.getVar(static_cast<void*>(buf.data()));
-      if (dims.empty() || !dims.front().isUnlimited()) {
-        o.putVar(static_cast<const void*>(buf.data()));
-      } else {
-        std::vector<size_t> start(dims.size(), 0), counts;
-        for (const auto& d : var.getDims()) counts.push_back(d.getSize());
-        o.putVar(start, counts, static_cast<const void*>(buf.data()));
-      }
-    }
-  }
+  testing::copyNetcdf(from, to, netCDF::NcFile::nc4,
+                      [&](const std::string& name, std::vector<double>& values) {
+                        if (name != lonName) return false;
+                        for (double& x : values) x += shift;
+                        return true;
+                      });
 }
 
 void expectSameField(const FlowField& a, const FlowField& b) {
@@ -133,39 +95,7 @@ TEST(Longitudes, A0To360FileReadsLikeTheMinus180To180OneAndMissionsTakeEither) {
   fs::remove_all(dir);
 }
 
-// A regular grid with 1-D lon/lat, u(time, lat, lon) from a function of (lon, lat).
-void writeGrid(const std::string& path, const std::vector<double>& lon,
-               const std::vector<double>& lat, const std::vector<double>& times,
-               const std::function<double(double lon, double lat)>& east,
-               const std::string& timeUnits = "hours since 2020-01-01 00:00:00",
-               bool unlimitedTime = false) {
-  netCDF::NcFile out(path, netCDF::NcFile::replace);
-  auto t = out.addDim("time", unlimitedTime ? 0 : times.size());
-  auto y = out.addDim("lat", lat.size());
-  auto x = out.addDim("lon", lon.size());
-  auto tv = out.addVar("time", netCDF::ncDouble, {t});
-  tv.putAtt("units", timeUnits);
-  auto yv = out.addVar("lat", netCDF::ncDouble, {y});
-  yv.putAtt("units", "degrees_north");
-  auto xv = out.addVar("lon", netCDF::ncDouble, {x});
-  xv.putAtt("units", "degrees_east");
-  auto u = out.addVar("u", netCDF::ncFloat, {t, y, x});
-  auto v = out.addVar("v", netCDF::ncFloat, {t, y, x});
-  yv.putVar(lat.data());
-  xv.putVar(lon.data());
-  if (times.empty()) return;
-  std::vector<float> uu, vv;
-  for (size_t k = 0; k < times.size(); ++k)
-    for (double la : lat)
-      for (double lo : lon) {
-        uu.push_back(static_cast<float>(east(lo, la)));
-        vv.push_back(0.1f);
-      }
-  const std::vector<size_t> start{0, 0, 0}, count{times.size(), lat.size(), lon.size()};
-  tv.putVar({0}, {times.size()}, times.data());
-  u.putVar(start, count, uu.data());
-  v.putVar(start, count, vv.data());
-}
+using testing::writeGrid;
 
 double westEast(double lon) { return std::remainder(lon, 360.0); }  // -180..180
 
