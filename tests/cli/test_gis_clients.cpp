@@ -23,15 +23,8 @@ namespace {
 using namespace testing;  // CliRunner.h
 namespace fs = std::filesystem;
 
-struct Shell {
-  int exitCode = -1;
-  std::string out;  // stdout only
-};
-
-Shell shell(const std::string& command) {
-  const auto r = testing::runShell(command + " 2>/dev/null");
-  return {r.exitCode, r.output};
-}
+// A client run with its stdout captured (stderr dropped).
+CliResult shell(const std::string& command) { return runShell(command + " 2>/dev/null"); }
 
 bool haveCommand(const std::string& name) { return shell("command -v " + name).exitCode == 0; }
 
@@ -99,9 +92,10 @@ TEST(GisGdal, PolicyRastersAreWgs84WithTheGridsGeotransform) {
   ASSERT_TRUE(fs::exists(policy));
   const Grid g = scbGrid();
   for (const char* variable : {"greedy_action", "value", "greedy_heading"}) {
-    const Shell r = shell("gdalinfo -json 'NETCDF:\"" + policy.string() + "\":" + variable + "'");
+    const CliResult r =
+        shell("gdalinfo -json 'NETCDF:\"" + policy.string() + "\":" + variable + "'");
     ASSERT_EQ(r.exitCode, 0) << variable;
-    const auto info = nlohmann::json::parse(r.out);
+    const auto info = nlohmann::json::parse(r.output);
     EXPECT_EQ(info.at("size"), nlohmann::json({g.nx, g.ny})) << variable;
     const std::string wkt = info.at("coordinateSystem").at("wkt");
     EXPECT_NE(wkt.find("WGS 84"), std::string::npos) << wkt;
@@ -143,9 +137,9 @@ print(json.dumps({
 )";
   const fs::path py = runFolder().parent_path() / "read_policy.py";
   std::ofstream(py) << script;
-  const Shell r = shell(python + " " + py.string() + " " + policy.string());
-  ASSERT_EQ(r.exitCode, 0) << r.out;
-  const auto j = nlohmann::json::parse(r.out);
+  const CliResult r = shell(python + " " + py.string() + " " + policy.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
   EXPECT_EQ(j["time"], "2022-01-01T19:00:00");  // the bundled file's first hour
   EXPECT_EQ(j["time_dtype"].get<std::string>().rfind("datetime64", 0), 0u) << j["time_dtype"];
   EXPECT_EQ(j["greedy_dims"], nlohmann::json({"lat", "lon"}));
@@ -185,12 +179,12 @@ int featureCount(const std::string& layer) {
 TEST(GisOgr, GpxTrackHasEveryPointWithItsTime) {
   REQUIRE_CLIENT(haveCommand("ogrinfo"), "ogrinfo (gdal-bin)");
   const fs::path gpx = runFolder() / "greedy_path.gpx";
-  const Shell r = shell("ogrinfo -ro -al " + gpx.string());
+  const CliResult r = shell("ogrinfo -ro -al " + gpx.string());
   ASSERT_EQ(r.exitCode, 0);
-  EXPECT_NE(r.out.find("using driver `GPX'"), std::string::npos) << r.out.substr(0, 400);
+  EXPECT_NE(r.output.find("using driver `GPX'"), std::string::npos) << r.output.substr(0, 400);
   const auto path = csvRows(runFolder() / "greedy_path.csv");  // step,time_s,lon,lat,...
   ASSERT_GT(path.size(), 1u);
-  const std::string points = layerText(r.out, "track_points");
+  const std::string points = layerText(r.output, "track_points");
   EXPECT_EQ(featureCount(points), static_cast<int>(path.size()));
   // ogrinfo prints "time (DateTime) = 2022/01/01 19:05:00+00" for every point, in order.
   const std::regex timeLine(
@@ -208,39 +202,39 @@ TEST(GisOgr, GpxTrackHasEveryPointWithItsTime) {
   for (size_t k = 0; k < path.size(); ++k)
     EXPECT_NEAR(seconds[k], std::stod(path[k][1]), 0.51) << "point " << k;
   // Start and goal as waypoints; one track.
-  const std::string waypoints = layerText(r.out, "waypoints");
+  const std::string waypoints = layerText(r.output, "waypoints");
   EXPECT_EQ(featureCount(waypoints), 2);
   EXPECT_NE(waypoints.find("name (String) = start"), std::string::npos);
   EXPECT_NE(waypoints.find("name (String) = goal"), std::string::npos);
   EXPECT_NE(waypoints.find("POINT (-118.7 33.38)"), std::string::npos) << waypoints;
-  EXPECT_EQ(featureCount(layerText(r.out, "tracks")), 1);
+  EXPECT_EQ(featureCount(layerText(r.output, "tracks")), 1);
 }
 
 TEST(GisOgr, GeoJsonAndKmlOpenWithThePathAndItsEnds) {
   REQUIRE_CLIENT(haveCommand("ogrinfo"), "ogrinfo (gdal-bin)");
   const size_t points = csvRows(runFolder() / "greedy_path.csv").size();
-  const Shell geo = shell("ogrinfo -ro -al " + (runFolder() / "greedy_path.geojson").string());
+  const CliResult geo = shell("ogrinfo -ro -al " + (runFolder() / "greedy_path.geojson").string());
   ASSERT_EQ(geo.exitCode, 0);
-  EXPECT_NE(geo.out.find("using driver `GeoJSON'"), std::string::npos);
-  EXPECT_EQ(featureCount(geo.out), 3);
+  EXPECT_NE(geo.output.find("using driver `GeoJSON'"), std::string::npos);
+  EXPECT_EQ(featureCount(geo.output), 3);
   // Found by hand, not std::regex: libstdc++'s regex recurses per character and a path of a
   // few hundred points overflows the stack under AddressSanitizer.
-  const size_t open = geo.out.find("LINESTRING (");
+  const size_t open = geo.output.find("LINESTRING (");
   ASSERT_NE(open, std::string::npos);
-  const size_t close = geo.out.find(')', open);
+  const size_t close = geo.output.find(')', open);
   ASSERT_NE(close, std::string::npos);
-  const std::string coords = geo.out.substr(open + 12, close - open - 12);
+  const std::string coords = geo.output.substr(open + 12, close - open - 12);
   EXPECT_EQ(static_cast<size_t>(std::count(coords.begin(), coords.end(), ',')) + 1, points);
-  EXPECT_NE(geo.out.find("heading_deg (RealList)"), std::string::npos);
-  EXPECT_NE(geo.out.find("POINT (-118.7 33.38)"), std::string::npos);
-  EXPECT_NE(geo.out.find("POINT (-118.17 33.36)"), std::string::npos);
+  EXPECT_NE(geo.output.find("heading_deg (RealList)"), std::string::npos);
+  EXPECT_NE(geo.output.find("POINT (-118.7 33.38)"), std::string::npos);
+  EXPECT_NE(geo.output.find("POINT (-118.17 33.36)"), std::string::npos);
 
-  const Shell kml = shell("ogrinfo -ro -al " + (runFolder() / "greedy_path.kml").string());
+  const CliResult kml = shell("ogrinfo -ro -al " + (runFolder() / "greedy_path.kml").string());
   ASSERT_EQ(kml.exitCode, 0);
-  EXPECT_NE(kml.out.find("LINESTRING"), std::string::npos) << kml.out.substr(0, 600);
-  EXPECT_NE(kml.out.find("start"), std::string::npos);
-  EXPECT_NE(kml.out.find("goal"), std::string::npos);
-  EXPECT_NE(kml.out.find("POINT"), std::string::npos);
+  EXPECT_NE(kml.output.find("LINESTRING"), std::string::npos) << kml.output.substr(0, 600);
+  EXPECT_NE(kml.output.find("start"), std::string::npos);
+  EXPECT_NE(kml.output.find("goal"), std::string::npos);
+  EXPECT_NE(kml.output.find("POINT"), std::string::npos);
 }
 
 TEST(GisPlan, MissionPlanHasOneWaypointItemPerWaypointRow) {

@@ -154,6 +154,16 @@ class CliCraftedPolicy : public ::testing::Test {
     testing::makeEditablePolicy(path);
     return path;
   }
+  // `evaluate` of `path` fails with exit 1 and one message holding `text`, and writes nothing.
+  void expectRefused(const std::string& path, const std::string& text) {
+    const std::string out = *dir_ / ("eval_" + fs::path(path).stem().string());
+    const auto r = runCli("evaluate --quiet --policy " + path + " --out " + out);
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_NE(r.output.find(text), std::string::npos) << r.output;
+    EXPECT_EQ(lines(r.output), 1u) << r.output;
+    expectNoInternalText(r.output);
+    EXPECT_FALSE(fs::exists(out));
+  }
   static TempDir* dir_;
 };
 TempDir* CliCraftedPolicy::dir_ = nullptr;
@@ -165,14 +175,7 @@ TEST_F(CliCraftedPolicy, TileCountsThatWrapIntAreRefusedNotACrash) {
     const std::vector<int> tiles{536870938, 2};
     nc.getVar("tile_coder").putAtt("tiles", netCDF::ncInt, tiles.size(), tiles.data());
   }
-  const auto r = runCli("evaluate --quiet --policy " + path + " --out " + *dir_ / "eval1");
-  EXPECT_EQ(r.exitCode, 1) << r.output;
-  EXPECT_NE(r.output.find("wrap.nc: policy file's tile coder dimension 1 has 536870938 tiles"),
-            std::string::npos)
-      << r.output;
-  EXPECT_EQ(lines(r.output), 1u) << r.output;
-  expectNoInternalText(r.output);
-  EXPECT_FALSE(fs::exists(*dir_ / "eval1"));
+  expectRefused(path, "wrap.nc: policy file's tile coder dimension 1 has 536870938 tiles");
 }
 
 TEST_F(CliCraftedPolicy, EmptyTileRangeIsRefused) {
@@ -183,24 +186,15 @@ TEST_F(CliCraftedPolicy, EmptyTileRangeIsRefused) {
     nc.getVar("tile_coder").putAtt("lo", netCDF::ncDouble, lo.size(), lo.data());
     nc.getVar("tile_coder").putAtt("hi", netCDF::ncDouble, hi.size(), hi.data());
   }
-  const auto r = runCli("evaluate --quiet --policy " + path + " --out " + *dir_ / "eval2");
-  EXPECT_EQ(r.exitCode, 1) << r.output;
-  EXPECT_NE(r.output.find("flat.nc: policy file's tile coder dimension 1 spans lo"),
-            std::string::npos)
-      << r.output;
-  EXPECT_NE(r.output.find("needs finite lo < hi"), std::string::npos) << r.output;
-  expectNoInternalText(r.output);
+  expectRefused(path, "flat.nc: policy file's tile coder dimension 1 spans lo");
+  expectRefused(path, "needs finite lo < hi");
 }
 
 TEST_F(CliCraftedPolicy, TruncatedPolicyGivesOneMessageWithoutLibraryText) {
   const std::string whole = readFile(*dir_ / "run/policy.nc");
   const std::string path = *dir_ / "cut.nc";
   std::ofstream(path, std::ios::binary).write(whole.data(), whole.size() / 2);
-  const auto r = runCli("evaluate --quiet --policy " + path + " --out " + *dir_ / "eval3");
-  EXPECT_EQ(r.exitCode, 1) << r.output;
-  EXPECT_NE(r.output.find("cut.nc"), std::string::npos) << r.output;
-  EXPECT_EQ(lines(r.output), 1u) << r.output;
-  expectNoInternalText(r.output);
+  expectRefused(path, "cut.nc");
 }
 
 TEST_F(CliCraftedPolicy, InitPolicyOfAnotherRegionIsRefusedNamingBothRegions) {

@@ -93,38 +93,33 @@ TEST(FuzzRegressionTargets, EveryTargetHasARegressionFolderEntryPoint) {
   EXPECT_EQ(fuzz::targets().size(), 5u);
 }
 
-// The in-memory entry point the NetCDF fuzz target uses reads exactly what the disk path does.
-TEST(InMemoryNetcdf, FieldFromMemoryEqualsFieldFromDisk) {
-  const fs::path file =
-      fs::path(OCEANRL_SOURCE_DIR) / "data" / "caroms_scb_san_pedro_bay_surface_20220101.nc";
+// The in-memory entry point the NetCDF fuzz target uses reads exactly what the disk path does,
+// for a classic (CDF-1/2) and a NetCDF-4 (HDF5) file.
+class InMemoryNetcdf : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(InMemoryNetcdf, FieldFromMemoryEqualsFieldFromDisk) {
+  const fs::path file = fs::path(OCEANRL_SOURCE_DIR) / "data" / GetParam();
   SliceRequest request;
   request.timeIndex = 0;
   const FlowField disk = loadFlowField(file.string(), request);
-  const std::string bytes = readBytes(file);
-  const FlowField memory = loadFlowFieldFromMemory(bytes, request, "scb-in-memory.nc");
+  const FlowField memory = loadFlowFieldFromMemory(readBytes(file), request, "in-memory.nc");
   ASSERT_EQ(memory.nx(), disk.nx());
   ASSERT_EQ(memory.ny(), disk.ny());
   ASSERT_EQ(memory.nt(), disk.nt());
   EXPECT_EQ(memory.times(), disk.times());
   EXPECT_TRUE(std::equal(disk.uvData(), disk.uvData() + 2 * size_t(disk.nx()) * disk.ny(),
                          memory.uvData()));
-  EXPECT_EQ(memory.origin().path, "scb-in-memory.nc");
+  EXPECT_EQ(memory.origin().path, "in-memory.nc");
 }
 
-TEST(InMemoryNetcdf, NetcdfFourFileFromMemoryEqualsFileFromDisk) {
-  const fs::path file =
-      fs::path(OCEANRL_SOURCE_DIR) / "data" / "hfradar_santa_barbara_channel_2km_20171031T16.nc";
-  SliceRequest request;
-  request.timeIndex = 0;
-  const FlowField disk = loadFlowField(file.string(), request);
-  const FlowField memory = loadFlowFieldFromMemory(readBytes(file), request, "hf-in-memory.nc");
-  ASSERT_EQ(memory.nx(), disk.nx());
-  ASSERT_EQ(memory.ny(), disk.ny());
-  EXPECT_TRUE(std::equal(disk.uvData(), disk.uvData() + 2 * size_t(disk.nx()) * disk.ny(),
-                         memory.uvData()));
-}
+INSTANTIATE_TEST_SUITE_P(Formats, InMemoryNetcdf,
+                         ::testing::Values("caroms_scb_san_pedro_bay_surface_20220101.nc",
+                                           "hfradar_santa_barbara_channel_2km_20171031T16.nc"),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           return info.index == 0 ? std::string("Classic") : "NetcdfFour";
+                         });
 
-TEST(InMemoryNetcdf, TruncatedClassicFileInMemoryIsDataErrorNamingIt) {
+TEST(InMemoryNetcdfRefusal, TruncatedClassicFileInMemoryIsDataErrorNamingIt) {
   const std::string bytes = readBytes(fs::path(OCEANRL_SOURCE_DIR) / "data" /
                                       "caroms_scb_san_pedro_bay_surface_20220101.nc");
   SliceRequest request;
@@ -137,7 +132,7 @@ TEST(InMemoryNetcdf, TruncatedClassicFileInMemoryIsDataErrorNamingIt) {
   }
 }
 
-TEST(InMemoryNetcdf, TextInMemoryIsNotANetcdfFile) {
+TEST(InMemoryNetcdfRefusal, TextInMemoryIsNotANetcdfFile) {
   SliceRequest request;
   EXPECT_THROW(loadFlowFieldFromMemory("hello, world\n", request, "text.nc"), DataError);
 }
