@@ -259,10 +259,8 @@ GridReader::GridReader(const std::string& path) : path_(path) {
     if (info_.lonMax - info_.lonMin > 10 || info_.latMax - info_.latMin > 10)
       info_.notes.push_back(
           "region spans more than 10 degrees: the local tangent plane distorts distances");
-  } catch (const DataError&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw DataError(path + ": " + e.what());
+  } catch (...) {
+    detail::rethrowNamingFile(path);
   }
 }
 
@@ -352,15 +350,9 @@ NativeSlice GridReader::readNative(const SliceRequest& request) const {
     detail::checkIncreasing(slice.times, path_);
     if (!lonOrder_.empty()) detail::reorderColumns(slice, lonOrder_);
     return slice;
-  } catch (const DataError&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw DataError(path_ + ": " + e.what());
+  } catch (...) {
+    detail::rethrowNamingFile(path_);
   }
-}
-
-FlowField GridReader::read(const SliceRequest& request) const {
-  return detail::flowFieldOfSlice(readNative(request), info_, request, path_);
 }
 
 }  // namespace oceanrl

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "ocean/OceanReader.h"
+#include "ocean/ReaderSupport.h"
 #include "ocean/Resample.h"
 
 namespace oceanrl {
@@ -18,7 +19,9 @@ class GridReader : public OceanReader {
   // Throws DataError when the file has no recognisable velocities or coordinates.
   explicit GridReader(const std::string& path);
   DatasetInfo info() const override { return info_; }
-  FlowField read(const SliceRequest& request) const override;
+  FlowField read(const SliceRequest& request) const override {
+    return detail::flowFieldOfSlice(readNative(request), info_, request, path_);
+  }
   // East/north at the file's own horizontal points (before resampling), for tests and tools.
   NativeSlice readNative(const SliceRequest& request) const;
 

@@ -116,6 +116,16 @@ std::string verticalLabel(const SliceRequest& request) {
   return text;
 }
 
+void rethrowNamingFile(const std::string& path) {
+  try {
+    throw;
+  } catch (const DataError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw DataError(path + ": " + e.what());
+  }
+}
+
 FieldOrigin makeOrigin(const DatasetInfo& info, const SliceRequest& request) {
   FieldOrigin o;
   o.path = info.path;

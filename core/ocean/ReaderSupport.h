@@ -40,6 +40,10 @@ std::string verticalLabel(const SliceRequest& request);
 
 FieldOrigin makeOrigin(const DatasetInfo& info, const SliceRequest& request);
 
+// Called in a catch (...) block: rethrows a DataError as it is and any other library
+// exception as a DataError prefixed with the file's path.
+[[noreturn]] void rethrowNamingFile(const std::string& path);
+
 // The FlowField of a native slice (regular or resampled), with its origin; DataError messages
 // are prefixed with the file's path. Both readers' read() end here.
 FlowField flowFieldOfSlice(const NativeSlice& slice, const DatasetInfo& info,

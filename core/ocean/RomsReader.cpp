@@ -259,10 +259,8 @@ RomsReader::RomsReader(const std::string& path, const std::string& gridPath)
                           " (s-level depths cannot be computed); surface works";
       }
     }
-  } catch (const DataError&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw DataError(path + ": " + e.what());
+  } catch (...) {
+    detail::rethrowNamingFile(path);
   }
 }
 
@@ -415,15 +413,9 @@ NativeSlice RomsReader::readNative(const SliceRequest& request) const {
                       std::to_string(static_cast<int>(maxWaterColumn)) + " m)");
     detail::checkIncreasing(slice.times, path_);
     return slice;
-  } catch (const DataError&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw DataError(path_ + ": " + e.what());
+  } catch (...) {
+    detail::rethrowNamingFile(path_);
   }
-}
-
-FlowField RomsReader::read(const SliceRequest& request) const {
-  return detail::flowFieldOfSlice(readNative(request), info_, request, path_);
 }
 
 }  // namespace oceanrl

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "ocean/OceanReader.h"
+#include "ocean/ReaderSupport.h"
 #include "ocean/Resample.h"
 
 namespace oceanrl {
@@ -19,7 +20,9 @@ class RomsReader : public OceanReader {
   // parameters the history file lacks (its own variables come first).
   explicit RomsReader(const std::string& path, const std::string& gridPath = "");
   DatasetInfo info() const override { return info_; }
-  FlowField read(const SliceRequest& request) const override;
+  FlowField read(const SliceRequest& request) const override {
+    return detail::flowFieldOfSlice(readNative(request), info_, request, path_);
+  }
   // East/north at the file's own horizontal points (before resampling), for tests and tools.
   NativeSlice readNative(const SliceRequest& request) const;
 
