@@ -27,6 +27,16 @@ std::string slow(const std::string& extra) {
   return "train --data " + dataFile(kScb) + " --episodes 2000000 --quiet " + extra;
 }
 
+// A study of `seeds` runs of lambda 0.5 on the bundled field.
+void writeStudy(const std::string& path, const std::string& name, int seeds, int episodes,
+                int maxSteps) {
+  std::ofstream(path) << R"({"name": ")" << name << R"(", "seeds": )" << seeds
+                      << R"(, "base": {"data": {"path": ")" << dataFile(kScb)
+                      << R"("}, "learner": {"episodes": )" << episodes
+                      << R"(}, "environment": {"max_steps": )" << maxSteps
+                      << R"(}}, "parameters": [{"name": "lambda", "values": [0.5]}]})";
+}
+
 // The executable started in the background (its own PID), output to `log`.
 struct Background {
   pid_t pid = -1;
@@ -115,10 +125,7 @@ TEST(CliOverwrite, ReplacesItsOwnRunFolderButNotOneHoldingAUserFile) {
 
 TEST(CliOverwrite, SweepReplacesOnlyRunFoldersItWroteAndNeverWritesAmongUserFiles) {
   TempDir tmp("sweep");
-  std::ofstream(tmp / "study.json")
-      << R"({"name": "safe", "seeds": 1, "base": {"data": {"path": ")" << dataFile(kScb)
-      << R"("}, "learner": {"episodes": 10}, "environment": {"max_steps": 100}},
-          "parameters": [{"name": "lambda", "values": [0.5]}]})";
+  writeStudy(tmp / "study.json", "safe", 1, 10, 100);
   const std::string cfg = "sweep --config " + tmp / "study.json" + " --no-plots --quiet";
   ASSERT_EQ(runCli(cfg + " --out " + tmp / "study").exitCode, 0);
   ASSERT_EQ(runCli(cfg + " --overwrite --out " + tmp / "study").exitCode, 0);
@@ -221,10 +228,7 @@ TEST(CliTrain, OutWithATrailingSlashIsTheFolder) {
 
 TEST(CliSweep, AnInterruptedSweepNamesResumeAndResumeFinishesIt) {
   TempDir tmp("resume");
-  std::ofstream(tmp / "study.json")
-      << R"({"name": "resume", "seeds": 6, "base": {"data": {"path": ")" << dataFile(kScb)
-      << R"("}, "learner": {"episodes": 400}, "environment": {"max_steps": 400}},
-          "parameters": [{"name": "lambda", "values": [0.5]}]})";
+  writeStudy(tmp / "study.json", "resume", 6, 400, 400);
   const std::string cfg = "sweep --config " + tmp / "study.json" + " --threads 1 --no-plots";
   Background sweep;
   start(sweep, cfg + " --out " + tmp / "study/", tmp / "sweep.log");
@@ -252,10 +256,7 @@ TEST_F(CliFullDisk, TrainAndSweepFailWithOneMessageExitOneAndKeepEarlierResults)
   ASSERT_EQ(runCli(quick("--out " + d("first"))).exitCode, 0);
   const std::string summary = readFile(d("first/summary.json"));
   const std::string policy = readFile(d("first/policy.nc"));
-  std::ofstream(dir_ / "study.json")
-      << R"({"name": "full", "seeds": 2, "base": {"data": {"path": ")" << dataFile(kScb)
-      << R"("}, "learner": {"episodes": 10}, "environment": {"max_steps": 100}},
-          "parameters": [{"name": "lambda", "values": [0.5]}]})";
+  writeStudy((dir_ / "study.json").string(), "full", 2, 10, 100);
   for (const std::uintmax_t leave : {0u, 8u << 10, 130u << 10}) {
     SCOPED_TRACE("free bytes " + std::to_string(leave));
     fill(leave);
