@@ -18,6 +18,7 @@ packages=(
   xvfb xauth                                    # the app on machines without a display
   help2man dpkg-dev binutils man-db             # man page, .deb (dpkg-shlibdeps), checks
   desktop-file-utils appstream shared-mime-info # validators of the desktop files
+  clang-format                                  # tests: every C++ file follows .clang-format
 )
 
 missing=()

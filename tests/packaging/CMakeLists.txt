@@ -10,8 +10,10 @@ add_test(NAME packaging.metainfo_valid
   COMMAND ${OCEANRL_CHECK} metainfo ${PROJECT_BINARY_DIR}/io.github.oceanrl.OceanRL.metainfo.xml)
 add_test(NAME packaging.policy_mime_type
   COMMAND ${OCEANRL_CHECK} mime ${OCEANRL_DESKTOP_DIR}/io.github.oceanrl.OceanRL.mime.xml)
+add_test(NAME packaging.sources_follow_clang_format
+  COMMAND ${OCEANRL_CHECK} format ${PROJECT_SOURCE_DIR})
 set(OCEANRL_PACKAGING_TESTS packaging.desktop_entry_valid packaging.metainfo_valid
-  packaging.policy_mime_type)
+  packaging.policy_mime_type packaging.sources_follow_clang_format)
 if(OCEANRL_GUI)
   # The completion is checked against the full program (its render command and --plots).
   add_test(NAME packaging.bash_completion_matches_options

@@ -6,6 +6,7 @@
 #   check.sh mime FILE.xml               update-mime-database maps policy files to the type
 #   check.sh completion EXE FILE.bash    commands and options equal what EXE has
 #   check.sh nogui EXE                   links no Qt; pictures refused with exit 1, rest works
+#   check.sh format SOURCE_DIR           every C++ file follows .clang-format
 # Exit 77 (CTest: skipped) when the tool a check needs is not installed.
 set -euo pipefail
 mode=$1
@@ -88,6 +89,17 @@ completion)
   [ "$(complete_words oceanrl info '' | xargs)" = "a.nc sub" ] || fail "info: .nc files"
   [ "$(complete_words oceanrl train --config '' | xargs)" = "b.json sub" ] || fail "--config"
   echo "completion matches the program"
+  ;;
+format)
+  need clang-format clang-format
+  cd "$1"
+  files=$(find app core ui tests bench fuzz -name '*.cpp' -o -name '*.h' | sort)
+  bad=()
+  for f in $files; do
+    clang-format --dry-run --Werror "$f" >/dev/null 2>&1 || bad+=("$f")
+  done
+  [ ${#bad[@]} -eq 0 ] || fail "not formatted with clang-format -i: ${bad[*]}"
+  echo "$(wc -w <<<"$files") files follow .clang-format"
   ;;
 nogui)
   exe=$1
