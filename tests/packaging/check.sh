@@ -94,11 +94,10 @@ format)
   need clang-format clang-format
   cd "$1"
   files=$(find app core ui tests bench fuzz -name '*.cpp' -o -name '*.h' | sort)
-  bad=()
-  for f in $files; do
-    clang-format --dry-run --Werror "$f" >/dev/null 2>&1 || bad+=("$f")
-  done
-  [ ${#bad[@]} -eq 0 ] || fail "not formatted with clang-format -i: ${bad[*]}"
+  # shellcheck disable=SC2086
+  if ! out=$(clang-format --dry-run --Werror $files 2>&1); then
+    fail "not formatted (run clang-format -i on them): $(grep -o '^[^:]*:[0-9]*:[0-9]*: error' <<<"$out" | cut -d: -f1 | sort -u | tr '\n' ' ')"
+  fi
   echo "$(wc -w <<<"$files") files follow .clang-format"
   ;;
 nogui)
