@@ -38,7 +38,8 @@ const std::set<std::string>& runValueOptions() {
                                        "preset",        "tilings",
                                        "tiles",         "time-tiles",
                                        "config",        "time-range",
-                                       "grid"};
+                                       "grid",          "tile-region",
+                                       "tile-margin"};
   return k;
 }
 
@@ -131,6 +132,10 @@ void applyRunOptions(const Args& a, RunSettings* s) {
   if (a.has("alpha-final")) s->learner.alphaFinal = a.number("alpha-final", 0.0);
   if (a.has("tile-heading")) s->learner.tileHeading = true;
   if (a.has("tile-time")) s->learner.tileTime = true;
+  if (auto v = a.value("tile-region"))
+    if (!parseTileRegion(*v, &s->learner.tileRegion))
+      throw UsageError("--tile-region must be field or mission, got '" + *v + "'");
+  s->learner.tileMargin = a.number("tile-margin", s->learner.tileMargin);
 }
 
 std::string runOptionsHelp() {
@@ -173,13 +178,16 @@ std::string runOptionsHelp() {
       "  --epsilon-final E --alpha-final A   anneal linearly to these by the last episode\n"
       "  --tile-heading          add heading as a tile-coding dimension\n"
       "  --tile-time --time-tiles K   add elapsed time as a dimension (K tiles)\n"
+      "  --tile-region R         field | mission: tiles over the whole field (default) or over\n"
+      "                          start, goal and the optimal path, widened by --tile-margin F\n"
+      "                          times the start-goal distance (default %g)\n"
       "  --preset NAME           paper (the defaults) | best (near time-optimal, slower)\n"
       "  --config FILE.json      settings from a run's config.json (flags override it)\n",
       d.mission.start.lon, d.mission.start.lat, d.mission.goal.lon, d.mission.goal.lat,
       d.vehicle.vmax, d.vehicle.dt, d.vehicle.turnDegrees, d.vehicle.rk4Substeps,
       d.environment.maxSteps, d.learner.episodes, d.learner.epsilon, d.learner.alpha,
       d.learner.lambda, d.learner.gamma, static_cast<unsigned long long>(d.learner.seed),
-      d.learner.tilings, d.learner.tiles, d.learner.tiles);
+      d.learner.tilings, d.learner.tiles, d.learner.tiles, d.learner.tileMargin);
   return buf;
 }
 

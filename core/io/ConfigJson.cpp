@@ -159,6 +159,8 @@ json settingsToJson(const RunSettings& s) {
       {"tile_heading", s.learner.tileHeading},
       {"tile_time", s.learner.tileTime},
       {"time_tiles", s.learner.timeTiles},
+      {"tile_region", toString(s.learner.tileRegion)},
+      {"tile_margin", s.learner.tileMargin},
       {"initial_value", s.learner.initialValue},
       // null: no annealing (the key is kept so studies can sweep it)
       {"epsilon_final", s.learner.epsilonFinal ? json(*s.learner.epsilonFinal) : json(nullptr)},
@@ -239,6 +241,8 @@ RunSettings settingsFromJson(const json& j, const RunSettings& base) {
     r.boolean("tile_heading", &s.learner.tileHeading);
     r.boolean("tile_time", &s.learner.tileTime);
     r.integer("time_tiles", &s.learner.timeTiles);
+    r.choice("tile_region", &s.learner.tileRegion, parseTileRegion, "\"field\" or \"mission\"");
+    r.number("tile_margin", &s.learner.tileMargin);
     r.number("initial_value", &s.learner.initialValue);
     r.optionalNumber("epsilon_final", &s.learner.epsilonFinal);
     r.optionalNumber("alpha_final", &s.learner.alphaFinal);

@@ -3,12 +3,15 @@
 
 #include <algorithm>
 
+#include "rl/TileRegion.h"
+
 namespace oceanrl {
 
 TileCoder makeTileCoder(const FlowField& field, const RunSettings& s) {
   std::vector<TileCoder::Dimension> dims;
-  dims.push_back({field.xMin(), field.xMax(), s.learner.tiles, false});
-  dims.push_back({field.yMin(), field.yMax(), s.learner.tiles, false});
+  const TileBox box = tiledRegion(field, s);
+  dims.push_back({box.xMin, box.xMax, s.learner.tiles, false});
+  dims.push_back({box.yMin, box.yMax, s.learner.tiles, false});
   if (s.learner.tileHeading || s.vehicle.headingMode == HeadingMode::Incremental)
     dims.push_back({-kPi, kPi, s.learner.tiles, true});
   if (s.learner.tileTime) {

@@ -131,8 +131,8 @@ class Trainer {
 // The state of `env` after `step` steps, reached by `action` (-1 at the start), as a path point.
 PathPoint pathPointOf(const Environment& env, int step, int action);
 
-// The tile coder a run uses: (x, y) over the field's region, plus heading (incremental
-// heading mode or tileHeading) and elapsed time (tileTime) when asked for.
+// The tile coder a run uses: (x, y) over tiledRegion (the field's or the mission's region), plus
+// heading (incremental heading mode or tileHeading) and elapsed time (tileTime) when asked for.
 TileCoder makeTileCoder(const FlowField& field, const RunSettings& settings);
 
 }  // namespace oceanrl

@@ -8,8 +8,8 @@ const std::vector<Preset>& presets() {
       {"paper",
        "Padrao et al.: 2000 episodes, epsilon 0.15, alpha 0.7, lambda 0.9, 8 tilings of 8x8"},
       {"best",
-       "near time-optimal: 8 tilings of 40x40, gamma 0.99, optimistic q = 100, epsilon 0.1 -> 0 "
-       "and alpha 0.4 -> 0.02 over 30000 episodes"}};
+       "near time-optimal: 8 tilings of 40x40 over the mission's region, gamma 0.99, optimistic "
+       "q = 100, epsilon 0.1 -> 0 and alpha 0.4 -> 0.02 over 30000 episodes"}};
   return k;
 }
 
@@ -31,6 +31,7 @@ bool applyPreset(const std::string& name, RunSettings* s) {
     l.epsilonFinal = 0.0;
     l.alpha = 0.4;
     l.alphaFinal = 0.02;
+    l.tileRegion = TileRegion::Mission;  // scripts/learner_suite.sh: better on 8 of 9 missions
     return true;
   }
   return false;

@@ -80,6 +80,9 @@ std::vector<std::string> RunSettings::validate() const {
     p.push_back("episodes must be at most " + std::to_string(L::kMaxEpisodes) + ", got " +
                 std::to_string(learner.episodes));
   finite("initial value", learner.initialValue);
+  if (!(learner.tileMargin >= 0.0 && learner.tileMargin <= 100.0))
+    p.push_back("tile margin must be in [0, 100] (times the start-goal distance), got " +
+                num(learner.tileMargin));
   between("tilings", learner.tilings, 1, L::kMaxTilings);
   between("tiles", learner.tiles, 1, L::kMaxTiles);
   between("time tiles", learner.timeTiles, 1, L::kMaxTimeTiles);
@@ -128,6 +131,7 @@ const char* toString(HeadingMode m) {
 }
 const char* toString(ObstacleRule r) { return r == ObstacleRule::Stay ? "stay" : "end"; }
 const char* toString(PastLastTime p) { return p == PastLastTime::Hold ? "hold" : "loop"; }
+const char* toString(TileRegion r) { return r == TileRegion::Field ? "field" : "mission"; }
 
 bool parseHeadingMode(const std::string& s, HeadingMode* out) {
   if (s == "goal-relative")
@@ -152,6 +156,16 @@ bool parsePastLastTime(const std::string& s, PastLastTime* out) {
     *out = PastLastTime::Hold;
   else if (s == "loop")
     *out = PastLastTime::Loop;
+  else
+    return false;
+  return true;
+}
+
+bool parseTileRegion(const std::string& s, TileRegion* out) {
+  if (s == "field")
+    *out = TileRegion::Field;
+  else if (s == "mission")
+    *out = TileRegion::Mission;
   else
     return false;
   return true;

@@ -17,6 +17,7 @@ namespace oceanrl {
 enum class HeadingMode { GoalRelative, Incremental };
 enum class ObstacleRule { Stay, EndEpisode };
 enum class PastLastTime { Hold, Loop };
+enum class TileRegion { Field, Mission };
 
 struct DataSettings {
   std::string path = "data/caroms_scb_san_pedro_bay_surface_20220101.nc";
@@ -65,6 +66,12 @@ struct LearnerSettings {
   bool tileHeading = false;  // add heading as a dimension (always on in incremental mode)
   bool tileTime = false;     // add elapsed time as a dimension (time-varying runs)
   int timeTiles = 8;
+  // Where the (x, y) tiles lie: over the field's whole region (the paper), or over the
+  // mission's (the box around start, goal and the time-optimal path, widened on every side
+  // by tileMargin times the start-goal distance, clipped to the field), so a tile's width
+  // follows the mission's scale rather than the file's.
+  TileRegion tileRegion = TileRegion::Field;
+  double tileMargin = 0.25;
   // Initial q for every state and action. 0 as in the paper; the goal reward (100) makes
   // it optimistic, which explores every action systematically and converges faster.
   double initialValue = 0.0;
@@ -109,9 +116,11 @@ std::string formatBytes(double bytes);
 const char* toString(HeadingMode m);
 const char* toString(ObstacleRule r);
 const char* toString(PastLastTime p);
+const char* toString(TileRegion r);
 // Parse the names above; return false for an unknown name.
 bool parseHeadingMode(const std::string& s, HeadingMode* out);
 bool parseObstacleRule(const std::string& s, ObstacleRule* out);
 bool parsePastLastTime(const std::string& s, PastLastTime* out);
+bool parseTileRegion(const std::string& s, TileRegion* out);
 
 }  // namespace oceanrl

@@ -7,7 +7,7 @@
 _oceanrl_run_values='--data --grid --time-range --depth --time-index --past-last-time --start --goal --goal-radius
   --goal-radius-fraction --vmax --dt --turn --substeps --heading-mode --max-steps --obstacle
   --episodes --epsilon --alpha --lambda --gamma --seed --initial-value --epsilon-final
-  --alpha-final --preset --tilings --tiles --time-tiles --config'
+  --alpha-final --preset --tilings --tiles --time-tiles --config --tile-region --tile-margin'
 _oceanrl_run_switches='--surface --time-varying --tile-heading --tile-time'
 
 _oceanrl_options() {
@@ -64,10 +64,11 @@ _oceanrl() {
     --past-last-time) COMPREPLY=($(compgen -W 'hold loop' -- "$cur")); return ;;
     --heading-mode) COMPREPLY=($(compgen -W 'goal-relative incremental' -- "$cur")); return ;;
     --obstacle) COMPREPLY=($(compgen -W 'stay end' -- "$cur")); return ;;
+    --tile-region) COMPREPLY=($(compgen -W 'field mission' -- "$cur")); return ;;
     --at | --depth | --time-index | --time-range | --start | --goal | --goal-radius | --goal-radius-fraction | \
       --vmax | --dt | --turn | --substeps | --max-steps | --episodes | --epsilon | --alpha | \
       --lambda | --gamma | --seed | --initial-value | --epsilon-final | --alpha-final | \
-      --tilings | --tiles | --time-tiles | --waypoint-spacing | --repeat | --width | --height | \
+      --tilings | --tiles | --time-tiles | --tile-margin | --waypoint-spacing | --repeat | --width | --height | \
       --resolution | --only | --threads | --seeds | --smoothing)
       return ;;  # a number or a point: nothing to offer
   esac

@@ -46,4 +46,15 @@ inline std::shared_ptr<FlowField> oneCellWall(double wallTop = 4000.0) {
   return f;
 }
 
+// A current uniform in space that changes linearly in time, c(t) = c0 + rate * t (t in s
+// since the first model time), on n x n nodes over a square of side `extent` metres and
+// nt hourly model times: linear interpolation between the hours reproduces it exactly
+// (up to float storage) until the last hour, after which it is held.
+inline std::shared_ptr<FlowField> linearInTime(Vec2 c0, Vec2 rate, int nt, double extent = 40000.0,
+                                               int n = 21) {
+  return makeField(n, n, extent / (n - 1), nt, [&](double, double, int t) {
+    return Vec2{c0.x + rate.x * 3600.0 * t, c0.y + rate.y * 3600.0 * t};
+  });
+}
+
 }  // namespace oceanrl::testing

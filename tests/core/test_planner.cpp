@@ -8,6 +8,7 @@
 #include <limits>
 #include <memory>
 
+#include "SyntheticFields.h"
 #include "ocean/FlowField.h"
 #include "ocean/OceanReader.h"
 #include "plan/OptimalPlanner.h"
@@ -272,6 +273,54 @@ TEST(PlannerTimeVarying, ReversingCurrentDiffersFromFrozen) {
   EXPECT_NEAR(varying.travelTime, 3600.0 + 19900.0 / 0.5, 0.002 * 43400.0);
 }
 
+// A current uniform in space and linear in time, c(t) = c0 + a t: the drift after t is
+// d(t) = c0 t + a t^2 / 2 whatever the vehicle does, so the set reachable at t is the disc
+// of radius vmax t about start + d(t), the optimal heading is constant (towards the point
+// of first contact) and the goal circle is first touched at the least t > 0 with
+// |D - d(t)| = vmax t + R, D = goal - start. Found by scanning and bisection to 1e-9 s.
+double linearInTimeExactTime(Vec2 start, Vec2 goal, double radius, Vec2 c0, Vec2 a, double vmax,
+                             double tMax) {
+  auto gap = [&](double t) {
+    const double dx = goal.x - start.x - c0.x * t - 0.5 * a.x * t * t;
+    const double dy = goal.y - start.y - c0.y * t - 0.5 * a.y * t * t;
+    return std::hypot(dx, dy) - vmax * t - radius;
+  };
+  const double step = 10.0;
+  for (double lo = 0.0; lo < tMax; lo += step) {
+    double hi = lo + step;
+    if (gap(hi) > 0.0) continue;
+    double l = lo;
+    while (hi - l > 1e-9) {
+      const double mid = 0.5 * (l + hi);
+      (gap(mid) > 0.0 ? l : hi) = mid;
+    }
+    return 0.5 * (l + hi);
+  }
+  return kNoTime;
+}
+
+TEST(PlannerTimeVarying, LinearInTimeUniformCurrentMatchesClosedFormToAThousandth) {
+  // 0.36 m/s towards the south-east turning to 0.25 m/s north-west over the ~8 h crossing:
+  // the best heading points well off the goal, and a planner that froze the current at
+  // the start (or at the arrival) would be percent-level wrong.
+  const Vec2 c0{0.3, -0.2}, a{-0.6 / 36000.0, 0.4 / 36000.0};
+  auto field = testing::linearInTime(c0, a, 16);
+  const MissionXY m = makeMission({-12000, -3000}, {12000, 6000}, 500);
+  const double exact = linearInTimeExactTime(m.start, m.goal, m.goalRadius, c0, a, 1.0, 1e5);
+  ASSERT_TRUE(std::isfinite(exact));
+  ASSERT_LT(exact, 15 * 3600.0);  // inside the model hours: nothing is held
+  const double frozen = uniformCurrentTime(m.start, m.goal, m.goalRadius, c0, 1.0);
+  EXPECT_GT(relativeError(frozen, exact), 0.02);  // the test can tell the two apart
+  PlannerOptions o = atResolution(200);
+  o.timeVarying = true;
+  const OptimalPath p = planTimeOptimal(*field, m, 1.0, o);
+  ASSERT_TRUE(p.reachable);
+  std::printf("linear in time: exact %.3f s, planner %.3f s (grid only %.3f s), frozen %.3f s\n",
+              exact, p.travelTime, p.gridTravelTime, frozen);
+  EXPECT_LT(relativeError(p.travelTime, exact), 1e-3);
+  EXPECT_GE(p.travelTime, exact * (1 - 1e-4));  // no path beats the optimum (but quadrature)
+}
+
 TEST(PlannerSteps, RoundsUp) {
   EXPECT_EQ(optimalSteps(3000.0, 300.0), 10);
   EXPECT_EQ(optimalSteps(3000.5, 300.0), 11);
@@ -287,11 +336,12 @@ TEST(PlannerScb, DefaultMissionRoutesAroundCatalina) {
   ASSERT_TRUE(p.reachable);
   const MissionXY& m = env.mission();
   const double stillWater = (m.distance - m.goalRadius) / settings.vehicle.vmax;
-  std::printf(
-      "SCB default mission: %.1f s = %.2f h, %d steps of %g s (grid %d x %d, %.0f m "
-      "cells, grid only %.1f s; straight line in still water %.1f s)\n",
-      p.travelTime, p.travelTime / 3600, optimalSteps(p.travelTime, settings.vehicle.dt),
-      settings.vehicle.dt, p.gridNx, p.gridNy, p.cellSize, p.gridTravelTime, stillWater);
+  // The optimum of the bundled default mission at the default resolution (400): 49334.5 s
+  // = 165 steps of 300 s north of Catalina, against 44264 s for the straight line in still
+  // water. A change of the planner, the land test or the reader that moves it shows here.
+  EXPECT_NEAR(p.travelTime, 49334.5, 0.001 * 49334.5);
+  EXPECT_EQ(optimalSteps(p.travelTime, settings.vehicle.dt), 165);
+  EXPECT_NEAR(stillWater, 44264.4, 1.0);
   EXPECT_LE(p.travelTime, p.gridTravelTime * (1 + 1e-9));
   // The straight line crosses Santa Catalina Island: the path must leave it.
   EXPECT_GT(p.length, m.distance - m.goalRadius + 1000.0);
@@ -306,17 +356,16 @@ TEST(PlannerScb, DefaultMissionRoutesAroundCatalina) {
   // Refining the grid changes the answer by well under 1%.
   const OptimalPath fine = planTimeOptimal(env, atResolution(800));
   ASSERT_TRUE(fine.reachable);
-  std::printf("SCB at resolution 800: %.1f s\n", fine.travelTime);
   EXPECT_LT(relativeError(p.travelTime, fine.travelTime), 0.005);
 
-  // Time-varying currents from the same hour: a different but comparable answer.
+  // Time-varying currents from the same hour (the 25 hourly fields, linear between them):
+  // 52642.0 s, 6.7% more than the frozen first hour.
   RunSettings varying = settings;
   varying.data.timeVarying = true;
   const Environment envVarying(field, varying);
   const OptimalPath pv = planTimeOptimal(envVarying);
   ASSERT_TRUE(pv.reachable);
-  std::printf("SCB time-varying: %.1f s\n", pv.travelTime);
-  EXPECT_LT(relativeError(pv.travelTime, p.travelTime), 0.5);
+  EXPECT_NEAR(pv.travelTime, 52642.0, 0.001 * 52642.0);
 }
 
 }  // namespace
