@@ -6,13 +6,16 @@
 # then prints per mission and setting how many greedy paths reach the goal, their
 # optimality gap (greedy steps / time-optimal steps; mean and worst) and the training time
 # per run, and overall rows.
-#   usage: scripts/learner_suite.sh [OUT_DIR] [--seeds N] [--threads N]
-#          (default OUT_DIR results/learner_suite; the seeds and threads go to `oceanrl sweep`)
+#   usage: scripts/learner_suite.sh [OUT_DIR] [--table-only | --seeds N --threads N ...]
+#          (default OUT_DIR results/learner_suite; other options go to `oceanrl sweep`;
+#          --table-only prints the table of a suite already run into OUT_DIR)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=results/learner_suite
 if [[ $# -gt 0 && $1 != --* ]]; then out=$1; shift; fi
 study=resources/sweeps/learner_suite.json
+run=1
+if [[ ${1:-} == --table-only ]]; then run=0; shift; fi
 mkdir -p "$out"
 # The paper's settings on the same missions: the study with the defaults as its base.
 python3 - "$study" "$out/learner_suite_paper.json" <<'PY'
@@ -23,33 +26,32 @@ s["base"] = {}
 s.pop("parameters", None)
 json.dump(s, open(sys.argv[2], "w"), indent=1)
 PY
-start=$(date +%s)
-build/app/oceanrl sweep --config "$study" --out "$out/best" --overwrite --quiet --no-plots "$@"
-build/app/oceanrl sweep --config "$out/learner_suite_paper.json" --out "$out/paper" --overwrite \
-  --quiet --no-plots "$@"
-echo "suite ran in $(( $(date +%s) - start )) s" >&2
+if ((run)); then
+  start=$(date +%s)
+  build/app/oceanrl sweep --config "$study" --out "$out/best" --overwrite --quiet --no-plots "$@"
+  build/app/oceanrl sweep --config "$out/learner_suite_paper.json" --out "$out/paper" \
+    --overwrite --quiet --no-plots "$@"
+  echo "suite ran in $(($(date +%s) - start)) s" >&2
+fi
 
 # One table row per point of a study folder, and the overall rows (tagged "all").
 rows() {  # rows DIR TAG
   local dir=$1 tag=$2
   for run in "$dir"/runs/*/; do
-    t=$(grep '"training_time_s"' "$run/summary.json" | head -1 | sed 's/[^0-9.e+-]//g')
+    t=$(awk -F: '/"training_time_s"/ { gsub(/[ ,]/, "", $2); print $2; exit }' "$run/summary.json")
     echo "$(basename "$run"),$t"
   done >"$dir/times.csv"
   awk -F, -v tag="$tag" '
-    FNR == 1 && NR == 1 { next }
     NR == FNR { time[$1] = $2; next }
     FNR == 1 { for (k = 1; k <= NF; ++k) col[$k] = k; next }
     {
-      name = $col["run"] ~ /^[0-9]+$/ ? "" : $col["run"]
       p = $col["condition"]; v = ("value" in col) ? $col["value"] : ""
       key = v == "" ? p : p " (tiles over the " v ")"
       group = v == "" ? tag : tag ", tiles over the " v
       if (!(key in n)) order[++m] = key
       if (!(group in gn)) gorder[++gm] = group
       n[key]++; gn[group]++
-      folder = $col["folder"]; sub(/.*\//, "", folder)
-      s = time[folder]; sec[key] += s; gsec[group] += s
+      s = time[$col["run"]]; sec[key] += s; gsec[group] += s
       if ($col["greedy_reached_goal"] == 1) {
         g = $col["optimality_gap"] + 0
         r[key]++; sum[key] += g; if (g > w[key]) w[key] = g
@@ -68,4 +70,4 @@ rows() {  # rows DIR TAG
 printf '| mission (settings) | greedy reaches goal | gap mean | gap worst | training time per run |\n'
 printf '| --- | --- | --- | --- | --- |\n'
 rows "$out/best" best
-rows "$out/paper" paper
+[[ -f $out/paper/summary.csv ]] && rows "$out/paper" paper

@@ -31,7 +31,7 @@ bool applyPreset(const std::string& name, RunSettings* s) {
     l.epsilonFinal = 0.0;
     l.alpha = 0.4;
     l.alphaFinal = 0.02;
-    l.tileRegion = TileRegion::Mission;  // scripts/learner_suite.sh: better on 8 of 9 missions
+    l.tileRegion = TileRegion::Mission;  // scripts/learner_suite.sh: mean gap 1.066 against 1.107
     return true;
   }
   return false;

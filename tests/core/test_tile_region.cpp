@@ -131,7 +131,7 @@ TEST(TileRegion, PolicyFileKeepsTheMissionRegionAndReplaysBitForBit) {
     EXPECT_EQ(p.dimensions[k].lo, trainer.tileCoder().dimensions()[k].lo) << k;
     EXPECT_EQ(p.dimensions[k].hi, trainer.tileCoder().dimensions()[k].hi) << k;
   }
-  EXPECT_GT(p.dimensions[0].lo, scbField()->xMin());  // the mission's box, not the field's
+  EXPECT_LT(p.dimensions[1].hi, scbField()->yMax());  // the mission's box, not the field's
   const RolloutResult replay = greedyRolloutOfPolicy(p, scbField(), p.settings);
   EXPECT_EQ(replay.steps, original.steps);
   EXPECT_EQ(replay.travelTime, original.travelTime);
