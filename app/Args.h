@@ -9,15 +9,12 @@
 #include <string>
 #include <vector>
 
+#include "Errors.h"
 #include "ocean/Projection.h"
 
 namespace oceanrl::cli {
 
-// A command-line mistake; main prints the message and exits with code 2.
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+using oceanrl::UsageError;  // core/Errors.h
 
 // `--name value` options and `--flag` switches after a subcommand. Every option must be
 // declared, so a typo is reported instead of silently ignored.

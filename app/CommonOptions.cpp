@@ -184,28 +184,13 @@ std::string runOptionsHelp() {
 }
 
 std::string resolveDataPath(const std::string& path, const std::string& baseDir) {
-  static const std::vector<std::string> bundledDirs = [] {
-    std::error_code ec;
-    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-#ifdef OCEANRL_SOURCE_DIR
-    const std::string source = OCEANRL_SOURCE_DIR;
-#else
-    const std::string source;
-#endif
-    std::vector<std::string> dirs =
-        bundledDataDirectories(ec ? std::string() : exe.parent_path().string(), source);
-#ifdef OCEANRL_INSTALL_DATADIR
-    dirs.push_back((fs::path(OCEANRL_INSTALL_DATADIR) / "data").string());
-#endif
-    return dirs;
-  }();
   if (isFileSeries(path)) {  // each listed file by the same rule; globs as given
     std::string joined;
     for (const std::string& part : seriesFiles(path))
       joined += (joined.empty() ? "" : ",") + resolveDataPath(part, baseDir);
     return joined;
   }
-  const DataFileChoice choice = resolveDataFile(path, bundledDirs, baseDir);
+  const DataFileChoice choice = resolveDataFile(path, baseDir);
   if (choice.bundled) {  // said once per name, however often a command resolves it
     static std::mutex mutex;
     static std::set<std::string> said;

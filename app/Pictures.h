@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "experiments/SweepResults.h"
-#include "rl/Trainer.h"
+#include "rl/Episode.h"
 
 // The pictures of the command line: the learning curves of `train --plots` and the figure of
 // a study (`sweep`, `merge`). CMake compiles one implementation: Pictures_qt.cpp (Qt and

@@ -11,10 +11,10 @@
 #include "io/PolicyFile.h"
 #include "io/RunFolder.h"
 #include "io/Sha256.h"
-#include "io/TrainingRun.h"
 #include "ocean/CfTime.h"
 #include "ocean/OceanReader.h"
 #include "plan/OptimalPlanner.h"
+#include "run/TrainingRun.h"
 #include "sim/Environment.h"
 
 namespace oceanrl::cli {
@@ -96,7 +96,7 @@ int evaluateAllHours(const PolicyData& policy, const RunSettings& base,
       try {
         const RolloutResult r = greedyRolloutOfPolicy(policy, field, s);
         const Optimum o = optimumFor(field, s);
-        const double gap = r.reachedGoal && o.steps > 0 ? double(r.steps) / o.steps : 0.0;
+        const double gap = optimalityGap(r.steps, r.reachedGoal, o.steps);
         std::snprintf(line, sizeof line, "%s,%d,%s,%d,%d,%d,%s,%.1f,%.1f,\n", name.c_str(), t,
                       isoUtc(field->times()[t]).c_str(), r.reachedGoal ? 1 : 0, r.steps, o.steps,
                       gap > 0 ? std::to_string(gap).c_str() : "", r.travelTime, o.travelTime);
@@ -206,8 +206,7 @@ int runEvaluate(int argc, char** argv) {
     }
     const RolloutResult rollout = greedyRolloutOfPolicy(policy, field, settings);
     const Optimum optimum = optimumFor(field, settings);
-    const double gap =
-        rollout.reachedGoal && optimum.steps > 0 ? double(rollout.steps) / optimum.steps : 0.0;
+    const double gap = optimalityGap(rollout.steps, rollout.reachedGoal, optimum.steps);
 
     writePathExports(out.file(""), rollout, *field, settings, exportOptions);
     nlohmann::json config = settingsToJson(settings);

@@ -52,22 +52,7 @@ const char* kHelp =
     "  --quiet             no progress lines\n";
 
 std::string findPreset(const std::string& name) {
-  std::vector<fs::path> dirs;
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    dirs.push_back(exe.parent_path().parent_path() / "share" / "oceanrl" / "sweeps");
-    dirs.push_back(exe.parent_path() / "resources" / "sweeps");
-  }
-#ifdef OCEANRL_INSTALL_DATADIR
-  dirs.push_back(fs::path(OCEANRL_INSTALL_DATADIR) / "sweeps");
-#endif
-#ifdef OCEANRL_SOURCE_DIR
-  dirs.push_back(fs::path(OCEANRL_SOURCE_DIR) / "resources" / "sweeps");
-#endif
-  for (const fs::path& d : dirs)
-    for (const std::string& file : {name + ".json", "paper_" + name + ".json"})
-      if (fs::exists(d / file, ec)) return (d / file).string();
+  if (std::string found = oceanrl::findPreset(name); !found.empty()) return found;
   throw UsageError("no bundled study '" + name + "' (try --preset fig7)");
 }
 

@@ -12,7 +12,7 @@
 #include "io/ConfigJson.h"
 #include "io/PolicyFile.h"
 #include "io/RunFolder.h"
-#include "io/TrainingRun.h"
+#include "run/TrainingRun.h"
 #include "ocean/CfTime.h"
 #include "ocean/OceanReader.h"
 #include "rl/Trainer.h"

@@ -10,3 +10,6 @@ target_link_libraries(oceanrl_core
   PRIVATE PkgConfig::NETCDF_CXX4 PkgConfig::OCEANRL_HDF5 PkgConfig::LIBCRYPTO)
 # The version in the marker of the folders oceanrl writes and in policy files.
 target_compile_definitions(oceanrl_core PRIVATE OCEANRL_VERSION="${PROJECT_VERSION}")
+# Where the bundled files are (ocean/DataFiles.cpp alone: a new prefix recompiles one file).
+set_source_files_properties(ocean/DataFiles.cpp PROPERTIES COMPILE_DEFINITIONS
+  "OCEANRL_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\";OCEANRL_INSTALL_DATADIR=\"${OCEANRL_INSTALL_DATADIR}\"")

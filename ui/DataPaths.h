@@ -6,9 +6,8 @@
 
 namespace oceanrl::ui {
 
-// Where the app looks for bundled files, in order: next to the executable, the install's
-// share/oceanrl, up to four folders above the executable (a build tree), the source tree
-// and the current directory. Threading: any thread once the QCoreApplication exists.
+// The core's one resolver of bundled files (ocean/DataFiles.h) in Qt types, for the widgets.
+// Threading: any thread.
 QStringList dataDirectories();    // .../data
 QStringList presetDirectories();  // .../resources/sweeps and share/oceanrl/sweeps
 

@@ -463,9 +463,10 @@ void MainWindow::onBaselinePlanned(const OptimalBaseline& b) {
 }
 
 std::optional<double> MainWindow::optimalityGap() const {
-  if (!lastGreedy_ || !lastGreedy_->reachedGoal || !baseline_ || baseline_->steps <= 0)
-    return std::nullopt;
-  return static_cast<double>(lastGreedy_->steps) / baseline_->steps;
+  if (!lastGreedy_ || !baseline_) return std::nullopt;
+  const double gap =
+      oceanrl::optimalityGap(lastGreedy_->steps, lastGreedy_->reachedGoal, baseline_->steps);
+  return gap > 0 ? std::optional<double>(gap) : std::nullopt;
 }
 
 void MainWindow::updateResultText() {

@@ -12,7 +12,7 @@
 #include "TrainingWorker.h"
 #include "ocean/FlowField.h"
 #include "plan/OptimalPlanner.h"
-#include "rl/Trainer.h"
+#include "rl/Episode.h"
 
 namespace oceanrl::ui {
 

@@ -5,7 +5,7 @@
 #include <memory>
 #include <vector>
 
-#include "rl/Trainer.h"
+#include "rl/Episode.h"
 
 class QCustomPlot;
 class QApplication;

@@ -8,6 +8,7 @@
 #include <exception>
 
 #include "io/ConfigJson.h"
+#include "io/RunFolder.h"
 
 namespace oceanrl::ui {
 namespace {
@@ -68,25 +69,15 @@ bool readRunFolder(const QString& dir, RunOverlay* out, QString* error) {
     if (error) *error = QStringLiteral("%1 has neither episodes.csv nor greedy_path.csv").arg(dir);
     return false;
   }
+  if (haveEpisodes) {
+    try {
+      out->episodes = readEpisodesCsv(episodes.toStdString());
+    } catch (const std::exception& e) {
+      if (error) *error = QString::fromStdString(e.what());
+      return false;
+    }
+  }
   QList<int> c;
-  if (haveEpisodes &&
-      !readCsv(
-          episodes, {"episode", "steps", "return", "reached_goal", "end_lon", "end_lat"}, &c,
-          [&](const QStringList& f, int) {
-            double v[6];
-            for (int k = 0; k < 6; ++k)
-              if (!number(f, c[k], &v[k])) return false;
-            EpisodeStats e;
-            e.episode = static_cast<int>(v[0]);
-            e.steps = static_cast<int>(v[1]);
-            e.ret = v[2];
-            e.reachedGoal = v[3] != 0.0;
-            e.end = {v[4], v[5]};
-            out->episodes.push_back(e);
-            return true;
-          },
-          error))
-    return false;
   if (haveGreedy && !readCsv(
                         greedy, {"step", "time_s", "lon", "lat"}, &c,
                         [&](const QStringList& f, int) {

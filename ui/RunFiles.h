@@ -5,7 +5,7 @@
 #include <optional>
 #include <vector>
 
-#include "rl/Trainer.h"
+#include "rl/Episode.h"
 #include "sim/Settings.h"
 
 namespace oceanrl::ui {

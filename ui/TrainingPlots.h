@@ -8,7 +8,7 @@
 #include <deque>
 #include <vector>
 
-#include "rl/Trainer.h"
+#include "rl/Episode.h"
 
 namespace oceanrl::ui {
 

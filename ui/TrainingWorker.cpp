@@ -70,7 +70,6 @@ PolicyOverlay TrainingWorker::sampleOverlay(const Trainer& trainer, int maxCells
   const Environment& env = trainer.environment();
   const FlowField& f = env.field();
   const LocalProjection& proj = f.projection();
-  const MissionXY& m = env.mission();
   const double width = f.xMax() - f.xMin(), height = f.yMax() - f.yMin();
   PolicyOverlay o;
   o.episode = trainer.episodesDone();
@@ -83,38 +82,25 @@ PolicyOverlay TrainingWorker::sampleOverlay(const Trainer& trainer, int maxCells
   o.latMin = lo.lat;
   o.lonMax = hi.lon;
   o.latMax = hi.lat;
-  auto stateAt = [&](double x, double y) {
-    AgentState s;
-    s.x = x;
-    s.y = y;
-    s.heading = std::atan2(m.goal.y - y, m.goal.x - x);  // facing the goal
-    s.elapsed = 0.0;
-    return s;
-  };
-  o.value.assign(static_cast<size_t>(o.nx) * o.ny, std::numeric_limits<double>::quiet_NaN());
-  for (int j = 0; j < o.ny; ++j) {
-    const double y = f.yMin() + height * j / (o.ny - 1);
-    for (int i = 0; i < o.nx; ++i) {
-      const double x = f.xMin() + width * i / (o.nx - 1);
-      if (f.isWater(x, y))
-        o.value[static_cast<size_t>(j) * o.nx + i] = trainer.stateValue(stateAt(x, y));
-    }
-  }
+  std::vector<double> xs(o.nx), ys(o.ny);
+  for (int i = 0; i < o.nx; ++i) xs[i] = f.xMin() + width * i / (o.nx - 1);
+  for (int j = 0; j < o.ny; ++j) ys[j] = f.yMin() + height * j / (o.ny - 1);
+  o.value = trainer.policy().raster(env, xs, ys).value;
   const double spacing = longest / std::max(2, arrowsAcross);
+  xs.clear();
+  ys.clear();
+  for (double y = f.yMin() + 0.5 * spacing; y < f.yMax(); y += spacing) ys.push_back(y);
+  for (double x = f.xMin() + 0.5 * spacing; x < f.xMax(); x += spacing) xs.push_back(x);
+  const PolicyRaster arrows = trainer.policy().raster(env, xs, ys);
   const double vmax = env.vehicle().vmax;
-  for (double y = f.yMin() + 0.5 * spacing; y < f.yMax(); y += spacing) {
-    for (double x = f.xMin() + 0.5 * spacing; x < f.xMax(); x += spacing) {
-      if (!f.isWater(x, y)) continue;
-      const AgentState s = stateAt(x, y);
-      const int a = trainer.greedyAction(s);
-      const double heading = s.heading + env.actionTurn(a);
-      const double scale = vmax > 0.0 ? env.actionSpeed(a) / vmax : 0.0;
-      PolicyArrow arrow;
-      arrow.at = proj.toLonLat({x, y});
-      arrow.east = std::cos(heading) * scale;
-      arrow.north = std::sin(heading) * scale;
-      o.arrows.push_back(arrow);
-    }
+  for (size_t k = 0; k < arrows.action.size(); ++k) {
+    if (arrows.action[k] < 0) continue;
+    const double scale = vmax > 0.0 ? arrows.speed[k] / vmax : 0.0;
+    PolicyArrow arrow;
+    arrow.at = proj.toLonLat({xs[k % xs.size()], ys[k / xs.size()]});
+    arrow.east = std::cos(arrows.heading[k]) * scale;
+    arrow.north = std::sin(arrows.heading[k]) * scale;
+    o.arrows.push_back(arrow);
   }
   return o;
 }

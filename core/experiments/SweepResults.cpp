@@ -17,43 +17,10 @@ namespace fs = std::filesystem;
 namespace {
 
 void readEpisodesCsv(const fs::path& file, SweepRecord* r) {
-  std::ifstream in(file);
-  if (!in) throw DataError("cannot read " + file.string());
-  std::string line;
-  if (!std::getline(in, line)) throw DataError(file.string() + ": empty episodes file");
-  // Columns by name, so files with extra columns still read.
-  std::vector<std::string> header;
-  {
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) header.push_back(cell);
-  }
-  auto column = [&](const char* name) {
-    const auto it = std::find(header.begin(), header.end(), name);
-    if (it == header.end()) throw DataError(file.string() + ": no column " + name);
-    return static_cast<size_t>(it - header.begin());
-  };
-  const size_t cSteps = column("steps"), cReturn = column("return"),
-               cReached = column("reached_goal");
-  int lineNo = 1;
-  while (std::getline(in, line)) {
-    ++lineNo;
-    if (line.empty()) continue;
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) cells.push_back(cell);
-    try {
-      // A trailing empty cell (no optimality gap) is not split off by getline.
-      if (cells.size() <= std::max({cSteps, cReturn, cReached}))
-        throw std::invalid_argument("short line");
-      r->steps.push_back(std::stoi(cells[cSteps]));
-      r->returns.push_back(std::stod(cells[cReturn]));
-      r->reached.push_back(static_cast<char>(std::stoi(cells[cReached]) != 0));
-    } catch (const std::exception&) {
-      throw DataError(file.string() + ": line " + std::to_string(lineNo) +
-                      " is not a valid episode row");
-    }
+  for (const EpisodeStats& e : oceanrl::readEpisodesCsv(file)) {
+    r->steps.push_back(e.steps);
+    r->returns.push_back(e.ret);
+    r->reached.push_back(static_cast<char>(e.reachedGoal));
   }
 }
 

@@ -28,8 +28,7 @@ struct SweepRecord {
   int optimalSteps = -1;  // time-optimal steps for the run's mission; -1 unknown/unreachable
   // Greedy steps / optimal steps; 0 when the greedy path misses the goal or no plan exists.
   double optimalityGap() const {
-    return greedyReached && optimalSteps > 0 ? static_cast<double>(greedySteps) / optimalSteps
-                                             : 0.0;
+    return oceanrl::optimalityGap(greedySteps, greedyReached, optimalSteps);
   }
 };
 

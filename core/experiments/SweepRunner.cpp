@@ -13,7 +13,7 @@
 #include "experiments/JobArray.h"
 #include "io/ConfigJson.h"
 #include "io/RunFolder.h"
-#include "io/TrainingRun.h"
+#include "run/TrainingRun.h"
 #include "ocean/OceanReader.h"
 #include "sim/Environment.h"
 

@@ -6,7 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "rl/Trainer.h"
+#include "rl/Episode.h"
+#include "sim/Environment.h"
 
 namespace oceanrl {
 

@@ -38,17 +38,6 @@ constexpr const char* kActionMeanings =
 constexpr float kValueFill = 9.96921e36f;  // netCDF's default float fill
 constexpr signed char kActionFill = -1;
 
-// The state a raster cell stands for: at the node, at the start of the mission, heading for
-// the goal (heading and time only matter when they are tiled).
-AgentState rasterState(const Trainer& trainer, double x, double y) {
-  const MissionXY& m = trainer.environment().mission();
-  AgentState s;
-  s.x = x;
-  s.y = y;
-  s.heading = std::atan2(m.goal.y - y, m.goal.x - x);
-  return s;
-}
-
 std::string nowIso() {
   const auto now = std::chrono::system_clock::now().time_since_epoch();
   return isoUtc(static_cast<double>(std::chrono::duration_cast<std::chrono::seconds>(now).count()));
@@ -98,8 +87,7 @@ std::string historyWithoutFolders(std::string text, const std::string& fieldPath
 const char* dimensionName(size_t k, const RunSettings& s) {
   if (k == 0) return "x";
   if (k == 1) return "y";
-  const bool heading = s.learner.tileHeading || s.vehicle.headingMode == HeadingMode::Incremental;
-  if (k == 2 && heading) return "heading";
+  if (k == 2 && tiledStateOf(s).heading) return "heading";
   return "elapsed_time";
 }
 
@@ -321,23 +309,20 @@ void writePolicyFile(const fs::path& file, const Trainer& trainer, const std::st
     latVar.putVar(lat.data());
     actionVar.putVar(actionIndex.data());
     weightVar.putVar(weights.data());
-    std::vector<signed char> greedy(static_cast<size_t>(field.nx()) * field.ny(), kActionFill);
+    // The policy at the field's nodes, which the lon/lat coordinates above describe.
+    std::vector<double> xs(field.nx()), ys(field.ny());
+    for (int i = 0; i < field.nx(); ++i) xs[i] = field.x0() + i * field.dx();
+    for (int j = 0; j < field.ny(); ++j) ys[j] = field.y0() + j * field.dy();
+    const PolicyRaster raster = trainer.policy().raster(trainer.environment(), xs, ys);
+    std::vector<signed char> greedy(raster.action.size(), kActionFill);
     std::vector<float> value(greedy.size(), kValueFill);
     std::vector<float> heading(greedy.size(), kValueFill);
-    const Environment& env = trainer.environment();
-    for (int j = 0; j < field.ny(); ++j) {
-      for (int i = 0; i < field.nx(); ++i) {
-        if (!field.waterNode(j, i)) continue;
-        const AgentState st =
-            rasterState(trainer, field.x0() + i * field.dx(), field.y0() + j * field.dy());
-        const size_t k = static_cast<size_t>(j) * field.nx() + i;
-        const int a = trainer.greedyAction(st);
-        greedy[k] = static_cast<signed char>(a);
-        value[k] = static_cast<float>(trainer.stateValue(st));
-        // Goal-relative and incremental turns both start from the goal bearing here.
-        if (env.actionSpeed(a) > 0)
-          heading[k] = static_cast<float>(compassBearingDeg(st.heading + env.actionTurn(a)));
-      }
+    for (size_t k = 0; k < greedy.size(); ++k) {
+      if (raster.action[k] < 0) continue;
+      greedy[k] = raster.action[k];
+      value[k] = static_cast<float>(raster.value[k]);
+      if (raster.speed[k] > 0)
+        heading[k] = static_cast<float>(compassBearingDeg(raster.heading[k]));
     }
     greedyVar.putVar(greedy.data());
     valueVar.putVar(value.data());
@@ -568,66 +553,18 @@ void requireSameLayout(const PolicyData& policy, const TileCoder& coder,
   }
 }
 
+GreedyPolicy greedyPolicyOf(const PolicyData& policy, const RunSettings& settings,
+                            const LocalProjection& fieldProjection) {
+  GreedyPolicy greedy(policy.makeCoder(), tiledStateOf(settings), policy.weights);
+  greedy.setPlanes(LocalProjection(policy.projectionLon0, policy.projectionLat0), fieldProjection);
+  return greedy;
+}
+
 RolloutResult greedyRolloutOfPolicy(const PolicyData& policy,
-                                    std::shared_ptr<const FlowField> fieldPtr,
+                                    std::shared_ptr<const FlowField> field,
                                     const RunSettings& settings) {
-  const TileCoder coder = policy.makeCoder();
-  const bool tileHeading =
-      settings.learner.tileHeading || settings.vehicle.headingMode == HeadingMode::Incremental;
-  const bool tileTime = settings.learner.tileTime;
-  if (coder.numDimensions() != 2 + int(tileHeading) + int(tileTime))
-    throw SettingsError("the policy's tile coder has " + std::to_string(coder.numDimensions()) +
-                        " dimensions, which the heading mode and tiling settings do not give");
-  SarsaLambda learner(policy.numFeatures, policy.numActions, policy.tilings, 1.0, 1.0, 0.0);
-  learner.setWeights(policy.weights);
-
-  Environment env(fieldPtr, settings);
-  env.setTrackHeading(tileHeading);
-  const FlowField& field = env.field();
-  const LocalProjection trained(policy.projectionLon0, policy.projectionLat0);
-  const bool samePlane = field.projection().lon0() == policy.projectionLon0 &&
-                         field.projection().lat0() == policy.projectionLat0;
-  const int maxSteps = settings.environment.maxSteps;
-
-  auto featuresOf = [&](const AgentState& s, int* out) {
-    double v[TileCoder::kMaxDims] = {};
-    int k = 0;
-    if (samePlane) {
-      v[k++] = s.x;
-      v[k++] = s.y;
-    } else {
-      const Vec2 xy = trained.toXY(field.projection().toLonLat({s.x, s.y}));
-      v[k++] = xy.x;
-      v[k++] = xy.y;
-    }
-    if (tileHeading) v[k++] = s.heading;
-    if (tileTime) v[k++] = s.elapsed;
-    coder.activeFeatures(v, out);
-  };
-
-  env.reset();
-  RolloutResult r;
-  r.path.reserve(static_cast<size_t>(maxSteps) + 1);
-  r.path.push_back(pathPointOf(env, 0, -1));
-  int f[Trainer::kMaxTilings];
-  double q[SarsaLambda::kLanes];
-  while (r.steps < maxSteps) {
-    featuresOf(env.state(), f);
-    learner.actionValues(f, q);
-    int a = 0;  // first maximum, as Trainer::greedyRollout
-    for (int b = 1; b < kNumActions; ++b)
-      if (q[b] > q[a]) a = b;
-    const StepOutcome out = env.step(a);
-    ++r.steps;
-    r.ret += out.reward;
-    r.path.push_back(pathPointOf(env, r.steps, a));
-    if (out.terminal) {
-      r.reachedGoal = out.reachedGoal;
-      break;
-    }
-  }
-  r.travelTime = env.state().elapsed;
-  return r;
+  const GreedyPolicy greedy = greedyPolicyOf(policy, settings, field->projection());
+  return greedy.rollout(Environment(field, settings), settings.environment.maxSteps);
 }
 
 }  // namespace oceanrl

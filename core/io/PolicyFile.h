@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "rl/GreedyPolicy.h"
 #include "rl/Trainer.h"
 
 namespace oceanrl {
@@ -60,10 +61,16 @@ void requireSameLayout(const PolicyData& policy, const TileCoder& coder,
                        const LocalProjection& fieldProjection, int numActions,
                        const std::string& path);
 
+// A stored policy acting on a field with `settings` (the policy's own settings, possibly
+// with another data slice or file) whose plane is `fieldProjection`. Throws SettingsError
+// when the settings do not give the policy's tile dimensions.
+GreedyPolicy greedyPolicyOf(const PolicyData& policy, const RunSettings& settings,
+                            const LocalProjection& fieldProjection);
+
 // The greedy path of a stored policy on `field` with `settings` (the policy's own settings,
 // possibly with another data slice or file): no exploration, ties to the lowest action,
-// exactly as Trainer::greedyRollout. On a field with another local plane the positions are
-// mapped through lon/lat into the training plane before tile coding.
+// exactly as Trainer::greedyRollout (GreedyPolicy::rollout). On a field with another local plane
+// the positions are mapped through lon/lat into the training plane before tile coding.
 RolloutResult greedyRolloutOfPolicy(const PolicyData& policy,
                                     std::shared_ptr<const FlowField> field,
                                     const RunSettings& settings);

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -20,6 +21,7 @@
 #define OCEANRL_VERSION "0.1.0"
 #endif
 
+#include "Errors.h"
 #include "io/MissionExport.h"
 
 namespace oceanrl {
@@ -361,8 +363,8 @@ void writeEpisodesCsv(const fs::path& file, const std::vector<EpisodeStats>& epi
   for (const EpisodeStats& e : episodes) {
     const int n = std::snprintf(line, sizeof line, "%d,%d,%.10g,%d,%.6f,%.6f,", e.episode, e.steps,
                                 e.ret, e.reachedGoal ? 1 : 0, e.end.lon, e.end.lat);
-    if (e.reachedGoal && optimalSteps > 0)
-      std::snprintf(line + n, sizeof line - n, "%.4f", static_cast<double>(e.steps) / optimalSteps);
+    if (const double gap = optimalityGap(e.steps, e.reachedGoal, optimalSteps); gap > 0)
+      std::snprintf(line + n, sizeof line - n, "%.4f", gap);
     s += line;
     s += '\n';
   }
@@ -429,6 +431,66 @@ void recordFileInRunFolder(const fs::path& file) {
 
 void writeJson(const fs::path& file, const nlohmann::json& j) {
   writeTextFile(file, j.dump(2) + "\n");
+}
+
+namespace {
+
+std::vector<std::string> splitCsvLine(std::string line) {
+  while (!line.empty() && std::isspace(static_cast<unsigned char>(line.back()))) line.pop_back();
+  std::vector<std::string> cells;
+  size_t k = 0;
+  while (true) {
+    const size_t comma = line.find(',', k);
+    cells.push_back(line.substr(k, comma == std::string::npos ? std::string::npos : comma - k));
+    if (comma == std::string::npos) return cells;
+    k = comma + 1;
+  }
+}
+
+// The whole cell as a finite number.
+bool cellNumber(const std::vector<std::string>& cells, size_t column, double* out) {
+  if (column >= cells.size() || cells[column].empty()) return false;
+  const char* text = cells[column].c_str();
+  char* end = nullptr;
+  *out = std::strtod(text, &end);
+  return end == text + cells[column].size() && std::isfinite(*out);
+}
+
+}  // namespace
+
+std::vector<EpisodeStats> readEpisodesCsv(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) throw DataError("cannot read " + file.string());
+  std::string line;
+  if (!std::getline(in, line)) throw DataError(file.string() + ": empty episodes file");
+  const std::vector<std::string> header = splitCsvLine(line);
+  size_t column[6];
+  const char* names[6] = {"episode", "steps", "return", "reached_goal", "end_lon", "end_lat"};
+  for (int c = 0; c < 6; ++c) {
+    const auto it = std::find(header.begin(), header.end(), names[c]);
+    if (it == header.end()) throw DataError(file.string() + ": no column " + names[c]);
+    column[c] = static_cast<size_t>(it - header.begin());
+  }
+  std::vector<EpisodeStats> out;
+  for (int lineNo = 2; std::getline(in, line); ++lineNo) {
+    const std::vector<std::string> cells = splitCsvLine(line);
+    if (cells.size() == 1 && cells[0].empty()) continue;
+    double v[6];
+    bool ok = true;
+    for (int c = 0; c < 6 && ok; ++c) ok = cellNumber(cells, column[c], &v[c]);
+    if (!ok || v[0] != std::floor(v[0]) || v[1] != std::floor(v[1]) || std::fabs(v[0]) > 2e9 ||
+        std::fabs(v[1]) > 2e9)
+      throw DataError(file.string() + ": line " + std::to_string(lineNo) +
+                      " is not a valid episode row");
+    EpisodeStats e;
+    e.episode = static_cast<int>(v[0]);
+    e.steps = static_cast<int>(v[1]);
+    e.ret = v[2];
+    e.reachedGoal = v[3] != 0.0;
+    e.end = {v[4], v[5]};
+    out.push_back(e);
+  }
+  return out;
 }
 
 }  // namespace oceanrl

@@ -8,7 +8,8 @@
 #include <vector>
 
 #include "io/AtomicFile.h"
-#include "rl/Trainer.h"
+#include "rl/Episode.h"
+#include "sim/Environment.h"
 
 namespace oceanrl {
 
@@ -86,6 +87,11 @@ class OutputFolder {
 // episodes that reach the goal; empty otherwise or when optimalSteps <= 0).
 void writeEpisodesCsv(const std::filesystem::path& file, const std::vector<EpisodeStats>& episodes,
                       int optimalSteps = -1);
+// The one reader of episodes.csv (the app, `render` and the studies' tables): columns found by
+// their header names (episode, steps, return, reached_goal, end_lon, end_lat; others are
+// ignored), blank lines skipped. endXY is left at 0. Throws DataError naming the file, and the
+// line of a malformed row.
+std::vector<EpisodeStats> readEpisodesCsv(const std::filesystem::path& file);
 // step,time_s,lon,lat,x_m,y_m,heading_deg,speed_mps,action; heading_deg is the compass
 // bearing (degrees clockwise from north) of the heading steered into the point.
 void writePathCsv(const std::filesystem::path& file, const std::vector<PathPoint>& path);

@@ -30,12 +30,32 @@ bool isBareFileName(const std::string& path);
 // True for a bare file name and for "data/NAME": the names rule 3 may look up as bundled.
 bool mayBeBundled(const std::string& path);
 
-// The bundled data folders in search order for an executable in `executableDir` (empty if
-// unknown): beside it, the install's share/oceanrl, up to four folders above it (a build
-// tree), then `sourceDir` (the source tree, empty if none) and the current directory; each
-// with "/data" appended.
+// The folders oceanrl ships its files in, in search order, for an executable in
+// `executableDir` (empty if unknown): beside it, the install's share/oceanrl, up to four
+// folders above it (a build tree), then `installDir` (the configured install folder) and
+// `sourceDir` (the source tree), each left out when empty, and the current directory.
+std::vector<std::string> installDirectories(const std::string& executableDir,
+                                            const std::string& sourceDir,
+                                            const std::string& installDir = {});
+// The same folders with "/data" appended: where the bundled data files are.
 std::vector<std::string> bundledDataDirectories(const std::string& executableDir,
-                                                const std::string& sourceDir);
+                                                const std::string& sourceDir,
+                                                const std::string& installDir = {});
+
+// The one resolver of bundled files for this program (the command line and the app): the
+// folders above for the running executable (/proc/self/exe), the install folder and the
+// source tree this library was built with.
+std::vector<std::string> bundledDataDirectories();
+// Where bundled studies are: each install directory's resources/sweeps and sweeps.
+std::vector<std::string> presetDirectories();
+// The first bundled data file named `fileName` (canonical path), "" if there is none.
+std::string findBundledDataFile(const std::string& fileName);
+// resolveDataFile over bundledDataDirectories().
+DataFileChoice resolveDataFile(const std::string& path, const std::string& baseDir);
+// The bundled study files (*.json in presetDirectories(), by name; the first of each name).
+std::vector<std::string> bundledPresets();
+// The bundled study NAME.json or paper_NAME.json, "" if there is none.
+std::string findPreset(const std::string& name);
 
 // "'NAME.nc' is not in the current folder; using the bundled data file /.../NAME.nc".
 // Threading: all functions here are safe from any thread.

@@ -9,16 +9,10 @@
 #include <utility>
 #include <vector>
 
+#include "Errors.h"
 #include "ocean/FlowField.h"
 
 namespace oceanrl {
-
-// A data file that cannot serve, with one message naming the file, the variable and what
-// was expected. Every reader failure surfaces as this type (never a netCDF exception).
-class DataError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 // What a file holds, as the reader understood it (printed by `oceanrl info`).
 struct DatasetInfo {

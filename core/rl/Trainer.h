@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "ocean/FlowField.h"
+#include "rl/Episode.h"
+#include "rl/GreedyPolicy.h"
 #include "rl/Rng.h"
 #include "rl/SarsaLambda.h"
 #include "rl/TileCoder.h"
@@ -15,34 +17,6 @@
 #include "sim/Settings.h"
 
 namespace oceanrl {
-
-struct EpisodeStats {
-  int episode = 0;  // 1-based
-  int steps = 0;
-  double ret = 0.0;  // undiscounted sum of rewards
-  bool reachedGoal = false;
-  Vec2 endXY;
-  LonLat end;
-};
-
-// One point of a path: the state after `step` steps.
-struct PathPoint {
-  int step = 0;
-  double elapsed = 0.0;  // seconds since the start of the mission
-  double x = 0.0, y = 0.0;
-  LonLat position;
-  double heading = 0.0;            // radians, counter-clockwise from east
-  int action = -1;                 // the action that led here (-1 at the start)
-  double speedThroughWater = 0.0;  // m/s commanded by that action
-};
-
-struct RolloutResult {
-  std::vector<PathPoint> path;
-  int steps = 0;
-  double ret = 0.0;
-  bool reachedGoal = false;
-  double travelTime = 0.0;  // seconds
-};
 
 // Runs SARSA(lambda) episodes on one Environment: the training loop of the program, shared
 // by the command line, the app's worker thread and the sweeps.
@@ -56,9 +30,11 @@ class Trainer {
 
   const RunSettings& settings() const { return settings_; }
   const Environment& environment() const { return env_; }
-  const TileCoder& tileCoder() const { return coder_; }
-  const SarsaLambda& learner() const { return learner_; }
-  SarsaLambda& learner() { return learner_; }
+  const TileCoder& tileCoder() const { return policy_.tileCoder(); }
+  const SarsaLambda& learner() const { return policy_.learner(); }
+  SarsaLambda& learner() { return policy_.learner(); }
+  // The policy being learned: its greedy actions, rollouts and rasters.
+  const GreedyPolicy& policy() const { return policy_; }
   int episodesDone() const { return episodes_; }
   std::int64_t totalSteps() const { return totalSteps_; }
   // Exploration rate of the last episode run (annealed if the settings ask for it).
@@ -73,24 +49,16 @@ class Trainer {
            const std::atomic<bool>* cancel = nullptr);
 
   // The greedy policy from the start: no exploration, no learning, ties go to the lowest
-  // action index so the path is a pure function of the weights.
+  // action index so the path is a pure function of the weights (GreedyPolicy::rollout).
   RolloutResult greedyRollout() const;
 
   // Policy overlays at a state (heading and elapsed time matter only if they are tiled).
-  int greedyAction(const AgentState& s) const;
-  double stateValue(const AgentState& s) const;  // max over actions
+  int greedyAction(const AgentState& s) const { return policy_.greedyAction(s); }
+  double stateValue(const AgentState& s) const { return policy_.stateValue(s); }  // max
 
-  void features(const AgentState& s, int* out) const {
-    double v[TileCoder::kMaxDims];
-    int k = 0;
-    v[k++] = s.x;
-    v[k++] = s.y;
-    if (tileHeading_) v[k++] = s.heading;
-    if (tileTime_) v[k++] = s.elapsed;
-    coder_.activeFeatures(v, out);
-  }
+  void features(const AgentState& s, int* out) const { policy_.features(s, out); }
 
-  static constexpr int kMaxTilings = 64;
+  static constexpr int kMaxTilings = GreedyPolicy::kMaxTilings;
 
  private:
   int chooseAction(const double* q) {
@@ -106,30 +74,18 @@ class Trainer {
     }
     return best;
   }
-  static int argmaxFirst(const double* q) {
-    int best = 0;
-    for (int a = 1; a < kNumActions; ++a)
-      if (q[a] > q[best]) best = a;
-    return best;
-  }
   // Epsilon and alpha of the coming episode (LearnerSettings annealing).
   void applySchedule();
 
   RunSettings settings_;
   Environment env_;
-  TileCoder coder_;
-  SarsaLambda learner_;
+  GreedyPolicy policy_;
   Rng rng_;
   double epsilon_;
   int maxSteps_;
-  bool tileHeading_ = false;
-  bool tileTime_ = false;
   int episodes_ = 0;
   std::int64_t totalSteps_ = 0;
 };
-
-// The state of `env` after `step` steps, reached by `action` (-1 at the start), as a path point.
-PathPoint pathPointOf(const Environment& env, int step, int action);
 
 // The tile coder a run uses: (x, y) over the field's region, plus heading (incremental
 // heading mode or tileHeading) and elapsed time (tileTime) when asked for.

@@ -8,17 +8,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "Errors.h"
 #include "ocean/FlowField.h"
 #include "sim/Settings.h"
 
 namespace oceanrl {
-
-// A mission or vehicle setting that cannot work (start on land, goal outside the region,
-// ...). The message names the setting and what was expected.
-class SettingsError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 // Mission in the field's metric plane.
 struct MissionXY {

@@ -19,7 +19,7 @@
 #include "io/AtomicFile.h"
 #include "io/PolicyFile.h"
 #include "io/RunFolder.h"
-#include "io/TrainingRun.h"
+#include "run/TrainingRun.h"
 #include "ocean/OceanReader.h"
 #include "sim/Environment.h"
 

@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numeric>
 
 #include "SyntheticFields.h"
+#include "rl/GreedyPolicy.h"
 #include "rl/Rng.h"
 #include "rl/SarsaLambda.h"
 #include "rl/Trainer.h"
@@ -146,6 +148,142 @@ RunSettings corridorSettings(const FlowField& f) {
   s.learner.initialValue = 100.0;
   s.environment.maxSteps = 300;
   return s;
+}
+
+// A field with a current across it and an island, so the greedy policy turns, heading is
+// tiled (incremental mode) and some raster points are land.
+std::shared_ptr<FlowField> crossCurrentWithIsland() {
+  return makeField(
+      31, 21, 200.0, 1,
+      [](double, double y, int) {
+        return Vec2{0.0, 0.3 + y * 1e-4};
+      },
+      [](double x, double y) { return std::hypot(x - 200.0, y - 600.0) < 500.0; });
+}
+
+RunSettings crossCurrentSettings(const FlowField& f) {
+  RunSettings s;
+  s.mission.start = f.projection().toLonLat({-2400, -1000});
+  s.mission.goal = f.projection().toLonLat({2400, 1000});
+  s.mission.goalRadiusMetres = 400.0;
+  s.vehicle.headingMode = HeadingMode::Incremental;
+  s.learner.episodes = 40;
+  s.learner.seed = 3;
+  s.environment.maxSteps = 120;
+  return s;
+}
+
+// The greedy rule written out on the tile coder and the learner, independently of
+// GreedyPolicy: (x, y, heading) tiles, first maximum, the heading tracked.
+RolloutResult greedyByHand(const Trainer& t) {
+  Environment env = t.environment();
+  env.setTrackHeading(true);
+  env.reset();
+  RolloutResult r;
+  r.path.push_back(pathPointOf(env, 0, -1));
+  while (r.steps < t.settings().environment.maxSteps) {
+    const double v[3] = {env.state().x, env.state().y, env.state().heading};
+    int f[GreedyPolicy::kMaxTilings];
+    double q[SarsaLambda::kLanes];
+    t.tileCoder().activeFeatures(v, f);
+    t.learner().actionValues(f, q);
+    int a = 0;
+    for (int b = 1; b < kNumActions; ++b)
+      if (q[b] > q[a]) a = b;
+    const StepOutcome out = env.step(a);
+    ++r.steps;
+    r.ret += out.reward;
+    r.path.push_back(pathPointOf(env, r.steps, a));
+    if (out.terminal) {
+      r.reachedGoal = out.reachedGoal;
+      break;
+    }
+  }
+  r.travelTime = env.state().elapsed;
+  return r;
+}
+
+TEST(GreedyPolicy, TheHeadingIsTiledWhenAskedForAndAlwaysInIncrementalMode) {
+  RunSettings s;
+  EXPECT_FALSE(tiledStateOf(s).heading);
+  EXPECT_EQ(tiledStateOf(s).dimensions(), 2);
+  s.learner.tileHeading = true;
+  EXPECT_TRUE(tiledStateOf(s).heading);
+  s.learner.tileHeading = false;
+  s.vehicle.headingMode = HeadingMode::Incremental;
+  s.learner.tileTime = true;
+  EXPECT_TRUE(tiledStateOf(s).heading);
+  EXPECT_TRUE(tiledStateOf(s).time);
+  EXPECT_EQ(tiledStateOf(s).dimensions(), 4);
+}
+
+TEST(GreedyPolicy, RolloutFromStoredWeightsIsTheTrainersGreedyPathStepForStep) {
+  auto f = crossCurrentWithIsland();
+  Trainer t(f, crossCurrentSettings(*f));
+  t.run();
+  const RolloutResult trainer = t.greedyRollout();
+  const RolloutResult byHand = greedyByHand(t);
+  const GreedyPolicy stored(t.tileCoder(), tiledStateOf(t.settings()), t.learner().weights());
+  const RolloutResult replayed = stored.rollout(Environment(f, t.settings()), 120);
+  ASSERT_GT(trainer.steps, 1);
+  for (const RolloutResult* r : {&byHand, &replayed}) {
+    ASSERT_EQ(r->path.size(), trainer.path.size());
+    EXPECT_EQ(r->steps, trainer.steps);
+    EXPECT_EQ(r->reachedGoal, trainer.reachedGoal);
+    EXPECT_EQ(r->ret, trainer.ret);
+    EXPECT_EQ(r->travelTime, trainer.travelTime);
+    for (size_t k = 0; k < trainer.path.size(); ++k) {
+      ASSERT_EQ(r->path[k].action, trainer.path[k].action) << "step " << k;
+      ASSERT_EQ(r->path[k].x, trainer.path[k].x) << "step " << k;
+      ASSERT_EQ(r->path[k].y, trainer.path[k].y) << "step " << k;
+      ASSERT_EQ(r->path[k].heading, trainer.path[k].heading) << "step " << k;
+    }
+  }
+  // Weights for another number of tile dimensions are refused by name.
+  EXPECT_THROW(GreedyPolicy(t.tileCoder(), TiledState{}, t.learner().weights()), SettingsError);
+}
+
+TEST(GreedyPolicy, RasterIsTheGreedyActionAndValueAtEachWaterPointFacingTheGoal) {
+  auto f = crossCurrentWithIsland();
+  Trainer t(f, crossCurrentSettings(*f));
+  t.run();
+  const Environment& env = t.environment();
+  std::vector<double> xs, ys;
+  for (int i = 0; i < 13; ++i) xs.push_back(-2900 + 480.0 * i);
+  for (int j = 0; j < 9; ++j) ys.push_back(-1900 + 470.0 * j);
+  const PolicyRaster r = t.policy().raster(env, xs, ys);
+  ASSERT_EQ(r.nx, 13);
+  ASSERT_EQ(r.ny, 9);
+  ASSERT_EQ(r.action.size(), 13u * 9u);
+  const GreedyPolicy stored(t.tileCoder(), tiledStateOf(t.settings()), t.learner().weights());
+  const PolicyRaster again = stored.raster(env, xs, ys);
+  int land = 0, turning = 0;
+  for (int j = 0; j < 9; ++j) {
+    for (int i = 0; i < 13; ++i) {
+      const size_t k = static_cast<size_t>(j) * 13 + i;
+      EXPECT_EQ(again.action[k], r.action[k]);
+      if (!f->isWater(xs[i], ys[j])) {
+        ++land;
+        EXPECT_EQ(r.action[k], -1);
+        EXPECT_TRUE(std::isnan(r.value[k]));
+        EXPECT_EQ(r.speed[k], 0.0);
+        continue;
+      }
+      AgentState s;
+      s.x = xs[i];
+      s.y = ys[j];
+      s.heading = std::atan2(env.mission().goal.y - s.y, env.mission().goal.x - s.x);
+      const int a = t.greedyAction(s);
+      EXPECT_EQ(r.action[k], a) << i << "," << j;
+      EXPECT_EQ(r.value[k], t.stateValue(s)) << i << "," << j;
+      EXPECT_EQ(again.value[k], r.value[k]);
+      EXPECT_EQ(r.heading[k], s.heading + env.actionTurn(a));
+      EXPECT_EQ(r.speed[k], env.actionSpeed(a));
+      turning += env.actionTurn(a) != 0.0;
+    }
+  }
+  EXPECT_GT(land, 0) << "the island is in the raster";
+  EXPECT_GT(turning, 0) << "the policy turns somewhere, so heading is tested";
 }
 
 TEST(Trainer, CorridorConvergesToTheOptimalStepCount) {

@@ -52,6 +52,15 @@ void expectSamePath(const RolloutResult& a, const RolloutResult& b) {
   }
 }
 
+TEST(OptimalityGap, GreedyStepsOverOptimalStepsAndZeroWhenNotApplicable) {
+  EXPECT_EQ(optimalityGap(100, true, 100), 1.0);
+  EXPECT_EQ(optimalityGap(150, true, 100), 1.5);
+  EXPECT_EQ(optimalityGap(7, true, 6), 7.0 / 6.0);
+  EXPECT_EQ(optimalityGap(150, false, 100), 0.0) << "the path misses the goal";
+  EXPECT_EQ(optimalityGap(150, true, 0), 0.0) << "no plan";
+  EXPECT_EQ(optimalityGap(150, true, -1), 0.0) << "the planner cannot reach the goal";
+}
+
 TEST(Sha256, KnownDigests) {
   EXPECT_EQ(sha256Hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
   EXPECT_EQ(sha256Hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");

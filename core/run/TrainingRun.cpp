@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "io/TrainingRun.h"
+#include "run/TrainingRun.h"
 
 #include <algorithm>
 #include <chrono>
@@ -43,8 +43,7 @@ int TrainingRun::optimalSteps() const {
 }
 
 double TrainingRun::optimalityGap() const {
-  const int best = optimalSteps();
-  return greedy_.reachedGoal && best > 0 ? static_cast<double>(greedy_.steps) / best : 0.0;
+  return oceanrl::optimalityGap(greedy_.steps, greedy_.reachedGoal, optimalSteps());
 }
 
 double TrainingRun::stepsPerSecond() const {
