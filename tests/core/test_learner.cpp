@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 
@@ -173,34 +174,25 @@ RunSettings crossCurrentSettings(const FlowField& f) {
   return s;
 }
 
-// The greedy rule written out on the tile coder and the learner, independently of
-// GreedyPolicy: (x, y, heading) tiles, first maximum, the heading tracked.
-RolloutResult greedyByHand(const Trainer& t) {
+// Checks `path` step by step against the greedy rule written out on the tile coder and the
+// learner, independently of GreedyPolicy: at every state the action taken is the first
+// largest q over the (x, y, heading) tiles, and stepping it gives the next point.
+void expectGreedyByHand(const Trainer& t, const std::vector<PathPoint>& path) {
   Environment env = t.environment();
   env.setTrackHeading(true);
   env.reset();
-  RolloutResult r;
-  r.path.push_back(pathPointOf(env, 0, -1));
-  while (r.steps < t.settings().environment.maxSteps) {
-    const double v[3] = {env.state().x, env.state().y, env.state().heading};
+  for (size_t k = 1; k < path.size(); ++k) {
+    const double state[3] = {env.state().x, env.state().y, env.state().heading};
     int f[GreedyPolicy::kMaxTilings];
     double q[SarsaLambda::kLanes];
-    t.tileCoder().activeFeatures(v, f);
+    t.tileCoder().activeFeatures(state, f);
     t.learner().actionValues(f, q);
-    int a = 0;
-    for (int b = 1; b < kNumActions; ++b)
-      if (q[b] > q[a]) a = b;
-    const StepOutcome out = env.step(a);
-    ++r.steps;
-    r.ret += out.reward;
-    r.path.push_back(pathPointOf(env, r.steps, a));
-    if (out.terminal) {
-      r.reachedGoal = out.reachedGoal;
-      break;
-    }
+    const int best = static_cast<int>(std::max_element(q, q + kNumActions) - q);
+    ASSERT_EQ(path[k].action, best) << "step " << k;
+    env.step(best);
+    ASSERT_EQ(path[k].x, env.state().x) << "step " << k;
+    ASSERT_EQ(path[k].y, env.state().y) << "step " << k;
   }
-  r.travelTime = env.state().elapsed;
-  return r;
 }
 
 TEST(GreedyPolicy, TheHeadingIsTiledWhenAskedForAndAlwaysInIncrementalMode) {
@@ -222,22 +214,20 @@ TEST(GreedyPolicy, RolloutFromStoredWeightsIsTheTrainersGreedyPathStepForStep) {
   Trainer t(f, crossCurrentSettings(*f));
   t.run();
   const RolloutResult trainer = t.greedyRollout();
-  const RolloutResult byHand = greedyByHand(t);
+  expectGreedyByHand(t, trainer.path);
   const GreedyPolicy stored(t.tileCoder(), tiledStateOf(t.settings()), t.learner().weights());
   const RolloutResult replayed = stored.rollout(Environment(f, t.settings()), 120);
   ASSERT_GT(trainer.steps, 1);
-  for (const RolloutResult* r : {&byHand, &replayed}) {
-    ASSERT_EQ(r->path.size(), trainer.path.size());
-    EXPECT_EQ(r->steps, trainer.steps);
-    EXPECT_EQ(r->reachedGoal, trainer.reachedGoal);
-    EXPECT_EQ(r->ret, trainer.ret);
-    EXPECT_EQ(r->travelTime, trainer.travelTime);
-    for (size_t k = 0; k < trainer.path.size(); ++k) {
-      ASSERT_EQ(r->path[k].action, trainer.path[k].action) << "step " << k;
-      ASSERT_EQ(r->path[k].x, trainer.path[k].x) << "step " << k;
-      ASSERT_EQ(r->path[k].y, trainer.path[k].y) << "step " << k;
-      ASSERT_EQ(r->path[k].heading, trainer.path[k].heading) << "step " << k;
-    }
+  ASSERT_EQ(replayed.path.size(), trainer.path.size());
+  EXPECT_EQ(replayed.steps, trainer.steps);
+  EXPECT_EQ(replayed.reachedGoal, trainer.reachedGoal);
+  EXPECT_EQ(replayed.ret, trainer.ret);
+  EXPECT_EQ(replayed.travelTime, trainer.travelTime);
+  for (size_t k = 0; k < trainer.path.size(); ++k) {
+    ASSERT_EQ(replayed.path[k].action, trainer.path[k].action) << "step " << k;
+    ASSERT_EQ(replayed.path[k].x, trainer.path[k].x) << "step " << k;
+    ASSERT_EQ(replayed.path[k].y, trainer.path[k].y) << "step " << k;
+    ASSERT_EQ(replayed.path[k].heading, trainer.path[k].heading) << "step " << k;
   }
   // Weights for another number of tile dimensions are refused by name.
   EXPECT_THROW(GreedyPolicy(t.tileCoder(), TiledState{}, t.learner().weights()), SettingsError);

@@ -10,6 +10,7 @@
 #include "io/MissionExport.h"
 #include "io/RunFolder.h"
 #include "ocean/OceanReader.h"
+#include "rl/Trainer.h"
 #include "sim/Environment.h"
 
 namespace oceanrl {

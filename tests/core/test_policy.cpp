@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "CoreTestSupport.h"
 #include "io/PolicyFile.h"
 #include "io/Sha256.h"
 #include "ocean/OceanReader.h"
@@ -14,8 +15,7 @@ namespace oceanrl {
 namespace {
 namespace fs = std::filesystem;
 
-const std::string kScb =
-    std::string(OCEANRL_SOURCE_DIR) + "/data/caroms_scb_san_pedro_bay_surface_20220101.nc";
+const std::string& kScb = testing::kScbPath;
 
 fs::path tempDir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() /
@@ -25,18 +25,9 @@ fs::path tempDir(const std::string& name) {
   return d;
 }
 
-std::shared_ptr<const FlowField> scbField() {
-  static const auto field = std::make_shared<const FlowField>(loadFlowField(kScb, SliceRequest{}));
-  return field;
-}
+std::shared_ptr<const FlowField> scbField() { return testing::scbSurface(); }
 
-RunSettings smallRun() {
-  RunSettings s;
-  s.data.path = kScb;
-  s.learner.episodes = 60;
-  s.environment.maxSteps = 400;
-  return s;
-}
+RunSettings smallRun() { return testing::shortRun(60, 400); }
 
 void expectSamePath(const RolloutResult& a, const RolloutResult& b) {
   ASSERT_EQ(a.path.size(), b.path.size());

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <string>
 
+#include "CoreTestSupport.h"
 #include "io/RunFolder.h"
 #include "ocean/DataFiles.h"
 
@@ -14,16 +15,10 @@ namespace oceanrl {
 namespace {
 namespace fs = std::filesystem;
 
-fs::path tempDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() /
-                     ("oceanrl_test_run_files_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+using testing::Scratch;
 
 TEST(EpisodesCsv, ReadsBackWhatTheRunWrote) {
-  const fs::path dir = tempDir("roundtrip");
+  const Scratch dir("run_files_roundtrip");
   std::vector<EpisodeStats> written;
   for (int k = 1; k <= 5; ++k) {
     EpisodeStats e;
@@ -45,11 +40,10 @@ TEST(EpisodesCsv, ReadsBackWhatTheRunWrote) {
     EXPECT_NEAR(read[k].end.lon, written[k].end.lon, 1e-6);
     EXPECT_NEAR(read[k].end.lat, written[k].end.lat, 1e-6);
   }
-  fs::remove_all(dir);
 }
 
 TEST(EpisodesCsv, ColumnsByNameAndBadRowsNamedByLine) {
-  const fs::path dir = tempDir("columns");
+  const Scratch dir("run_files_columns");
   std::ofstream(dir / "reordered.csv")
       << "end_lat,end_lon,extra,reached_goal,return,steps,episode\n"
       << "33.5,-118.2,x,1,-3.5,35,1\r\n"
@@ -80,7 +74,6 @@ TEST(EpisodesCsv, ColumnsByNameAndBadRowsNamedByLine) {
         << err.what();
   }
   EXPECT_THROW(readEpisodesCsv(dir / "missing.csv"), DataError);
-  fs::remove_all(dir);
 }
 
 TEST(BundledFiles, TheInstallFolderComesBeforeTheSourceTree) {
