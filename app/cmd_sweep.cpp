@@ -14,6 +14,7 @@
 #include "experiments/JobArray.h"
 #include "experiments/SweepRunner.h"
 #include "io/ConfigJson.h"
+#include "ocean/DataFiles.h"
 
 namespace oceanrl::cli {
 namespace fs = std::filesystem;
