@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "SamePath.h"
 #include "SyntheticFields.h"
 #include "rl/GreedyPolicy.h"
 #include "rl/Rng.h"
@@ -218,17 +219,7 @@ TEST(GreedyPolicy, RolloutFromStoredWeightsIsTheTrainersGreedyPathStepForStep) {
   const GreedyPolicy stored(t.tileCoder(), tiledStateOf(t.settings()), t.learner().weights());
   const RolloutResult replayed = stored.rollout(Environment(f, t.settings()), 120);
   ASSERT_GT(trainer.steps, 1);
-  ASSERT_EQ(replayed.path.size(), trainer.path.size());
-  EXPECT_EQ(replayed.steps, trainer.steps);
-  EXPECT_EQ(replayed.reachedGoal, trainer.reachedGoal);
-  EXPECT_EQ(replayed.ret, trainer.ret);
-  EXPECT_EQ(replayed.travelTime, trainer.travelTime);
-  for (size_t k = 0; k < trainer.path.size(); ++k) {
-    ASSERT_EQ(replayed.path[k].action, trainer.path[k].action) << "step " << k;
-    ASSERT_EQ(replayed.path[k].x, trainer.path[k].x) << "step " << k;
-    ASSERT_EQ(replayed.path[k].y, trainer.path[k].y) << "step " << k;
-    ASSERT_EQ(replayed.path[k].heading, trainer.path[k].heading) << "step " << k;
-  }
+  testing::expectSamePath(replayed, trainer);
   // Weights for another number of tile dimensions are refused by name.
   EXPECT_THROW(GreedyPolicy(t.tileCoder(), TiledState{}, t.learner().weights()), SettingsError);
 }

@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "CoreTestSupport.h"
+#include "SamePath.h"
 #include "io/PolicyFile.h"
 #include "io/Sha256.h"
 #include "ocean/OceanReader.h"
@@ -29,19 +30,7 @@ std::shared_ptr<const FlowField> scbField() { return testing::scbSurface(); }
 
 RunSettings smallRun() { return testing::shortRun(60, 400); }
 
-void expectSamePath(const RolloutResult& a, const RolloutResult& b) {
-  ASSERT_EQ(a.path.size(), b.path.size());
-  EXPECT_EQ(a.steps, b.steps);
-  EXPECT_EQ(a.reachedGoal, b.reachedGoal);
-  EXPECT_EQ(a.ret, b.ret);
-  EXPECT_EQ(a.travelTime, b.travelTime);
-  for (size_t k = 0; k < a.path.size(); ++k) {
-    ASSERT_EQ(a.path[k].x, b.path[k].x) << "step " << k;
-    ASSERT_EQ(a.path[k].y, b.path[k].y) << "step " << k;
-    ASSERT_EQ(a.path[k].action, b.path[k].action) << "step " << k;
-    ASSERT_EQ(a.path[k].heading, b.path[k].heading) << "step " << k;
-  }
-}
+using testing::expectSamePath;
 
 TEST(OptimalityGap, GreedyStepsOverOptimalStepsAndZeroWhenNotApplicable) {
   EXPECT_EQ(optimalityGap(100, true, 100), 1.0);
