@@ -12,10 +12,10 @@
 #include "io/ConfigJson.h"
 #include "io/PolicyFile.h"
 #include "io/RunFolder.h"
-#include "run/TrainingRun.h"
 #include "ocean/CfTime.h"
 #include "ocean/OceanReader.h"
 #include "rl/Trainer.h"
+#include "run/TrainingRun.h"
 
 namespace oceanrl::cli {
 namespace {

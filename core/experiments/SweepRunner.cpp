@@ -13,8 +13,8 @@
 #include "experiments/JobArray.h"
 #include "io/ConfigJson.h"
 #include "io/RunFolder.h"
-#include "run/TrainingRun.h"
 #include "ocean/OceanReader.h"
+#include "run/TrainingRun.h"
 #include "sim/Environment.h"
 
 #ifndef OCEANRL_VERSION

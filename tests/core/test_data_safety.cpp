@@ -19,8 +19,8 @@
 #include "io/AtomicFile.h"
 #include "io/PolicyFile.h"
 #include "io/RunFolder.h"
-#include "run/TrainingRun.h"
 #include "ocean/OceanReader.h"
+#include "run/TrainingRun.h"
 #include "sim/Environment.h"
 
 namespace oceanrl {
