@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include "CoreTestSupport.h"
+#include "SamePath.h"
 #include "io/PolicyFile.h"
 #include "io/Sha256.h"
 #include "ocean/OceanReader.h"
@@ -14,8 +16,7 @@ namespace oceanrl {
 namespace {
 namespace fs = std::filesystem;
 
-const std::string kScb =
-    std::string(OCEANRL_SOURCE_DIR) + "/data/caroms_scb_san_pedro_bay_surface_20220101.nc";
+const std::string& kScb = testing::kScbPath;
 
 fs::path tempDir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() /
@@ -25,31 +26,19 @@ fs::path tempDir(const std::string& name) {
   return d;
 }
 
-std::shared_ptr<const FlowField> scbField() {
-  static const auto field = std::make_shared<const FlowField>(loadFlowField(kScb, SliceRequest{}));
-  return field;
-}
+std::shared_ptr<const FlowField> scbField() { return testing::scbSurface(); }
 
-RunSettings smallRun() {
-  RunSettings s;
-  s.data.path = kScb;
-  s.learner.episodes = 60;
-  s.environment.maxSteps = 400;
-  return s;
-}
+RunSettings smallRun() { return testing::shortRun(60, 400); }
 
-void expectSamePath(const RolloutResult& a, const RolloutResult& b) {
-  ASSERT_EQ(a.path.size(), b.path.size());
-  EXPECT_EQ(a.steps, b.steps);
-  EXPECT_EQ(a.reachedGoal, b.reachedGoal);
-  EXPECT_EQ(a.ret, b.ret);
-  EXPECT_EQ(a.travelTime, b.travelTime);
-  for (size_t k = 0; k < a.path.size(); ++k) {
-    ASSERT_EQ(a.path[k].x, b.path[k].x) << "step " << k;
-    ASSERT_EQ(a.path[k].y, b.path[k].y) << "step " << k;
-    ASSERT_EQ(a.path[k].action, b.path[k].action) << "step " << k;
-    ASSERT_EQ(a.path[k].heading, b.path[k].heading) << "step " << k;
-  }
+using testing::expectSamePath;
+
+TEST(OptimalityGap, GreedyStepsOverOptimalStepsAndZeroWhenNotApplicable) {
+  EXPECT_EQ(optimalityGap(100, true, 100), 1.0);
+  EXPECT_EQ(optimalityGap(150, true, 100), 1.5);
+  EXPECT_EQ(optimalityGap(7, true, 6), 7.0 / 6.0);
+  EXPECT_EQ(optimalityGap(150, false, 100), 0.0) << "the path misses the goal";
+  EXPECT_EQ(optimalityGap(150, true, 0), 0.0) << "no plan";
+  EXPECT_EQ(optimalityGap(150, true, -1), 0.0) << "the planner cannot reach the goal";
 }
 
 TEST(Sha256, KnownDigests) {
