@@ -4,6 +4,11 @@
 #include <cstdio>
 #include <string>
 
+namespace oceanrl {
+class Study;
+struct StudyOptions;
+}  // namespace oceanrl
+
 namespace oceanrl::cli {
 
 // Entry: `oceanrl` alone opens the desktop app; `oceanrl COMMAND ...` runs headless.
@@ -27,5 +32,9 @@ int runMerge(int argc, char** argv);
 // `merge` as the last step of `sweep` (app/cmd_merge.cpp): tables and plots of a study
 // folder. Returns the exit code; throws SettingsError/DataError like the commands do.
 int mergeSweepFolder(const std::string& dir, bool partial, bool plots, int smoothing, bool quiet);
+// The command line's study options (the figure drawn by app/Pictures.h) and the end of a
+// study as `merge` reports it (core/experiments/Study.h).
+StudyOptions studyOptions(bool plots, int smoothing = 50);
+int finishStudy(Study& study, bool partial, bool plots, bool quiet);
 
 }  // namespace oceanrl::cli

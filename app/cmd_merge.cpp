@@ -7,9 +7,7 @@
 #include "Commands.h"
 #include "CommonOptions.h"
 #include "Pictures.h"
-#include "experiments/SweepResults.h"
-#include "io/ConfigJson.h"
-#include "io/RunFolder.h"
+#include "experiments/Study.h"
 
 namespace oceanrl::cli {
 namespace fs = std::filesystem;
@@ -29,49 +27,42 @@ const char* kHelp =
 
 }  // namespace
 
+StudyOptions studyOptions(bool plots, int smoothing) {
+  StudyOptions options;
+  if (plots)
+    options.drawFigure = [smoothing](const std::vector<SweepCurve>& curves, const std::string& base,
+                                     const std::string& title) {
+      std::string error;
+      if (!writeSweepPictures(curves, base, title, &error, smoothing))
+        throw SettingsError("plots: " + error);
+    };
+  return options;
+}
+
 int mergeSweepFolder(const std::string& dirText, bool partial, bool plots, int smoothing,
                      bool quiet) {
-  const fs::path dir(dirText);
-  const fs::path configFile = dir / "sweep.json";
-  std::error_code ec;
-  if (!fs::exists(configFile, ec))
-    throw SettingsError(dirText +
-                        " is not a study folder (no sweep.json); run `oceanrl sweep` first");
-  const SweepPlan plan = SweepPlan::fromJson(readJsonFile(configFile.string()));
-  std::vector<std::string> missing;
-  const std::vector<SweepRecord> records = readSweepRecords(dir, plan, &missing);
-  if (!missing.empty()) {
-    std::fprintf(stderr, "oceanrl merge: %zu of %zu runs have no results yet:", missing.size(),
-                 plan.runs().size());
-    for (size_t k = 0; k < missing.size() && k < 8; ++k)
-      std::fprintf(stderr, " %s", missing[k].c_str());
-    std::fprintf(stderr, "%s\n", missing.size() > 8 ? " ..." : "");
+  Study study = Study::open(dirText, studyOptions(plots, smoothing));
+  return finishStudy(study, partial, plots, quiet);
+}
+
+int finishStudy(Study& study, bool partial, bool plots, bool quiet) {
+  const std::string dirText = study.options().folder.string();
+  const StudyTables t = study.finish(partial, plots);
+  if (!t.missing.empty()) {
+    std::fprintf(stderr, "oceanrl merge: %zu of %zu runs have no results yet:", t.missing.size(),
+                 study.plan().runs().size());
+    for (size_t k = 0; k < t.missing.size() && k < 8; ++k)
+      std::fprintf(stderr, " %s", t.missing[k].c_str());
+    std::fprintf(stderr, "%s\n", t.missing.size() > 8 ? " ..." : "");
     if (!partial) {
       std::fprintf(stderr, "oceanrl merge: run them (sweep --only K) or pass --partial\n");
       return 1;
     }
   }
-  if (records.empty()) throw SettingsError(dirText + ": no finished runs to merge");
-  const std::vector<SweepCurve> curves = aggregateCurves(records);
-  // Each table is written whole beside, then renamed (io/AtomicFile.h): a reader never sees
-  // half a table, and a failed merge keeps the previous one.
-  writeSummaryCsv(dir / "summary.csv", records);
-  writeCurvesCsv(dir / "curves.csv", curves);
-  if (plots) {
-    const std::string caption = plan.config().value("caption", std::string());
-    const std::string title =
-        plan.config().value("title", plan.name()) + (caption.empty() ? "" : "\n" + caption);
-    std::string error;
-    const std::string base = (dir / "plots" / "sweep").string();
-    if (!writeSweepPictures(curves, base, title, &error, smoothing)) {
-      std::fprintf(stderr, "oceanrl merge: plots: %s\n", error.c_str());
-      return 1;
-    }
-  }
   if (!quiet)
     std::fprintf(stderr, "merged %zu runs of %zu points: %s/summary.csv, curves.csv%s\n",
-                 records.size(), curves.size(), dirText.c_str(),
-                 plots ? ", plots/sweep.png|svg|pdf" : "");
+                 t.records.size(), t.curves.size(), dirText.c_str(),
+                 t.figure ? ", plots/sweep.png|svg|pdf" : "");
   return 0;
 }
 

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // `oceanrl sweep`: a parameter study (paper Fig. 7) on all cores, or one point of it.
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -12,19 +13,18 @@
 #include "CommonOptions.h"
 #include "Pictures.h"
 #include "experiments/JobArray.h"
-#include "experiments/SweepRunner.h"
+#include "experiments/Study.h"
 #include "io/ConfigJson.h"
 
 namespace oceanrl::cli {
 namespace fs = std::filesystem;
 namespace {
 
+// The study's cancel flag. The handler does nothing but a lock-free atomic store, which is
+// async-signal-safe.
 std::atomic<bool> gInterrupted{false};
-SweepRunner* gRunner = nullptr;
-void onInterrupt(int) {
-  gInterrupted.store(true);
-  if (gRunner) gRunner->cancel();  // an atomic store: safe in a signal handler
-}
+static_assert(std::atomic<bool>::is_always_lock_free);
+extern "C" void onInterrupt(int) { gInterrupted.store(true); }
 
 const char* kHelp =
     "usage: oceanrl sweep (--config SWEEP.json | --preset NAME) --out DIR [OPTIONS]\n"
@@ -34,8 +34,8 @@ const char* kHelp =
     "  DIR/sweep.json                  the study (with the overrides below)\n"
     "  DIR/runs/<point>_seed<k>/       a full run folder per run (episodes.csv, policy.nc, ...)\n"
     "  DIR/summary.csv, DIR/curves.csv, DIR/plots/sweep.png|svg|pdf   (as `oceanrl merge`)\n"
-    "Interrupted studies keep their finished runs; run again with the same options to add\n"
-    "the rest (--resume) and merge.\n\n"
+    "Interrupted studies keep their finished runs; run again with the same options and\n"
+    "--resume to add the rest and merge.\n\n"
     "  --config FILE       study file (format: docs/EXPERIMENTS.md)\n"
     "  --preset NAME       bundled study: fig7 (the paper's Fig. 7, surface and 5 m)\n"
     "  --out DIR           study folder\n"
@@ -117,47 +117,42 @@ int runSweep(int argc, char** argv) {
     } else {
       for (const SweepRunSpec& r : plan.runs()) todo.push_back(r.index);
     }
-    if (args.has("resume")) {
-      std::vector<int> left;
-      for (const int i : todo) {
-        std::error_code ec;
-        if (!fs::exists(fs::path(outDir) / "runs" / plan.runs()[i].name / "summary.json", ec))
-          left.push_back(i);
-      }
-      todo = left;
-    }
-
-    SweepRunner::Options options;
+    StudyOptions options = studyOptions(!args.has("no-plots"));
     options.threads = args.integer("threads", 0);
     if (options.threads < 0) throw UsageError("--threads must be >= 1 (0 = all cores)");
     if (options.threads == 0) options.threads = availableCpus();
     // Data paths of the study: as written, beside the study file, or (a bare name) bundled.
     const std::string studyDir = fs::absolute(configPath).parent_path().string();
     options.resolvePath = [studyDir](const std::string& p) { return resolveDataPath(p, studyDir); };
-    options.outDir = outDir;
-    options.overwriteRuns = args.has("overwrite");
-    SweepRunner runner(plan, options);
+    options.folder = outDir;
+    options.finishedRuns = args.has("resume")      ? StudyOptions::FinishedRuns::Keep
+                           : args.has("overwrite") ? StudyOptions::FinishedRuns::Replace
+                                                   : StudyOptions::FinishedRuns::Refuse;
+    options.cancelFlag = &gInterrupted;
+    Study study(plan, std::move(options));
     // Every data file and mission checked before a folder is made.
-    runner.prepare();
-    prepareSweepFolder(outDir, runner.plan());
+    study.prepare();
+    size_t toTrain = todo.size();
+    if (args.has("resume"))
+      for (const int k : study.finishedRuns()) toTrain -= std::count(todo.begin(), todo.end(), k);
 
     const bool quiet = args.has("quiet");
     std::mutex printMutex;
     int finished = 0;
     const auto t0 = std::chrono::steady_clock::now();
-    runner.setProgressCallback([&](const SweepProgress& p) {
-      if (quiet || !p.finished) return;
+    study.setProgressCallback([&](const SweepProgress& p) {
+      if (quiet || p.state != RunState::Done) return;
       std::lock_guard<std::mutex> lock(printMutex);
       ++finished;
       std::fprintf(stderr, "run %3d/%zu  %-44s mean steps (last 100) %7.1f  goal %3.0f%%\n",
-                   finished, todo.size(), runner.plan().runs()[p.run].name.c_str(),
-                   p.meanStepsLast100, 100.0 * p.successRateLast100);
+                   finished, toTrain, study.plan().runs()[p.run].name.c_str(), p.meanStepsLast100,
+                   100.0 * p.successRateLast100);
     });
-    gRunner = &runner;
     std::signal(SIGINT, onInterrupt);
     std::signal(SIGTERM, onInterrupt);
-    if (!todo.empty()) runner.run(todo);
-    gRunner = nullptr;
+    if (!todo.empty()) study.run(todo);
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
     if (gInterrupted.load()) {
       std::fprintf(stderr,
                    "oceanrl sweep: interrupted; finished runs are kept in %s/runs: run the same "
@@ -167,11 +162,11 @@ int runSweep(int argc, char** argv) {
     }
     if (!quiet) {
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      std::fprintf(stderr, "%zu runs in %.1f s on %d thread(s)\n", todo.size(), s,
-                   std::min<int>(options.threads, static_cast<int>(todo.size())));
+      std::fprintf(stderr, "%d runs in %.1f s on %d thread(s)\n", finished, s,
+                   std::min<int>(study.options().threads, static_cast<int>(todo.size())));
     }
     if (args.has("only")) return 0;
-    return mergeSweepFolder(outDir, false, !args.has("no-plots"), 50, quiet);
+    return finishStudy(study, false, !args.has("no-plots"), quiet);
   } catch (...) {
     return reportFailure("sweep");
   }

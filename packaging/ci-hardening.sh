@@ -18,7 +18,7 @@ supp=$PWD/packaging/sanitizers
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 # Threaded tests: every test of these suites runs under ThreadSanitizer.
-tsan_tests='^(SweepRunner|SweepPlan|TrainingWorker|ExperimentsPanel|AppBaselineTest|MainWindowTest)\.'
+tsan_tests='^(SweepRunner|Study|SweepPlan|TrainingWorker|ExperimentsPanel|AppBaselineTest|MainWindowTest)\.'
 summary=()
 
 stage() {  # stage NAME COMMAND...: runs, times and records one stage

@@ -1,20 +1,17 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <QPointer>
 #include <QString>
 #include <QTimer>
 #include <QWidget>
-#include <atomic>
-#include <map>
 #include <memory>
-#include <mutex>
 #include <optional>
-#include <thread>
 #include <vector>
 
-#include "experiments/Sweep.h"
-#include "experiments/SweepResults.h"
-#include "experiments/SweepRunner.h"
+#include "StudyWorker.h"
+#include "SweepPlots.h"
+#include "experiments/Study.h"
 
 class QCheckBox;
 class QComboBox;
@@ -25,23 +22,23 @@ class QProgressBar;
 class QPushButton;
 class QSpinBox;
 class QTableWidget;
+class QThread;
 
 namespace oceanrl::ui {
 
-// The Experiments panel: a parameter study (core/experiments, docs/EXPERIMENTS.md) run from
-// the app. The user picks a bundled study or opens a study JSON, chooses the output folder
-// (and optionally fewer episodes or seeds for a quick look) and runs it; a live table lists
-// every run (point, value, seed, status, episodes done, final mean steps, greedy steps,
-// optimality gap) and a plot draws, per value of the chosen parameter, the mean over seeds
-// of the steps per episode. At the end the folder gets what `oceanrl sweep` writes:
-// runs/<run>/ (by the SweepRunner), summary.csv, curves.csv and plots/sweep.png|svg|pdf.
+// The Experiments panel: a parameter study (core/experiments/Study, docs/EXPERIMENTS.md) run
+// from the app. The user picks a bundled study or opens a study JSON, chooses the output
+// folder (and optionally fewer episodes or seeds for a quick look) and runs it; a live table
+// lists every run (point, value, seed, status, episodes done, final mean steps, greedy
+// steps, optimality gap) and a plot draws, per value of the chosen parameter, the mean over
+// seeds of the steps per episode. The folder gets what `oceanrl sweep` writes. A folder that
+// already holds runs of the study shows them (also after the app is reopened), and Run
+// trains only the runs that are missing (a cancelled or interrupted study resumes).
 //
-// Threading contract: a GUI-thread widget. start() runs the SweepRunner on one std::thread
-// owned by the panel (the runner's own pool trains the runs). Its progress callback only
-// queues the SweepProgress values under a mutex; a 30 Hz timer on the GUI thread applies
-// them. The end of the study is posted back with a queued invocation (value types only).
-// cancel() is an atomic request honoured between episodes; shutdown() (and the destructor)
-// cancels and joins, so the window can close during a study.
+// Threading (docs/ARCHITECTURE.md): start() moves a StudyWorker to a QThread owned by the
+// panel; the worker reports progress and the outcome by queued signals with value types.
+// The core Study holds the cancel flag; cancel() sets it. shutdown() (and the destructor)
+// cancels and waits for the thread.
 class ExperimentsPanel : public QWidget {
   Q_OBJECT
 
@@ -54,17 +51,25 @@ class ExperimentsPanel : public QWidget {
   // Reads a study file (bundled or the user's). On failure keeps the current study and
   // reports the problem. Returns whether it was loaded.
   bool loadStudy(const QString& path);
+  // Shows the results the folder already holds for the current study.
   void setOutputFolder(const QString& dir);
   QString outputFolder() const;
   void setEpisodesOverride(int episodes);  // 0 = as the study says
   void setSeedsOverride(int seeds);        // 0 = as the study says
   void setThreads(int threads);
 
+  // Trains the runs the folder does not hold yet (all of them with "Train finished runs
+  // again").
   bool start();
   void cancel();
+  // For the window's close: during a study asks whether to stop it; if so, stops it,
+  // writes summary.csv and curves.csv of the finished runs and returns true. False: keep
+  // the window open.
+  bool confirmClose();
   void shutdown();
   State state() const { return state_; }
   bool isRunning() const { return state_ == State::Running; }
+  RunState runState(int run) const { return runs_.at(run).state; }
 
   const std::optional<SweepPlan>& plan() const { return plan_; }
   QTableWidget* table() const { return table_; }
@@ -73,9 +78,9 @@ class ExperimentsPanel : public QWidget {
   QPushButton* runButton() const { return run_; }
   QPushButton* cancelButton() const { return cancel_; }
   const QString& lastError() const { return lastError_; }
-  QString statusText() const;
+  QString statusText() const { return statusFull_; }
 
-  // Errors go to the status line only (no dialog): for tests and scripted use.
+  // Errors go to the status line only and closing does not ask: for tests and scripts.
   void setQuietErrors(bool quiet) { quietErrors_ = quiet; }
 
   enum Column { kPoint, kValue, kSeed, kStatus, kEpisodes, kFinalSteps, kGreedySteps, kGap };
@@ -85,34 +90,36 @@ class ExperimentsPanel : public QWidget {
   void statusChanged(const QString& text);
 
  private:
-  struct Sample {
-    int episode = 0;
-    double meanSteps = 0.0;
-  };
   struct RunView {
-    QString status;
+    RunState state = RunState::Waiting;
     int episodesDone = 0;
     int episodesTotal = 0;
     double meanStepsLast100 = 0.0;
     std::optional<int> greedySteps;
-    std::optional<double> gap;    // nullopt = not known yet; NaN = n/a (missed the goal)
-    std::vector<Sample> samples;  // live curve
+    std::optional<double> gap;  // nullopt = not known yet; NaN = n/a (missed the goal)
   };
 
+  QWidget* buildControls();  // ExperimentsPanelLayout.cpp
+  void buildTable();
   void choosePreset(int index);
   void openStudyDialog();
   void chooseFolderDialog();
   std::optional<SweepPlan> buildPlan(QString* error) const;
+  void rebuildPlan();
   void fillTable();
   void fillPanels();
   void setRow(int run);
-  void drainProgress();
-  void readRunSummary(int run);
-  void onStudyDone(std::vector<SweepRunResult> results, QString error, bool cancelled);
+  void showRecord(const SweepRecord& r);
+  void showFolderResults();
+  void onProgress(const SweepProgress& p);
+  void onStudyDone(const StudyOutcome& outcome);
+  void updateCounts();
   void redrawCurves();
   void setState(State s);
   void setStatus(const QString& text);
   void showError(const QString& title, const QString& text);
+  void saveChoices() const;
+  void restoreChoices();
 
   QComboBox* preset_;
   QPushButton* open_;
@@ -130,23 +137,22 @@ class ExperimentsPanel : public QWidget {
   QTableWidget* table_;
   QComboBox* panelBox_;
   QCustomPlot* curves_;
-  QTimer drainTimer_;
+  QTimer replotTimer_;  // coalesces redraws of the live curves
 
   QString studyPath_;
   nlohmann::json studyConfig_;
   std::optional<SweepPlan> plan_;  // the study with the overrides, as last run or shown
   std::vector<RunView> runs_;
+  std::vector<std::vector<LiveSample>> samples_;  // by run
   std::vector<SweepCurve> finalCurves_;
   State state_ = State::Idle;
   bool quietErrors_ = false;
   QString lastError_;
+  QString statusFull_;
 
-  // Shared with the study thread.
-  std::thread thread_;
-  std::mutex mutex_;
-  std::vector<SweepProgress> queue_;  // guarded by mutex_
-  SweepRunner* runner_ = nullptr;     // guarded by mutex_; alive while the thread runs it
-  std::atomic<bool> cancelRequested_{false};
+  // The running study: shared with the worker, which runs it on thread_.
+  std::shared_ptr<Study> study_;
+  QPointer<QThread> thread_;
 };
 
 }  // namespace oceanrl::ui

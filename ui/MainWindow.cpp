@@ -1015,6 +1015,7 @@ void MainWindow::saveSettings() const {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
+  if (!experiments_->confirmClose()) return event->ignore();  // asks during a study
   shutdownWorker();
   experiments_->shutdown();
   saveSettings();

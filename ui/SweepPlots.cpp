@@ -6,6 +6,7 @@
 #include <QDir>
 #include <QFileInfo>
 #include <algorithm>
+#include <map>
 
 #include "PlotExport.h"
 
@@ -179,6 +180,66 @@ bool writeSweepPlots(const std::vector<SweepCurve>& curves, const QString& baseP
                       width, height))
       return false;
   return true;
+}
+
+QString studyPanelLabel(const SweepPoint& p) {
+  const QString condition = QString::fromStdString(p.condition);
+  if (p.parameter.empty()) return condition;
+  return QStringLiteral("%1: %2").arg(condition, QString::fromStdString(p.parameter));
+}
+
+void drawStudyPanel(QCustomPlot* plot, const SweepPlan& plan, const QString& panel,
+                    const std::vector<SweepCurve>& finished,
+                    const std::vector<std::vector<LiveSample>>& live) {
+  plot->clearGraphs();
+  int colour = 0;
+  double xMax = 1.0, yMin = 1e300, yMax = -1e300;
+  for (const SweepPoint& p : plan.points()) {
+    if (studyPanelLabel(p) != panel) continue;
+    QVector<double> x, y;
+    const auto curve = std::find_if(finished.begin(), finished.end(),
+                                    [&](const SweepCurve& c) { return c.point == p.index; });
+    if (curve != finished.end()) {
+      // Finished: the mean over seeds per episode, smoothed as the study figure.
+      const int window =
+          std::max(1, std::min<int>(50, static_cast<int>(curve->meanSteps.size()) / 4));
+      const std::vector<double> smooth = movingAverage(curve->meanSteps, window);
+      for (size_t k = 0; k < smooth.size(); ++k) {
+        x.push_back(static_cast<double>(k + 1));
+        y.push_back(smooth[k]);
+      }
+    } else {
+      // Live: mean over the seeds reported so far of the mean steps of their last 100.
+      std::map<int, std::pair<double, int>> byEpisode;
+      for (const int run : plan.runsOfPoint(p.index))
+        for (const LiveSample& s : live[run]) {
+          auto& [sum, n] = byEpisode[s.episode];
+          sum += s.meanSteps;
+          ++n;
+        }
+      for (const auto& [episode, acc] : byEpisode) {
+        x.push_back(episode);
+        y.push_back(acc.first / acc.second);
+      }
+    }
+    QCPGraph* g = plot->addGraph();
+    g->setName(p.parameter.empty() ? QString::fromStdString(p.condition)
+                                   : QStringLiteral("%1 = %2").arg(
+                                         QString::fromStdString(p.parameter),
+                                         QString::fromStdString(sweepValueText(p.value))));
+    g->setPen(QPen(valueColor(colour++), 1.5));
+    g->setData(x, y, true);
+    for (double v : y) yMin = std::min(yMin, v), yMax = std::max(yMax, v);
+    xMax = std::max<double>(xMax, p.settings.learner.episodes);
+  }
+  plot->yAxis->setLabel(finished.empty() ? QObject::tr("Mean steps, last 100 episodes")
+                                         : QObject::tr("Mean steps per episode (smoothed)"));
+  plot->xAxis->setRange(0, xMax * 1.01);
+  if (yMax >= yMin) {
+    const double pad = std::max(1.0, 0.05 * (yMax - yMin));
+    plot->yAxis->setRange(std::max(0.0, yMin - pad), yMax + pad);
+  }
+  plot->replot(QCustomPlot::rpQueuedReplot);
 }
 
 }  // namespace oceanrl

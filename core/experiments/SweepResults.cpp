@@ -2,9 +2,11 @@
 #include "experiments/SweepResults.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "io/ConfigJson.h"
@@ -15,6 +17,16 @@ namespace oceanrl {
 namespace fs = std::filesystem;
 
 namespace {
+
+// The whole cell as a number, or nullopt ("12abc", "", "1e999" are not numbers).
+template <typename T>
+std::optional<T> parseCell(const std::string& text) {
+  T value{};
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (ec != std::errc() || ptr != end) return std::nullopt;
+  return value;
+}
 
 void readEpisodesCsv(const fs::path& file, SweepRecord* r) {
   std::ifstream in(file);
@@ -30,7 +42,7 @@ void readEpisodesCsv(const fs::path& file, SweepRecord* r) {
   }
   auto column = [&](const char* name) {
     const auto it = std::find(header.begin(), header.end(), name);
-    if (it == header.end()) throw DataError(file.string() + ": no column " + name);
+    if (it == header.end()) throw DataError(file.string() + ": line 1: no column " + name);
     return static_cast<size_t>(it - header.begin());
   };
   const size_t cSteps = column("steps"), cReturn = column("return"),
@@ -43,17 +55,24 @@ void readEpisodesCsv(const fs::path& file, SweepRecord* r) {
     std::stringstream ss(line);
     std::string cell;
     while (std::getline(ss, cell, ',')) cells.push_back(cell);
-    try {
-      // A trailing empty cell (no optimality gap) is not split off by getline.
-      if (cells.size() <= std::max({cSteps, cReturn, cReached}))
-        throw std::invalid_argument("short line");
-      r->steps.push_back(std::stoi(cells[cSteps]));
-      r->returns.push_back(std::stod(cells[cReturn]));
-      r->reached.push_back(static_cast<char>(std::stoi(cells[cReached]) != 0));
-    } catch (const std::exception&) {
-      throw DataError(file.string() + ": line " + std::to_string(lineNo) +
-                      " is not a valid episode row");
-    }
+    auto bad = [&](const std::string& what) {
+      return DataError(file.string() + ": line " + std::to_string(lineNo) +
+                       " is not a valid episode row (" + what + ")");
+    };
+    // A trailing empty cell (no optimality gap) is not split off by getline.
+    if (cells.size() <= std::max({cSteps, cReturn, cReached}))
+      throw bad(std::to_string(cells.size()) + " cells, " + std::to_string(header.size()) +
+                " columns");
+    const auto steps = parseCell<int>(cells[cSteps]);
+    const auto ret = parseCell<double>(cells[cReturn]);
+    const auto reached = parseCell<int>(cells[cReached]);
+    if (!steps || *steps < 0) throw bad("steps '" + cells[cSteps] + "'");
+    if (!ret || !std::isfinite(*ret)) throw bad("return '" + cells[cReturn] + "'");
+    if (!reached || (*reached != 0 && *reached != 1))
+      throw bad("reached_goal '" + cells[cReached] + "'");
+    r->steps.push_back(*steps);
+    r->returns.push_back(*ret);
+    r->reached.push_back(static_cast<char>(*reached != 0));
   }
 }
 
@@ -108,6 +127,41 @@ SweepRecord recordOf(const SweepRunResult& result, const SweepPlan& plan) {
   return r;
 }
 
+SweepRecord readSweepRecord(const fs::path& dir, const SweepPlan& plan, const SweepRunSpec& spec) {
+  const fs::path runDir = dir / "runs" / spec.name;
+  SweepRunResult shell;
+  shell.spec = spec;
+  SweepRecord r = recordOf(shell, plan);
+  readEpisodesCsv(runDir / "episodes.csv", &r);
+  const fs::path file = runDir / "summary.json";
+  nlohmann::json summary;
+  try {
+    summary = readJsonFile(file.string());
+  } catch (const SettingsError& e) {
+    throw DataError(e.what());  // names the file and what is wrong with it
+  }
+  // One message naming the file and the entry, not the JSON library's.
+  auto entry = [&](const nlohmann::json& j, const char* key, const char* name) {
+    const auto it = j.is_object() ? j.find(key) : j.end();
+    if (it == j.end()) throw DataError(file.string() + ": no " + name);
+    return *it;
+  };
+  const nlohmann::json g = entry(summary, "greedy", "greedy section");
+  const nlohmann::json reached = entry(g, "reached_goal", "greedy.reached_goal");
+  const nlohmann::json steps = entry(g, "steps", "greedy.steps");
+  const nlohmann::json time = entry(g, "travel_time_s", "greedy.travel_time_s");
+  if (!reached.is_boolean())
+    throw DataError(file.string() + ": greedy.reached_goal is not true or false");
+  if (!steps.is_number_integer())
+    throw DataError(file.string() + ": greedy.steps is not a whole number");
+  if (!time.is_number()) throw DataError(file.string() + ": greedy.travel_time_s is not a number");
+  r.greedyReached = reached.get<bool>();
+  r.greedySteps = steps.get<int>();
+  r.greedyTravelTime = time.get<double>();
+  r.optimalSteps = optimalStepsOf(summary);
+  return r;
+}
+
 std::vector<SweepRecord> readSweepRecords(const fs::path& dir, const SweepPlan& plan,
                                           std::vector<std::string>* missing) {
   std::vector<SweepRecord> out;
@@ -118,22 +172,7 @@ std::vector<SweepRecord> readSweepRecords(const fs::path& dir, const SweepPlan& 
       if (missing) missing->push_back(spec.name);
       continue;
     }
-    SweepRunResult shell;
-    shell.spec = spec;
-    SweepRecord r = recordOf(shell, plan);
-    readEpisodesCsv(runDir / "episodes.csv", &r);
-    nlohmann::json summary;
-    try {
-      summary = readJsonFile((runDir / "summary.json").string());
-      const nlohmann::json& g = summary.at("greedy");
-      r.greedyReached = g.at("reached_goal").get<bool>();
-      r.greedySteps = g.at("steps").get<int>();
-      r.greedyTravelTime = g.at("travel_time_s").get<double>();
-      r.optimalSteps = optimalStepsOf(summary);
-    } catch (const std::exception& e) {
-      throw DataError((runDir / "summary.json").string() + ": " + e.what());
-    }
-    out.push_back(std::move(r));
+    out.push_back(readSweepRecord(dir, plan, spec));
   }
   return out;
 }

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "experiments/Sweep.h"
-#include "experiments/SweepRunner.h"
+#include "experiments/SweepRun.h"
 
 namespace oceanrl {
 
@@ -43,6 +43,10 @@ struct SweepCurve {
 };
 
 SweepRecord recordOf(const SweepRunResult& result, const SweepPlan& plan);
+// Reads <dir>/runs/<run>/ (episodes.csv, summary.json) of one finished run. Throws one
+// DataError naming the file (and the line of episodes.csv) for anything it cannot read.
+SweepRecord readSweepRecord(const std::filesystem::path& dir, const SweepPlan& plan,
+                            const SweepRunSpec& spec);
 // Reads <dir>/runs/<run>/ for every run of the plan; runs without results go to *missing.
 // Throws DataError naming the file for an unreadable episodes.csv.
 std::vector<SweepRecord> readSweepRecords(const std::filesystem::path& dir, const SweepPlan& plan,

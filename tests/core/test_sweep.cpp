@@ -3,11 +3,15 @@
 
 #include <filesystem>
 #include <fstream>
+#include <mutex>
+#include <set>
 #include <sstream>
 
+#include "experiments/Study.h"
 #include "experiments/SweepResults.h"
-#include "experiments/SweepRunner.h"
 #include "io/ConfigJson.h"
+#include "ocean/OceanReader.h"
+#include "plan/OptimalPlanner.h"
 #include "sim/Environment.h"
 
 namespace oceanrl {
@@ -77,21 +81,25 @@ TEST(SweepPlan, MistakesAreNamed) {
   EXPECT_NE(message(j).find("unknown key 'seedz'"), std::string::npos);
 }
 
-TEST(SweepRunner, ParallelAndSerialGiveIdenticalNumbersAndTables) {
+StudyOptions optionsIn(const fs::path& folder, int threads) {
+  StudyOptions o;
+  o.threads = threads;
+  o.folder = folder;
+  return o;
+}
+
+TEST(Study, ParallelAndSerialGiveIdenticalNumbersAndTables) {
   const SweepPlan plan = SweepPlan::fromJson(smallStudy());
   std::vector<std::vector<SweepRunResult>> results;
   std::vector<fs::path> dirs;
   for (int threads : {1, 3}) {
-    SweepRunner::Options o;
-    o.threads = threads;
-    o.outDir = tempDir("t" + std::to_string(threads));
-    prepareSweepFolder(o.outDir, plan);
-    SweepRunner runner(plan, o);
+    Study study(plan, optionsIn(tempDir("t" + std::to_string(threads)), threads));
     std::atomic<int> finished{0};
-    runner.setProgressCallback([&](const SweepProgress& p) { finished += p.finished; });
-    results.push_back(runner.run());
+    study.setProgressCallback(
+        [&](const SweepProgress& p) { finished += p.state == RunState::Done; });
+    results.push_back(study.run());
     EXPECT_EQ(finished.load(), 6);
-    dirs.push_back(o.outDir);
+    dirs.push_back(study.options().folder);
   }
   ASSERT_EQ(results[0].size(), results[1].size());
   for (size_t k = 0; k < results[0].size(); ++k) {
@@ -123,18 +131,27 @@ TEST(SweepRunner, ParallelAndSerialGiveIdenticalNumbersAndTables) {
   for (const fs::path& d : dirs) fs::remove_all(d);
 }
 
-TEST(SweepRunner, SummaryMatchesTheIndividualRuns) {
+TEST(Study, EveryRunOfAMissionGetsTheMissionsOneTimeOptimalPlan) {
   const SweepPlan plan = SweepPlan::fromJson(smallStudy());
-  SweepRunner::Options o;
-  o.threads = 2;
-  o.outDir = tempDir("summary");
-  prepareSweepFolder(o.outDir, plan);
-  SweepRunner(plan, o).run();
+  Study study(plan, optionsIn({}, 2));
+  const auto results = study.run();
+  // The mission of the vmax point differs (another speed), so it has its own plan.
+  const auto field = std::make_shared<const FlowField>(loadFlowField(kScb, {}));
+  for (const SweepRunResult& r : results) {
+    const OptimalPath alone = planTimeOptimal(Environment(field, r.spec.settings));
+    EXPECT_EQ(r.summary["optimal_travel_time_s"].get<double>(), alone.travelTime) << r.spec.name;
+  }
+}
+
+TEST(Study, SummaryMatchesTheIndividualRuns) {
+  const SweepPlan plan = SweepPlan::fromJson(smallStudy());
+  const fs::path folder = tempDir("summary");
+  Study(plan, optionsIn(folder, 2)).run();
   std::vector<std::string> missing;
-  const auto records = readSweepRecords(o.outDir, plan, &missing);
+  const auto records = readSweepRecords(folder, plan, &missing);
   ASSERT_EQ(records.size(), plan.runs().size());
-  writeSummaryCsv(o.outDir / "summary.csv", records);
-  std::istringstream csv(readText(o.outDir / "summary.csv"));
+  writeSummaryCsv(folder / "summary.csv", records);
+  std::istringstream csv(readText(folder / "summary.csv"));
   std::string line;
   std::getline(csv, line);
   for (const SweepRunSpec& spec : plan.runs()) {
@@ -145,8 +162,8 @@ TEST(SweepRunner, SummaryMatchesTheIndividualRuns) {
     if (!line.empty() && line.back() == ',') cells.push_back("");  // empty optimality_gap
     ASSERT_EQ(cells.size(), 15u) << line;
     EXPECT_EQ(cells[0], spec.name);
-    const auto run = readJsonFile((o.outDir / "runs" / spec.name / "summary.json").string());
-    const auto info = readJsonFile((o.outDir / "runs" / spec.name / "sweep_run.json").string());
+    const auto run = readJsonFile((folder / "runs" / spec.name / "summary.json").string());
+    const auto info = readJsonFile((folder / "runs" / spec.name / "sweep_run.json").string());
     EXPECT_EQ(cells[4], info["parameter"].get<std::string>());
     EXPECT_EQ(cells[6], std::to_string(info["seed"].get<int>()));
     EXPECT_NEAR(std::stod(cells[8]), run["mean_steps_last_100"].get<double>(), 1e-4);
@@ -164,27 +181,183 @@ TEST(SweepRunner, SummaryMatchesTheIndividualRuns) {
   ASSERT_EQ(curves.size(), 3u);
   EXPECT_EQ(curves[0].seeds, 2);
   EXPECT_DOUBLE_EQ(curves[0].meanSteps[0], 0.5 * (records[0].steps[0] + records[1].steps[0]));
-  fs::remove_all(o.outDir);
+  fs::remove_all(folder);
 }
 
-TEST(SweepRunner, CancelStopsWithoutWritingUnfinishedRuns) {
+TEST(Study, CancelStopsTheRunTrainingAndKeepsTheRunsTrainedBeforeIt) {
   const SweepPlan plan = SweepPlan::fromJson(smallStudy());
-  SweepRunner::Options o;
-  o.threads = 1;
-  o.outDir = tempDir("cancel");
-  prepareSweepFolder(o.outDir, plan);
-  SweepRunner runner(plan, o);
-  runner.setProgressCallback([&](const SweepProgress& p) {
-    if (p.finished && p.run == 0) runner.cancel();
+  const fs::path folder = tempDir("cancel");
+  Study study(plan, optionsIn(folder, 1));
+  study.setProgressCallback([&](const SweepProgress& p) {
+    if (p.state == RunState::Training && p.run == 1) study.cancel();
   });
-  const auto results = runner.run();
+  const auto results = study.run();
   EXPECT_TRUE(results[0].completed);
   EXPECT_FALSE(results[1].completed);
   std::vector<std::string> missing;
-  EXPECT_EQ(readSweepRecords(o.outDir, plan, &missing).size(), 1u);
+  EXPECT_EQ(readSweepRecords(folder, plan, &missing).size(), 1u);
   EXPECT_EQ(missing.size(), 5u);
-  fs::remove_all(o.outDir);
+  fs::remove_all(folder);
 }
+
+TEST(Study, CancelDuringARunStopsThatRunAndStartsNoOther) {
+  nlohmann::json config = smallStudy();
+  config["base"]["learner"]["episodes"] = 1000000;
+  const SweepPlan plan = SweepPlan::fromJson(config);
+  const fs::path folder = tempDir("cancel_mid");
+  std::atomic<bool> flag{false};
+  StudyOptions o = optionsIn(folder, 2);
+  o.cancelFlag = &flag;  // an outside flag, as a signal handler sets it
+  Study study(plan, o);
+  std::mutex m;
+  std::set<int> started;
+  std::vector<RunState> last(plan.runs().size(), RunState::Waiting);
+  study.setProgressCallback([&](const SweepProgress& p) {
+    std::lock_guard<std::mutex> lock(m);
+    started.insert(p.run);
+    last[p.run] = p.state;
+    if (p.episodesDone >= 100) flag.store(true);
+  });
+  const auto results = study.run();
+  EXPECT_TRUE(study.cancelled());
+  EXPECT_EQ(started, (std::set<int>{0, 1}));  // one run per thread, none started after
+  for (const auto& r : results) EXPECT_FALSE(r.completed) << r.spec.name;
+  EXPECT_EQ(last[0], RunState::Cancelled);
+  EXPECT_EQ(last[1], RunState::Cancelled);
+  EXPECT_TRUE(study.finishedRuns().empty());
+  EXPECT_FALSE(fs::exists(folder / "runs" / plan.runs()[0].name));
+  fs::remove_all(folder);
+}
+
+TEST(Study, ResumeKeepsFinishedRunsAndTrainsOnlyTheMissingOnes) {
+  const SweepPlan plan = SweepPlan::fromJson(smallStudy());
+  const fs::path folder = tempDir("resume");
+  std::set<int> kept, rest;
+  {
+    Study first(plan, optionsIn(folder, 1));
+    first.setProgressCallback([&](const SweepProgress& p) {
+      if (p.state == RunState::Done && p.run == 1) first.cancel();
+    });
+    first.run();
+    // Runs 0 and 1, and any run trained before the cancel (it is still written).
+    for (const int k : first.finishedRuns()) kept.insert(k);
+    ASSERT_TRUE(kept.count(0) && kept.count(1));
+    ASSERT_LT(kept.size(), plan.runs().size());
+    for (const SweepRunSpec& r : plan.runs())
+      if (!kept.count(r.index)) rest.insert(r.index);
+  }
+  const std::string keptEpisodes = readText(folder / "runs" / plan.runs()[0].name / "episodes.csv");
+  const auto keptTime = fs::last_write_time(folder / "runs" / plan.runs()[0].name / "summary.json");
+  Study again(plan, optionsIn(folder, 2));
+  std::mutex m;
+  std::set<int> trained;
+  again.setProgressCallback([&](const SweepProgress& p) {
+    std::lock_guard<std::mutex> lock(m);
+    trained.insert(p.run);
+  });
+  const auto results = again.run();
+  EXPECT_EQ(trained, rest);
+  EXPECT_FALSE(results[0].completed);  // kept, not trained again
+  EXPECT_TRUE(results[5].completed);
+  EXPECT_EQ(readText(folder / "runs" / plan.runs()[0].name / "episodes.csv"), keptEpisodes);
+  EXPECT_EQ(fs::last_write_time(folder / "runs" / plan.runs()[0].name / "summary.json"), keptTime);
+  const StudyTables tables = again.finish(false);
+  EXPECT_TRUE(tables.written);
+  EXPECT_TRUE(tables.missing.empty());
+  // The same tables as a study run in one go.
+  const fs::path whole = tempDir("resume_whole");
+  Study once(plan, optionsIn(whole, 2));
+  once.run();
+  once.finish(false);
+  EXPECT_EQ(readText(folder / "summary.csv"), readText(whole / "summary.csv"));
+  EXPECT_EQ(readText(folder / "curves.csv"), readText(whole / "curves.csv"));
+  fs::remove_all(folder);
+  fs::remove_all(whole);
+}
+
+TEST(Study, MergeOfTheFolderWritesTheSameSummaryAsTheStudyItself) {
+  const SweepPlan plan = SweepPlan::fromJson(smallStudy());
+  const fs::path folder = tempDir("merge");
+  Study study(plan, optionsIn(folder, 2));
+  study.run();
+  study.finish(false);
+  const std::string fromMemory = readText(folder / "summary.csv");
+  const std::string curves = readText(folder / "curves.csv");
+  fs::remove(folder / "summary.csv");
+  fs::remove(folder / "curves.csv");
+  Study merged = Study::open(folder, {});
+  EXPECT_TRUE(merged.finish(false).written);
+  EXPECT_EQ(readText(folder / "summary.csv"), fromMemory);
+  EXPECT_EQ(readText(folder / "curves.csv"), curves);
+  fs::remove_all(folder);
+}
+
+TEST(Study, PartialFinishWritesTheFinishedRunsOnlyWhenAsked) {
+  const SweepPlan plan = SweepPlan::fromJson(smallStudy());
+  const fs::path folder = tempDir("partial");
+  Study study(plan, optionsIn(folder, 1));
+  study.run({0, 1});
+  const StudyTables whole = study.finish(false);
+  EXPECT_FALSE(whole.written);
+  EXPECT_EQ(whole.missing.size(), 4u);
+  EXPECT_FALSE(fs::exists(folder / "summary.csv"));
+  const StudyTables partial = study.finish(true);
+  EXPECT_TRUE(partial.written);
+  EXPECT_EQ(partial.records.size(), 2u);
+  std::istringstream csv(readText(folder / "summary.csv"));
+  int lines = 0;
+  for (std::string line; std::getline(csv, line);) ++lines;
+  EXPECT_EQ(lines, 3);
+  fs::remove_all(folder);
+}
+
+// A damaged episodes.csv of a finished run: one DataError naming the file and the line.
+struct DamagedRow {
+  const char* name;
+  const char* row;
+  const char* says;
+};
+
+class StudyDamagedEpisodes : public ::testing::TestWithParam<DamagedRow> {
+ protected:
+  static void SetUpTestSuite() {
+    folder = tempDir("damaged");
+    Study(SweepPlan::fromJson(smallStudy()), optionsIn(folder, 2)).run();
+  }
+  static void TearDownTestSuite() { fs::remove_all(folder); }
+  static inline fs::path folder;
+};
+
+TEST_P(StudyDamagedEpisodes, IsOneDataErrorNamingTheFileAndLine) {
+  const SweepPlan plan = SweepPlan::fromJson(smallStudy());
+  const fs::path file = folder / "runs" / plan.runs()[0].name / "episodes.csv";
+  const std::string good = readText(file);
+  std::string text = good;
+  const size_t third = text.find('\n', text.find('\n') + 1) + 1;  // after line 2
+  text.insert(third, std::string(GetParam().row) + "\n");
+  std::ofstream(file, std::ios::trunc) << text;
+  try {
+    Study::open(folder, {}).finish(false);
+    ADD_FAILURE() << "no error";
+  } catch (const DataError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find(file.string() + ": line 3 is not a valid episode row"), std::string::npos)
+        << m;
+    EXPECT_NE(m.find(GetParam().says), std::string::npos) << m;
+  }
+  std::ofstream(file, std::ios::trunc) << good;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Rows, StudyDamagedEpisodes,
+    ::testing::Values(DamagedRow{"StepsNotANumber", "2,abc,-1.5,0,0,0,", "steps 'abc'"},
+                      DamagedRow{"StepsWithTrailingText", "2,12x,-1.5,0,0,0,", "steps '12x'"},
+                      DamagedRow{"StepsTooLarge", "2,99999999999,-1.5,0,0,0,",
+                                 "steps '99999999999'"},
+                      DamagedRow{"ReturnEmpty", "2,12,,0,0,0,", "return ''"},
+                      DamagedRow{"ReachedNotZeroOrOne", "2,12,-1.5,7,0,0,", "reached_goal '7'"},
+                      DamagedRow{"ShortRow", "2,12", "cells"}),
+    [](const ::testing::TestParamInfo<DamagedRow>& info) { return std::string(info.param.name); });
 
 }  // namespace
 }  // namespace oceanrl

@@ -1,21 +1,30 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The Experiments panel as a user drives it: a tiny study (2 values x 2 seeds x 20 episodes)
-// runs to completion with a live table whose rows match the written summary.csv; Cancel
-// stops a long study; closing the window during a study exits cleanly.
+// runs to completion with a live table whose rows match the written summary.csv (and the
+// summary `merge` writes); Cancel stops a long study, which then resumes without training its
+// finished runs again; reopening shows the results; closing during a study writes the
+// summary of the finished runs; the controls keep their places.
 #include <gtest/gtest.h>
 #include <qcustomplot.h>
 
 #include <QComboBox>
+#include <QDateTime>
+#include <QDockWidget>
 #include <QFile>
+#include <QHeaderView>
 #include <QPushButton>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QTableWidget>
 #include <QTemporaryDir>
+#include <map>
+#include <set>
 
 #include "DataPaths.h"
 #include "ExperimentsPanel.h"
 #include "MainWindow.h"
 #include "UiTestSupport.h"
+#include "experiments/Study.h"
 
 namespace oceanrl::ui {
 namespace {
@@ -110,13 +119,20 @@ TEST(ExperimentsPanel, ATinyStudyRunsToTheEndAndTheTableMatchesSummaryCsv) {
   EXPECT_EQ(panel.curvesPlot()->graph(0)->dataCount(), 20);
   EXPECT_EQ(panel.curvesPlot()->graph(1)->name(), "epsilon = 0.25");
 
-  // The same folder again is refused with a message (its runs hold results).
+  // The app's summary is the one `oceanrl merge` writes from the folder.
+  const QStringList fromApp = readLines(out + "/summary.csv");
+  QFile::remove(out + "/summary.csv");
+  EXPECT_TRUE(Study::open(out.toStdString(), {}).finish(false, false).written);
+  EXPECT_EQ(readLines(out + "/summary.csv"), fromApp);
+
+  // The same folder again trains nothing: every run is kept.
+  const QDateTime kept =
+      QFileInfo(out + "/runs/base_epsilon_0.05_seed1/summary.json").lastModified();
   QSignalSpy again(&panel, &ExperimentsPanel::finished);
   ASSERT_TRUE(panel.start());
   ASSERT_TRUE(again.count() == 1 || again.wait(20000));
-  EXPECT_EQ(panel.state(), ExperimentsPanel::State::Failed);
-  EXPECT_TRUE(panel.lastError().contains("already holds results"))
-      << panel.lastError().toStdString();
+  EXPECT_EQ(panel.state(), ExperimentsPanel::State::Finished) << panel.lastError().toStdString();
+  EXPECT_EQ(QFileInfo(out + "/runs/base_epsilon_0.05_seed1/summary.json").lastModified(), kept);
 }
 
 TEST(ExperimentsPanel, CancelStopsAStudyMidWay) {
@@ -172,6 +188,145 @@ TEST(ExperimentsPanel, ClosingTheWindowDuringAStudyExitsCleanly) {
   window.reset();
   EXPECT_LT(t.elapsed(), 5000);
   QTest::qWait(50);
+}
+
+// Starts the tiny study with one thread and cancels it once run 0 is done (run 1 trains).
+void runUntilFirstDoneThenCancel(ExperimentsPanel& panel, const QString& study,
+                                 const QString& out) {
+  ASSERT_TRUE(panel.loadStudy(study)) << panel.lastError().toStdString();
+  panel.setOutputFolder(out);
+  panel.setThreads(1);
+  QSignalSpy finished(&panel, &ExperimentsPanel::finished);
+  ASSERT_TRUE(panel.start());
+  ASSERT_TRUE(test::waitFor([&] { return panel.runState(0) == RunState::Done; }, 60000));
+  QTest::mouseClick(panel.cancelButton(), Qt::LeftButton);
+  ASSERT_TRUE(finished.count() == 1 || finished.wait(20000));
+  ASSERT_EQ(panel.state(), ExperimentsPanel::State::Cancelled) << panel.lastError().toStdString();
+}
+
+TEST(ExperimentsPanel, ACancelledStudyResumesWithoutTrainingItsFinishedRunsAgain) {
+  QTemporaryDir dir;
+  const QString out = dir.filePath("study");
+  ExperimentsPanel panel;
+  panel.setQuietErrors(true);
+  runUntilFirstDoneThenCancel(panel, writeStudy(dir, 20000, 150), out);
+  // The message says what to do in the app, not on the command line.
+  EXPECT_TRUE(panel.statusText().contains("Resume study")) << panel.statusText().toStdString();
+  EXPECT_FALSE(panel.statusText().contains("--")) << panel.statusText().toStdString();
+  EXPECT_EQ(panel.runButton()->text(), "Resume study");
+  std::vector<int> kept;
+  for (int r = 0; r < panel.table()->rowCount(); ++r)
+    if (panel.runState(r) == RunState::Done) kept.push_back(r);
+  ASSERT_FALSE(kept.empty());
+  ASSERT_LT(kept.size(), 4u);
+  std::map<int, QDateTime> written;
+  for (const int r : kept)
+    written[r] =
+        QFileInfo(QStringLiteral("%1/runs/%2/summary.json")
+                      .arg(out, panel.table()->item(r, ExperimentsPanel::kPoint)->toolTip()))
+            .lastModified();
+
+  QSignalSpy finished(&panel, &ExperimentsPanel::finished);
+  std::set<int> trained;
+  QObject::connect(&panel, &ExperimentsPanel::statusChanged, &panel, [&] {
+    for (int r = 0; r < panel.table()->rowCount(); ++r)
+      if (panel.runState(r) == RunState::Training) trained.insert(r);
+  });
+  QTest::mouseClick(panel.runButton(), Qt::LeftButton);
+  ASSERT_TRUE(finished.count() == 1 || finished.wait(60000));
+  ASSERT_EQ(panel.state(), ExperimentsPanel::State::Finished) << panel.lastError().toStdString();
+  for (const int r : kept) {
+    EXPECT_EQ(trained.count(r), 0u) << "run " << r << " was trained again";
+    EXPECT_EQ(QFileInfo(QStringLiteral("%1/runs/%2/summary.json")
+                            .arg(out, panel.table()->item(r, ExperimentsPanel::kPoint)->toolTip()))
+                  .lastModified(),
+              written[r]);
+  }
+  EXPECT_FALSE(trained.empty());
+  EXPECT_EQ(readLines(out + "/summary.csv").size(), 5);
+  for (int r = 0; r < panel.table()->rowCount(); ++r) EXPECT_EQ(panel.runState(r), RunState::Done);
+  QSettings().remove("experiments");
+}
+
+TEST(ExperimentsPanel, ReopeningShowsTheResultsOfTheLastStudy) {
+  QTemporaryDir dir;
+  const QString out = dir.filePath("study");
+  const QString study = writeStudy(dir, 20, 150);
+  QStringList greedy;
+  {
+    ExperimentsPanel panel;
+    panel.setQuietErrors(true);
+    ASSERT_TRUE(panel.loadStudy(study));
+    panel.setOutputFolder(out);
+    QSignalSpy finished(&panel, &ExperimentsPanel::finished);
+    ASSERT_TRUE(panel.start());
+    ASSERT_TRUE(finished.count() == 1 || finished.wait(60000));
+    ASSERT_EQ(panel.state(), ExperimentsPanel::State::Finished);
+    for (int r = 0; r < 4; ++r)
+      greedy << panel.table()->item(r, ExperimentsPanel::kGreedySteps)->text();
+  }
+  ExperimentsPanel reopened;  // as the app starts: the last study and folder
+  ASSERT_TRUE(reopened.plan());
+  EXPECT_EQ(reopened.plan()->name(), "tiny");
+  EXPECT_EQ(reopened.outputFolder(), out);
+  ASSERT_EQ(reopened.table()->rowCount(), 4);
+  for (int r = 0; r < 4; ++r) {
+    EXPECT_EQ(reopened.runState(r), RunState::Done);
+    EXPECT_EQ(reopened.table()->item(r, ExperimentsPanel::kStatus)->text(), "done");
+    EXPECT_EQ(reopened.table()->item(r, ExperimentsPanel::kGreedySteps)->text(), greedy[r]);
+  }
+  EXPECT_EQ(reopened.curvesPlot()->graphCount(), 2);
+  EXPECT_EQ(reopened.curvesPlot()->graph(0)->dataCount(), 20);
+  QSettings().remove("experiments");  // the other tests start from the bundled study
+}
+
+TEST(ExperimentsPanel, ClosingDuringAStudyWritesTheSummaryOfTheFinishedRuns) {
+  QTemporaryDir dir;
+  const QString out = dir.filePath("study");
+  ExperimentsPanel panel;
+  panel.setQuietErrors(true);  // closing does not ask
+  ASSERT_TRUE(panel.loadStudy(writeStudy(dir, 20000, 150)));
+  panel.setOutputFolder(out);
+  panel.setThreads(1);
+  ASSERT_TRUE(panel.start());
+  ASSERT_TRUE(test::waitFor([&] { return panel.runState(0) == RunState::Done; }, 60000));
+  EXPECT_TRUE(panel.confirmClose());
+  const QStringList lines = readLines(out + "/summary.csv");
+  ASSERT_GE(lines.size(), 2);
+  EXPECT_LT(lines.size(), 5);
+  EXPECT_TRUE(lines[1].startsWith("base_epsilon_0.05_seed1,")) << lines[1].toStdString();
+  QSettings().remove("experiments");
+}
+
+TEST(ExperimentsPanel, ALongStatusDoesNotMoveTheButtons) {
+  ExperimentsPanel panel;
+  panel.setQuietErrors(true);
+  panel.resize(1024, 600);
+  panel.show();
+  QTest::qWait(20);
+  const QPoint run = panel.runButton()->mapTo(&panel, QPoint());
+  const QPoint cancel = panel.cancelButton()->mapTo(&panel, QPoint());
+  EXPECT_FALSE(
+      panel.loadStudy(QString("/no/such/folder/") + QString("very_long_name_").repeated(20)));
+  QTest::qWait(20);
+  EXPECT_EQ(panel.runButton()->mapTo(&panel, QPoint()), run);
+  EXPECT_EQ(panel.cancelButton()->mapTo(&panel, QPoint()), cancel);
+}
+
+TEST(ExperimentsPanel, TheTableShowsEveryColumnInAWindowOf1024x700) {
+  MainWindow window;
+  window.setQuietErrors(true);
+  window.resize(1024, 700);
+  window.show();
+  ExperimentsPanel* panel = window.experiments();
+  for (QWidget* w = panel; w; w = w->parentWidget())
+    if (auto* dock = qobject_cast<QDockWidget*>(w)) dock->raise();
+  QTest::qWait(50);
+  QTableWidget* table = panel->table();
+  ASSERT_TRUE(table->isVisible());
+  EXPECT_LE(table->horizontalHeader()->length(), table->viewport()->width())
+      << "header " << table->horizontalHeader()->length() << " px, view "
+      << table->viewport()->width() << " px";
 }
 
 }  // namespace

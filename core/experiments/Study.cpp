@@ -1,0 +1,423 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "experiments/Study.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <condition_variable>
+#include <cstring>
+#include <deque>
+#include <exception>
+#include <fstream>
+#include <thread>
+
+#include "experiments/JobArray.h"
+#include "io/ConfigJson.h"
+#include "io/RunFolder.h"
+#include "io/TrainingRun.h"
+#include "ocean/OceanReader.h"
+#include "sim/Environment.h"
+
+#ifndef OCEANRL_VERSION
+#define OCEANRL_VERSION "0.1.0"
+#endif
+
+namespace oceanrl {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string sliceKey(const std::string& path, const RunSettings& s) {
+  return path + (s.data.surface ? "|surface" : "|" + std::to_string(s.data.depthMetres));
+}
+
+// Everything the time-optimal plan depends on: the field (file and slice) and every
+// setting but the learner's.
+std::string missionKey(const std::string& path, const RunSettings& s) {
+  nlohmann::json j = settingsToJson(s);
+  j.erase("learner");
+  return sliceKey(path, s) + "|" + j.dump();
+}
+
+bool firstErrorSet(std::mutex& m, const std::exception_ptr& e) {
+  std::lock_guard<std::mutex> lock(m);
+  return static_cast<bool>(e);
+}
+
+bool holdsResults(const fs::path& runDir) {
+  std::error_code ec;
+  return fs::exists(runDir / "sweep_run.json", ec) && fs::exists(runDir / "summary.json", ec);
+}
+
+std::string readText(const fs::path& f) {
+  std::ifstream in(f, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+}  // namespace
+
+Study::Study(SweepPlan plan, StudyOptions options)
+    : plan_(std::move(plan)),
+      options_(std::move(options)),
+      cancel_(options_.cancelFlag ? options_.cancelFlag : &ownCancel_) {
+  if (!options_.resolvePath) options_.resolvePath = [](const std::string& p) { return p; };
+  if (!options_.folder.empty()) options_.folder = normaliseFolderPath(options_.folder);
+}
+
+Study Study::open(const fs::path& folder, StudyOptions options) {
+  const fs::path file = folder / "sweep.json";
+  std::error_code ec;
+  if (!fs::exists(file, ec))
+    throw SettingsError(folder.string() +
+                        " is not a study folder (no sweep.json); run `oceanrl sweep` first");
+  options.folder = folder;
+  return Study(SweepPlan::fromJson(readJsonFile(file.string())), std::move(options));
+}
+
+bool Study::folderHoldsPlan(const fs::path& folder, const SweepPlan& plan) {
+  std::error_code ec;
+  return fs::exists(folder / "sweep.json", ec) &&
+         readText(folder / "sweep.json") == plan.config().dump(2) + "\n";
+}
+
+std::vector<int> Study::finishedRuns() const {
+  std::vector<int> out;
+  if (options_.folder.empty()) return out;
+  for (const SweepRunSpec& r : plan_.runs())
+    if (holdsResults(options_.folder / "runs" / r.name)) out.push_back(r.index);
+  return out;
+}
+
+void Study::prepare() {
+  if (prepared_) return;
+  missionOfPoint_.assign(plan_.points().size(), nullptr);
+  for (const SweepPoint& p : plan_.points()) {
+    const std::string path = options_.resolvePath(p.settings.data.path);
+    const std::string key = sliceKey(path, p.settings);
+    if (!fields_.count(key)) {
+      SliceRequest request;
+      request.surface = p.settings.data.surface;
+      request.depthMetres = p.settings.data.depthMetres;
+      fields_[key] = std::make_shared<const FlowField>(loadFlowField(path, request));
+    }
+    try {
+      Environment check(fields_[key], p.settings);  // start/goal in water, time index in range
+    } catch (const SettingsError& e) {
+      throw SettingsError("sweep point " + p.name + ": " + e.what());
+    }
+    Mission& m = missions_[missionKey(path, p.settings)];
+    if (!m.field) {
+      m.field = fields_[key];
+      m.settings = p.settings;
+    }
+    missionOfPoint_[p.index] = &m;
+  }
+  if (!options_.folder.empty()) prepareSweepFolder(options_.folder, plan_);
+  prepared_ = true;
+}
+
+const OptimalPath& Study::planOf(Mission& m) {
+  std::call_once(m.once, [&m] { m.plan = planTimeOptimal(Environment(m.field, m.settings)); });
+  return m.plan;
+}
+
+void Study::report(const SweepRunSpec& spec, const TrainingRun& r, RunState state) const {
+  if (!progress_) return;
+  SweepProgress p;
+  p.run = spec.index;
+  p.state = state;
+  p.episodesDone = static_cast<int>(r.episodes().size());
+  p.episodesTotal = spec.settings.learner.episodes;
+  if (!r.episodes().empty()) {
+    p.lastSteps = r.episodes().back().steps;
+    p.lastReturn = r.episodes().back().ret;
+  }
+  p.meanStepsLast100 = r.meanStepsLast(100);
+  p.successRateLast100 = r.successRateLast(100);
+  if (state == RunState::Done) {
+    p.greedyReached = r.greedy().reachedGoal;
+    p.greedySteps = r.greedy().steps;
+    p.optimalityGap = r.optimalityGap();
+  }
+  progress_(p);
+}
+
+std::unique_ptr<Study::Trained> Study::train(const SweepRunSpec& spec) {
+  auto t = std::make_unique<Trained>();
+  t->spec = spec;
+  Mission& mission = *missionOfPoint_[spec.point];
+  // The run folder is claimed before training, so a second process running the same run
+  // is refused at once instead of replacing this one's results at the end.
+  if (!options_.folder.empty())
+    t->out = std::make_unique<OutputFolder>(
+        options_.folder / "runs" / spec.name,
+        options_.finishedRuns == StudyOptions::FinishedRuns::Replace);
+  t->run = std::make_unique<TrainingRun>(mission.field, spec.settings);
+  TrainingRun& run = *t->run;
+  const int total = spec.settings.learner.episodes;
+  const int every = std::max(1, total / std::max(1, options_.progressUpdates));
+  report(spec, run, RunState::Training);
+  run.setOptimal(planOf(mission));  // one plan per mission, shared by its runs
+  run.train(
+      [&](const TrainingRun& r) {
+        const int done = static_cast<int>(r.episodes().size());
+        if (done % every == 0 && done < total) report(spec, r, RunState::Training);
+      },
+      cancel_);
+  if (cancel_->load()) {
+    report(spec, run, RunState::Cancelled);
+    return nullptr;
+  }
+  return t;
+}
+
+SweepRunResult Study::complete(Trained& t) {
+  const SweepRunSpec& spec = t.spec;
+  const SweepPoint& point = plan_.points()[spec.point];
+  const TrainingRun& run = *t.run;
+  if (t.out) {
+    run.writeRunFolder(*t.out);
+    writeJson(t.out->file("sweep_run.json"), {{"study", plan_.name()},
+                                              {"run", spec.index},
+                                              {"run_name", spec.name},
+                                              {"point", point.index},
+                                              {"point_name", point.name},
+                                              {"condition", point.condition},
+                                              {"section", point.section},
+                                              {"parameter", point.parameter},
+                                              {"value", point.value},
+                                              {"seed", spec.seed},
+                                              {"depth_m", depthOf(spec.settings)}});
+    t.out->commit();
+  }
+  SweepRunResult result;
+  result.spec = spec;
+  result.episodes = run.episodes();
+  result.greedy = run.greedy();
+  result.summary = run.summary();
+  result.completed = true;
+  {
+    // Aggregated as it finishes: the tables at the end need no pass over the folders.
+    SweepRecord r = recordOf(result, plan_);
+    std::lock_guard<std::mutex> lock(recordsMutex_);
+    records_[spec.index] = std::move(r);
+  }
+  report(spec, run, RunState::Done);
+  return result;
+}
+
+std::vector<SweepRunResult> Study::run(const std::vector<int>& runIndices) {
+  prepare();
+  std::vector<int> given = runIndices;
+  if (given.empty())
+    for (const SweepRunSpec& r : plan_.runs()) given.push_back(r.index);
+  for (const int i : given)
+    if (i < 0 || i >= static_cast<int>(plan_.runs().size()))
+      throw SettingsError("sweep: no run " + std::to_string(i));
+  std::vector<size_t> todo;  // positions in `given`
+  for (size_t k = 0; k < given.size(); ++k) {
+    const SweepRunSpec& spec = plan_.runs()[given[k]];
+    const fs::path dir = options_.folder / "runs" / spec.name;
+    std::error_code ec;
+    if (options_.folder.empty() || !fs::exists(dir, ec) || fs::is_empty(dir, ec)) {
+      todo.push_back(k);
+      continue;
+    }
+    // Decided before training rather than after: a finished run is never silently
+    // replaced, and only run folders oceanrl wrote are replaced.
+    switch (options_.finishedRuns) {
+      case StudyOptions::FinishedRuns::Keep:
+        if (!holdsResults(dir)) todo.push_back(k);  // OutputFolder refuses a foreign folder
+        break;
+      case StudyOptions::FinishedRuns::Replace:
+        requireReplaceable(dir);
+        todo.push_back(k);
+        break;
+      case StudyOptions::FinishedRuns::Refuse:
+        throw SettingsError("run folder " + dir.string() +
+                            " already holds results; pass --overwrite to run it again");
+    }
+  }
+
+  std::vector<SweepRunResult> results(given.size());
+  for (size_t k = 0; k < given.size(); ++k) results[k].spec = plan_.runs()[given[k]];
+  // The pool's first tasks plan the missions (each needed only when its runs end), so no
+  // core waits for a plan at the start or the end.
+  std::vector<Mission*> planTasks;
+  for (const size_t k : todo) {
+    Mission* m = missionOfPoint_[results[k].spec.point];
+    if (std::find(planTasks.begin(), planTasks.end(), m) == planTasks.end()) planTasks.push_back(m);
+  }
+  const size_t tasks = todo.empty() ? 0 : planTasks.size() + todo.size();
+  int threads = options_.threads > 0 ? options_.threads : availableCpus();
+  threads = std::max(1, std::min<int>(threads, static_cast<int>(todo.size())));
+  std::atomic<size_t> next{0};
+  std::mutex errorMutex;
+  std::exception_ptr firstError;
+  auto fail = [&] {
+    std::lock_guard<std::mutex> lock(errorMutex);
+    if (!firstError) firstError = std::current_exception();
+    cancel_->store(true);  // stop the others: the study is incomplete anyway
+  };
+  // Writing a run folder waits mostly on the disk (fsync): one writer thread does it while
+  // the training threads go on with the next runs. A run trained before a cancel is still
+  // written, so a resume keeps it.
+  std::mutex queueMutex;
+  std::condition_variable queueReady, queueRoom;
+  const size_t maxQueued = 2 * static_cast<size_t>(threads);  // bounds the memory held
+  std::deque<std::pair<size_t, std::unique_ptr<Trained>>> queue;
+  bool trainingOver = false;
+  std::thread writer([&] {
+    while (true) {
+      std::unique_lock<std::mutex> lock(queueMutex);
+      queueReady.wait(lock, [&] { return !queue.empty() || trainingOver; });
+      if (queue.empty()) return;
+      auto [k, trained] = std::move(queue.front());
+      queue.pop_front();
+      lock.unlock();
+      queueRoom.notify_all();
+      try {
+        if (!firstErrorSet(errorMutex, firstError)) results[k] = complete(*trained);
+      } catch (...) {
+        fail();
+      }
+    }
+  });
+  auto worker = [&] {
+    while (true) {
+      const size_t t = next.fetch_add(1);
+      if (t >= tasks || cancel_->load()) return;
+      try {
+        if (t < planTasks.size()) {
+          planOf(*planTasks[t]);
+          continue;
+        }
+        const size_t k = todo[t - planTasks.size()];
+        if (auto trained = train(results[k].spec)) {
+          std::unique_lock<std::mutex> lock(queueMutex);
+          queueRoom.wait(lock, [&] { return queue.size() < maxQueued; });
+          queue.emplace_back(k, std::move(trained));
+          queueReady.notify_one();
+        }
+      } catch (...) {
+        fail();
+        return;
+      }
+    }
+  };
+  {
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+    worker();
+    for (std::thread& t : pool) t.join();
+  }
+  {
+    std::lock_guard<std::mutex> lock(queueMutex);
+    trainingOver = true;
+  }
+  queueReady.notify_one();
+  writer.join();
+  if (firstError) std::rethrow_exception(firstError);
+  return results;
+}
+
+std::vector<SweepRecord> Study::records(std::vector<std::string>* missing) const {
+  std::vector<SweepRecord> out;
+  std::map<int, SweepRecord> fromMemory;
+  {
+    std::lock_guard<std::mutex> lock(recordsMutex_);
+    fromMemory = records_;
+  }
+  for (const SweepRunSpec& spec : plan_.runs()) {
+    const auto it = fromMemory.find(spec.index);
+    if (it != fromMemory.end()) {
+      out.push_back(it->second);
+    } else if (!options_.folder.empty() && holdsResults(options_.folder / "runs" / spec.name)) {
+      out.push_back(readSweepRecord(options_.folder, plan_, spec));
+    } else if (missing) {
+      missing->push_back(spec.name);
+    }
+  }
+  return out;
+}
+
+std::string studyFigureTitle(const SweepPlan& plan) {
+  const std::string caption = plan.config().value("caption", std::string());
+  return plan.config().value("title", plan.name()) + (caption.empty() ? "" : "\n" + caption);
+}
+
+StudyTables Study::finish(bool partial, bool figure) {
+  StudyTables t;
+  t.records = records(&t.missing);
+  if (!t.missing.empty() && !partial) return t;
+  if (t.records.empty())
+    throw SettingsError(options_.folder.string() + ": no finished runs to merge");
+  t.curves = aggregateCurves(t.records);
+  if (options_.folder.empty()) return t;
+  // Each table is written whole beside, then renamed (io/AtomicFile.h): a reader never sees
+  // half a table, and a failed finish keeps the previous one.
+  writeSummaryCsv(options_.folder / "summary.csv", t.records);
+  writeCurvesCsv(options_.folder / "curves.csv", t.curves);
+  t.written = true;
+  if (figure && options_.drawFigure) {
+    options_.drawFigure(t.curves, (options_.folder / "plots" / "sweep").string(), figureTitle());
+    t.figure = true;
+  }
+  return t;
+}
+
+void prepareSweepFolder(const fs::path& dirGiven, const SweepPlan& plan) {
+  const fs::path dir = normaliseFolderPath(dirGiven);
+  std::error_code ec;
+  const fs::path file = dir / "sweep.json";
+  const std::string text = plan.config().dump(2) + "\n";
+  auto requireSameStudy = [&] {
+    if (readText(file) != text)
+      throw SettingsError(dir.string() +
+                          " holds another study (its sweep.json differs); "
+                          "choose another --out");
+  };
+  if (fs::exists(dir, ec)) {
+    if (!fs::is_directory(dir, ec))
+      throw SettingsError("output " + dir.string() + " exists and is not a folder");
+    // A study goes only into a new or empty folder or one of its own studies: never among
+    // a user's files.
+    if (!fs::is_empty(dir, ec) && !fs::exists(file, ec) && !fs::exists(dir / kFolderMarker, ec))
+      throw SettingsError(dir.string() +
+                          " already holds files and is not an oceanrl study folder; choose "
+                          "another --out");
+  }
+  if (fs::exists(file, ec)) requireSameStudy();
+  // The marker first: a folder this creates is recognised as a study even if the disk fills
+  // up before sweep.json is written; if the marker itself fails, the new folder goes again.
+  const bool created = fs::create_directories(dir, ec);
+  if (ec) throw SettingsError("cannot create sweep folder " + dir.string() + ": " + ec.message());
+  if (!fs::exists(dir / kFolderMarker, ec)) {
+    try {
+      writeJson(dir / kFolderMarker, {{"kind", "study"}, {"oceanrl_version", OCEANRL_VERSION}});
+    } catch (...) {
+      if (created) fs::remove(dir, ec);  // only if still empty
+      throw;
+    }
+  }
+  fs::create_directories(dir / "runs", ec);
+  if (ec) throw SettingsError("cannot create sweep folder " + dir.string() + ": " + ec.message());
+  if (fs::exists(file, ec)) return;
+  // Written whole under a private name, then linked into place only if no sweep.json is
+  // there yet: of processes starting together, one creates the file and the others compare
+  // with it, so two different studies can never share the folder.
+  static std::atomic<unsigned> counter{0};
+  removeStaleTemporaries(dir, "sweep.json");
+  const fs::path tmp =
+      dir / (".sweep.json.tmp-" + std::to_string(::getpid()) + "-link" + std::to_string(++counter));
+  writeTextFile(tmp, text);
+  const int linked = ::link(tmp.c_str(), file.c_str());
+  const int linkError = errno;
+  fs::remove(tmp, ec);
+  if (linked == 0) return;
+  if (linkError == EEXIST) return requireSameStudy();
+  throw SettingsError("cannot write " + file.string() + ": " + std::strerror(linkError));
+}
+
+}  // namespace oceanrl

@@ -1,0 +1,159 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <atomic>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "experiments/Sweep.h"
+#include "experiments/SweepResults.h"
+#include "experiments/SweepRun.h"
+#include "io/RunFolder.h"
+#include "io/TrainingRun.h"
+#include "ocean/FlowField.h"
+#include "plan/OptimalPlanner.h"
+#include "rl/Trainer.h"
+
+namespace oceanrl {
+
+// What Study::finish wrote.
+struct StudyTables {
+  std::vector<SweepRecord> records;  // every finished run, in plan order
+  std::vector<SweepCurve> curves;    // one per point with runs
+  std::vector<std::string> missing;  // runs without results
+  bool written = false;              // summary.csv and curves.csv
+  bool figure = false;               // plots/sweep.png|svg|pdf drawn
+};
+
+struct StudyOptions {
+  // The study folder: sweep.json, runs/<run>/ (a full run folder each), summary.csv,
+  // curves.csv, plots/. Empty: results stay in memory (finish() then writes nothing).
+  std::filesystem::path folder;
+  int threads = 0;  // 0 = availableCpus() (affinity, SLURM_CPUS_PER_TASK)
+  // Maps a config's data path to a readable file (bundled data, beside the study file).
+  std::function<std::string(const std::string&)> resolvePath;
+  // Runs whose folders already hold results: kept and not run again (a study resumes),
+  // trained again (only folders oceanrl wrote), or refused before anything runs.
+  enum class FinishedRuns { Keep, Replace, Refuse };
+  FinishedRuns finishedRuns = FinishedRuns::Keep;
+  int progressUpdates = 50;  // progress calls per run while it trains (plus the last)
+  // An outside cancel flag (e.g. set by a signal handler); null = the study's own.
+  std::atomic<bool>* cancelFlag = nullptr;
+  // Draws the study figure at <basePath>.png|svg|pdf (pictures live outside core); throws a
+  // std::exception with the reason on failure. Unset: finish() writes tables only.
+  std::function<void(const std::vector<SweepCurve>& curves, const std::string& basePath,
+                     const std::string& title)>
+      drawFigure;
+};
+
+// The title of a study's figure: its title (or name) and, on a second line, its caption.
+std::string studyFigureTitle(const SweepPlan& plan);
+
+// A parameter study from plan to tables, shared by `oceanrl sweep`, `oceanrl merge` and the
+// app's Experiments panel.
+//   prepare()  loads each current field once and plans each mission (time-optimal) once,
+//              shared read-only by every run; checks every mission; makes the folder.
+//   run()      trains the runs on a pool of std::threads, one Trainer per run and thread;
+//              runs whose folders already hold results are kept (resume). Each run's
+//              record is aggregated as it finishes.
+//   finish()   summary.csv, curves.csv and the figure, each written whole and renamed into
+//              place, from the records in memory and, for runs of earlier starts or other
+//              processes, from their folders.
+// Each run's result depends only on its settings and seed: any thread count gives the same
+// numbers, and a resumed study the same tables as one run at once.
+//
+// Threading: construct, prepare, run and finish on one thread; run() blocks. cancel() and
+// the cancel flag may be used from any thread (and a signal handler: a lock-free atomic
+// store); cancel is read once per episode. The progress callback runs on the worker
+// threads, concurrently, and must be thread-safe.
+class Study {
+ public:
+  using ProgressCallback = std::function<void(const SweepProgress&)>;
+
+  Study(SweepPlan plan, StudyOptions options);
+  // The study of an existing folder (its sweep.json). Throws SettingsError if there is none.
+  static Study open(const std::filesystem::path& folder, StudyOptions options);
+  // The study in `folder` if it is this plan's (same sweep.json), for showing its results.
+  static bool folderHoldsPlan(const std::filesystem::path& folder, const SweepPlan& plan);
+
+  const SweepPlan& plan() const { return plan_; }
+  const StudyOptions& options() const { return options_; }
+  void setProgressCallback(ProgressCallback callback) { progress_ = std::move(callback); }
+  void cancel() { cancel_->store(true); }
+  bool cancelled() const { return cancel_->load(); }
+  std::atomic<bool>& cancelFlag() { return *cancel_; }
+
+  // Runs (indices into plan().runs()) whose folders hold results.
+  std::vector<int> finishedRuns() const;
+
+  // Loads the fields, plans the missions and checks every point's mission, so a bad study
+  // fails with one message (DataError / SettingsError naming the point) before anything is
+  // written; then makes the folder (sweep.json, runs/). run() calls it if needed.
+  void prepare();
+
+  // Trains the given runs (empty = all) and returns their results in the order given.
+  // Runs that hold results are kept (come back with completed == false and state Done in
+  // their progress-free result), trained again or refused, as options().finishedRuns says.
+  // Cancelled runs come back with completed == false and write nothing. Throws the first run's
+  // failure (after the other threads stop).
+  std::vector<SweepRunResult> run(const std::vector<int>& runIndices = {});
+
+  // Every finished run's record, in plan order: from memory for runs of this object, else
+  // from the run folder. Runs without results go to *missing.
+  std::vector<SweepRecord> records(std::vector<std::string>* missing) const;
+
+  // Writes summary.csv, curves.csv and (with drawFigure and `figure`) plots/sweep.*.
+  // Without `partial`, writes nothing while runs lack results (see StudyTables::missing);
+  // with it, the tables of the finished runs. Throws SettingsError if no run has finished.
+  StudyTables finish(bool partial, bool figure = true);
+
+  std::string figureTitle() const { return studyFigureTitle(plan_); }
+
+ private:
+  // A field and mission shared by runs: its time-optimal plan is computed once, by the
+  // first thread that needs it.
+  struct Mission {
+    std::shared_ptr<const FlowField> field;
+    RunSettings settings;
+    std::once_flag once;
+    OptimalPath plan;
+  };
+  // A trained run on its way to its folder.
+  struct Trained {
+    SweepRunSpec spec;
+    std::unique_ptr<OutputFolder> out;  // claimed before training
+    std::unique_ptr<TrainingRun> run;
+  };
+  static const OptimalPath& planOf(Mission& m);
+  void report(const SweepRunSpec& spec, const TrainingRun& run, RunState state) const;
+  // Trains one run; null when cancelled (nothing written).
+  std::unique_ptr<Trained> train(const SweepRunSpec& spec);
+  // Writes its folder, keeps its record and reports it Done.
+  SweepRunResult complete(Trained& trained);
+
+  SweepPlan plan_;
+  StudyOptions options_;
+  ProgressCallback progress_;
+  std::atomic<bool> ownCancel_{false};
+  std::atomic<bool>* cancel_;
+  bool prepared_ = false;
+  std::map<std::string, std::shared_ptr<const FlowField>> fields_;  // by file and slice
+  std::vector<Mission*> missionOfPoint_;                            // by point
+  std::map<std::string, Mission> missions_;                         // by field, mission, vehicle
+  mutable std::mutex recordsMutex_;
+  std::map<int, SweepRecord> records_;  // finished in this object, by run; guarded
+};
+
+// Writes <dir>/sweep.json (the study config, overrides applied) unless an identical one is
+// there; creates <dir>/runs. Safe when several processes of one study start at once.
+// Throws SettingsError if <dir>/sweep.json describes another study.
+void prepareSweepFolder(const std::filesystem::path& dir, const SweepPlan& plan);
+
+}  // namespace oceanrl

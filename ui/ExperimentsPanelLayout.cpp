@@ -1,0 +1,128 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The widgets and layout of the Experiments panel: the study controls and the table of runs.
+#include <QCheckBox>
+#include <QComboBox>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QTableWidget>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <thread>
+
+#include "DataPaths.h"
+#include "ExperimentsPanel.h"
+
+namespace oceanrl::ui {
+namespace {
+
+constexpr int kStatusLines = 3;  // the status line's fixed height, so nothing below moves
+
+}  // namespace
+
+void ExperimentsPanel::buildTable() {
+  table_ = new QTableWidget(0, 8);
+  table_->setHorizontalHeaderLabels({tr("Point"), tr("Value"), tr("Seed"), tr("Status"),
+                                     tr("Episodes"), tr("Final mean steps"), tr("Greedy steps"),
+                                     tr("Gap")});
+  table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  table_->verticalHeader()->setVisible(false);
+  table_->verticalHeader()->setDefaultSectionSize(table_->fontMetrics().height() + 6);
+  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  table_->horizontalHeader()->setStretchLastSection(true);
+  table_->horizontalHeaderItem(kFinalSteps)->setText(tr("Final steps"));
+  table_->horizontalHeaderItem(kFinalSteps)
+      ->setToolTip(tr("Final mean steps: the mean over the last 100 episodes"));
+  table_->horizontalHeaderItem(kGreedySteps)->setText(tr("Greedy"));
+  table_->horizontalHeaderItem(kGreedySteps)->setToolTip(tr("Steps of the greedy path"));
+  table_->horizontalHeaderItem(kGap)->setToolTip(
+      tr("Optimality gap: greedy steps / time-optimal steps (n/a when the greedy path misses the "
+         "goal)"));
+}
+
+QWidget* ExperimentsPanel::buildControls() {
+  preset_ = new QComboBox;
+  preset_->setToolTip(tr("A study bundled with oceanrl"));
+  for (const QString& p : bundledPresets()) preset_->addItem(QFileInfo(p).completeBaseName(), p);
+  open_ = new QPushButton(tr("Open study…"));
+  open_->setToolTip(tr("A study JSON file (format: docs/EXPERIMENTS.md)"));
+  studyLabel_ = new QLabel;
+  studyLabel_->setWordWrap(true);
+  folder_ = new QLineEdit;
+  folder_->setToolTip(tr("The study folder: sweep.json, runs/, summary.csv, curves.csv, plots/"));
+  browse_ = new QPushButton(tr("Browse…"));
+  episodes_ = new QSpinBox;
+  episodes_->setRange(0, 10000000);
+  episodes_->setSpecialValueText(tr("as the study"));
+  episodes_->setToolTip(tr("Episodes per run for every point (0 = as the study says)"));
+  seeds_ = new QSpinBox;
+  seeds_->setRange(0, 1000);
+  seeds_->setSpecialValueText(tr("as the study"));
+  seeds_->setToolTip(tr("Seeds 1..N for every point (0 = as the study says)"));
+  threads_ = new QSpinBox;
+  threads_->setRange(1, 256);
+  threads_->setValue(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  threads_->setToolTip(tr("Runs trained at the same time"));
+  overwrite_ = new QCheckBox(tr("Train finished runs again"));
+  overwrite_->setToolTip(
+      tr("Otherwise runs whose folders already hold results are kept and only the missing runs "
+         "are trained"));
+  run_ = new QPushButton(tr("Run study"));
+  cancel_ = new QPushButton(tr("Cancel"));
+  cancel_->setEnabled(false);
+  for (QPushButton* b : {run_, cancel_}) b->setSizePolicy(QSizePolicy::Fixed, QSizePolicy::Fixed);
+  progress_ = new QProgressBar;
+  progress_->setRange(0, 1);
+  progress_->setValue(0);
+  status_ = new QLabel;
+  status_->setWordWrap(true);
+  status_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+  status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  // A fixed height: a message that wraps never pushes the controls around.
+  status_->setFixedHeight(kStatusLines * status_->fontMetrics().lineSpacing() + 4);
+  status_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+
+  auto* form = new QFormLayout;
+  auto* studyRow = new QHBoxLayout;
+  studyRow->addWidget(preset_, 1);
+  studyRow->addWidget(open_);
+  form->addRow(tr("Study"), studyRow);
+  form->addRow(QString(), studyLabel_);
+  auto* folderRow = new QHBoxLayout;
+  folderRow->addWidget(folder_, 1);
+  folderRow->addWidget(browse_);
+  form->addRow(tr("Output folder"), folderRow);
+  auto* overrides = new QHBoxLayout;
+  overrides->addWidget(new QLabel(tr("Episodes")));
+  overrides->addWidget(episodes_);
+  overrides->addWidget(new QLabel(tr("Seeds")));
+  overrides->addWidget(seeds_);
+  overrides->addWidget(new QLabel(tr("Threads")));
+  overrides->addWidget(threads_);
+  overrides->addStretch();
+  form->addRow(tr("Overrides"), overrides);
+  form->addRow(QString(), overwrite_);
+  auto* buttons = new QHBoxLayout;
+  buttons->addWidget(run_);
+  buttons->addWidget(cancel_);
+  buttons->addWidget(progress_, 1);
+  form->addRow(buttons);
+  form->addRow(status_);
+  auto* left = new QWidget;
+  auto* column = new QVBoxLayout(left);
+  column->setContentsMargins(0, 0, 0, 0);
+  column->addLayout(form);
+  column->addStretch(1);  // the controls stay at the top
+  left->setMinimumWidth(340);
+  left->setMaximumWidth(480);
+  return left;
+}
+
+}  // namespace oceanrl::ui
