@@ -393,7 +393,8 @@ bool ExperimentsPanel::start() {
   auto* thread = new QThread;
   worker->moveToThread(thread);
   connect(thread, &QThread::started, worker, &StudyWorker::run);
-  connect(worker, &StudyWorker::finished, thread, &QThread::quit);
+  // Direct: quit() is thread-safe, and the GUI thread may be blocked in wait() (close).
+  connect(worker, &StudyWorker::finished, thread, &QThread::quit, Qt::DirectConnection);
   connect(thread, &QThread::finished, worker, &QObject::deleteLater);
   connect(thread, &QThread::finished, thread, &QObject::deleteLater);
   connect(worker, &StudyWorker::progress, this, &ExperimentsPanel::onProgress);

@@ -149,7 +149,9 @@ TEST(ExperimentsPanel, CancelStopsAStudyMidWay) {
   int training = -1;
   ASSERT_TRUE(test::waitFor([&] {
     for (int r = 0; r < panel.table()->rowCount(); ++r)
-      if (panel.table()->item(r, ExperimentsPanel::kStatus)->text() == "training") training = r;
+      if (panel.table()->item(r, ExperimentsPanel::kStatus)->text() == "training" &&
+          !panel.table()->item(r, ExperimentsPanel::kEpisodes)->text().isEmpty())
+        training = r;
     return training >= 0;
   }));
   EXPECT_TRUE(
