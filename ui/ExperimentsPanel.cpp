@@ -73,14 +73,18 @@ ExperimentsPanel::ExperimentsPanel(QWidget* parent) : QWidget(parent) {
   rightLayout->addLayout(panelRow);
   rightLayout->addWidget(curves_, 1);
 
-  // Three columns: the study and its controls, the table of runs, the curves.
+  // Two columns: the study and its controls; the table of runs above the curves, so the
+  // table has the width for all its columns.
+  auto* results = new QSplitter(Qt::Vertical);
+  results->addWidget(table_);
+  results->addWidget(right);
+  results->setStretchFactor(0, 3);
+  results->setStretchFactor(1, 2);
   auto* split = new QSplitter(Qt::Horizontal);
   split->addWidget(buildControls());
-  split->addWidget(table_);
-  split->addWidget(right);
+  split->addWidget(results);
   split->setStretchFactor(0, 0);
-  split->setStretchFactor(1, 3);
-  split->setStretchFactor(2, 2);
+  split->setStretchFactor(1, 1);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
   layout->addWidget(split);

@@ -36,7 +36,11 @@ void ExperimentsPanel::buildTable() {
   table_->verticalHeader()->setVisible(false);
   table_->verticalHeader()->setDefaultSectionSize(table_->fontMetrics().height() + 6);
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-  table_->horizontalHeader()->setStretchLastSection(true);
+  // The point name takes the width that is left (elided, whole in its tooltip): every other
+  // column is shown whole, even in a narrow window.
+  table_->horizontalHeader()->setSectionResizeMode(kPoint, QHeaderView::Stretch);
+  table_->horizontalHeader()->setStretchLastSection(false);
+  table_->setTextElideMode(Qt::ElideMiddle);
   table_->horizontalHeaderItem(kFinalSteps)->setText(tr("Final steps"));
   table_->horizontalHeaderItem(kFinalSteps)
       ->setToolTip(tr("Final mean steps: the mean over the last 100 episodes"));
@@ -120,8 +124,8 @@ QWidget* ExperimentsPanel::buildControls() {
   column->setContentsMargins(0, 0, 0, 0);
   column->addLayout(form);
   column->addStretch(1);  // the controls stay at the top
-  left->setMinimumWidth(340);
-  left->setMaximumWidth(480);
+  left->setMinimumWidth(320);
+  left->setMaximumWidth(380);
   return left;
 }
 

@@ -329,6 +329,7 @@ TEST(ExperimentsPanel, TheTableShowsEveryColumnInAWindowOf1024x700) {
   EXPECT_LE(table->horizontalHeader()->length(), table->viewport()->width())
       << "header " << table->horizontalHeader()->length() << " px, view "
       << table->viewport()->width() << " px";
+  EXPECT_GE(table->horizontalHeader()->sectionSize(ExperimentsPanel::kPoint), 80);
 }
 
 }  // namespace
