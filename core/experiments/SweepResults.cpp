@@ -2,9 +2,11 @@
 #include "experiments/SweepResults.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "io/ConfigJson.h"
@@ -15,6 +17,16 @@ namespace oceanrl {
 namespace fs = std::filesystem;
 
 namespace {
+
+// The whole cell as a number, or nullopt ("12abc", "", "1e999" are not numbers).
+template <typename T>
+std::optional<T> parseCell(const std::string& text) {
+  T value{};
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (ec != std::errc() || ptr != end) return std::nullopt;
+  return value;
+}
 
 void readEpisodesCsv(const fs::path& file, SweepRecord* r) {
   for (const EpisodeStats& e : oceanrl::readEpisodesCsv(file)) {
@@ -75,6 +87,41 @@ SweepRecord recordOf(const SweepRunResult& result, const SweepPlan& plan) {
   return r;
 }
 
+SweepRecord readSweepRecord(const fs::path& dir, const SweepPlan& plan, const SweepRunSpec& spec) {
+  const fs::path runDir = dir / "runs" / spec.name;
+  SweepRunResult shell;
+  shell.spec = spec;
+  SweepRecord r = recordOf(shell, plan);
+  readEpisodesCsv(runDir / "episodes.csv", &r);
+  const fs::path file = runDir / "summary.json";
+  nlohmann::json summary;
+  try {
+    summary = readJsonFile(file.string());
+  } catch (const SettingsError& e) {
+    throw DataError(e.what());  // names the file and what is wrong with it
+  }
+  // One message naming the file and the entry, not the JSON library's.
+  auto entry = [&](const nlohmann::json& j, const char* key, const char* name) {
+    const auto it = j.is_object() ? j.find(key) : j.end();
+    if (it == j.end()) throw DataError(file.string() + ": no " + name);
+    return *it;
+  };
+  const nlohmann::json g = entry(summary, "greedy", "greedy section");
+  const nlohmann::json reached = entry(g, "reached_goal", "greedy.reached_goal");
+  const nlohmann::json steps = entry(g, "steps", "greedy.steps");
+  const nlohmann::json time = entry(g, "travel_time_s", "greedy.travel_time_s");
+  if (!reached.is_boolean())
+    throw DataError(file.string() + ": greedy.reached_goal is not true or false");
+  if (!steps.is_number_integer())
+    throw DataError(file.string() + ": greedy.steps is not a whole number");
+  if (!time.is_number()) throw DataError(file.string() + ": greedy.travel_time_s is not a number");
+  r.greedyReached = reached.get<bool>();
+  r.greedySteps = steps.get<int>();
+  r.greedyTravelTime = time.get<double>();
+  r.optimalSteps = optimalStepsOf(summary);
+  return r;
+}
+
 std::vector<SweepRecord> readSweepRecords(const fs::path& dir, const SweepPlan& plan,
                                           std::vector<std::string>* missing) {
   std::vector<SweepRecord> out;
@@ -85,22 +132,7 @@ std::vector<SweepRecord> readSweepRecords(const fs::path& dir, const SweepPlan& 
       if (missing) missing->push_back(spec.name);
       continue;
     }
-    SweepRunResult shell;
-    shell.spec = spec;
-    SweepRecord r = recordOf(shell, plan);
-    readEpisodesCsv(runDir / "episodes.csv", &r);
-    nlohmann::json summary;
-    try {
-      summary = readJsonFile((runDir / "summary.json").string());
-      const nlohmann::json& g = summary.at("greedy");
-      r.greedyReached = g.at("reached_goal").get<bool>();
-      r.greedySteps = g.at("steps").get<int>();
-      r.greedyTravelTime = g.at("travel_time_s").get<double>();
-      r.optimalSteps = optimalStepsOf(summary);
-    } catch (const std::exception& e) {
-      throw DataError((runDir / "summary.json").string() + ": " + e.what());
-    }
-    out.push_back(std::move(r));
+    out.push_back(readSweepRecord(dir, plan, spec));
   }
   return out;
 }

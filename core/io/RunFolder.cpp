@@ -475,13 +475,21 @@ std::vector<EpisodeStats> readEpisodesCsv(const fs::path& file) {
   for (int lineNo = 2; std::getline(in, line); ++lineNo) {
     const std::vector<std::string> cells = splitCsvLine(line);
     if (cells.size() == 1 && cells[0].empty()) continue;
+    const auto bad = [&](const std::string& what) {
+      return DataError(file.string() + ": line " + std::to_string(lineNo) +
+                       " is not a valid episode row (" + what + ")");
+    };
+    if (cells.size() < header.size())
+      throw bad(std::to_string(cells.size()) + " cells, " + std::to_string(header.size()) +
+                " columns");
     double v[6];
-    bool ok = true;
-    for (int c = 0; c < 6 && ok; ++c) ok = cellNumber(cells, column[c], &v[c]);
-    if (!ok || v[0] != std::floor(v[0]) || v[1] != std::floor(v[1]) || std::fabs(v[0]) > 2e9 ||
-        std::fabs(v[1]) > 2e9)
-      throw DataError(file.string() + ": line " + std::to_string(lineNo) +
-                      " is not a valid episode row");
+    for (int c = 0; c < 6; ++c) {
+      const bool whole = c < 2 || c == 3;  // episode, steps, reached_goal
+      if (!cellNumber(cells, column[c], &v[c]) ||
+          (whole && (v[c] != std::floor(v[c]) || std::fabs(v[c]) > 2e9)) || (c == 1 && v[c] < 0) ||
+          (c == 3 && v[c] != 0.0 && v[c] != 1.0))
+        throw bad(std::string(names[c]) + " '" + cells[column[c]] + "'");
+    }
     EpisodeStats e;
     e.episode = static_cast<int>(v[0]);
     e.steps = static_cast<int>(v[1]);
