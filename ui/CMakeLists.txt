@@ -3,7 +3,8 @@
 # Qt6 Svg (Debian: qt6-svg-dev) writes the SVG exports of the map and the plots.
 find_package(Qt6 REQUIRED COMPONENTS Svg)
 file(GLOB OCEANRL_UI_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+  ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/map/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/map/*.h)
 add_library(oceanrl_ui STATIC ${OCEANRL_UI_SOURCES} ${PROJECT_SOURCE_DIR}/resources/resources.qrc)
 set_target_properties(oceanrl_ui PROPERTIES AUTOMOC ON AUTORCC ON)
 target_include_directories(oceanrl_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

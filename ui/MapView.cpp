@@ -6,254 +6,38 @@
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
-#include <deque>
 #include <limits>
+
+#include "map/ArrowItems.h"
+#include "map/CoastItem.h"
+#include "map/EndPointsItem.h"
+#include "map/MapCaption.h"
+#include "map/MapLegend.h"
 
 namespace oceanrl::ui {
 namespace {
 
-constexpr double kArrowSpacingPx = 32.0;
-constexpr int kMaxEndPoints = 20000;
 constexpr double kPickRadiusPx = 12.0;
+constexpr int kLegendMargin = 8;
 
-void arrowPath(QPainterPath* p, QPointF from, QPointF to, double head) {
-  const QPointF d = to - from;
-  const double len = std::hypot(d.x(), d.y());
-  p->moveTo(from);
-  p->lineTo(to);
-  if (len < 1e-6) return;
-  const QPointF u = d / len;
-  const QPointF n(-u.y(), u.x());
-  const double h = std::min(head, 0.6 * len);
-  p->moveTo(to - u * h + n * (0.5 * h));
-  p->lineTo(to);
-  p->lineTo(to - u * h - n * (0.5 * h));
+// The speed of a node for the raster: its own over water; elsewhere the mean of its water
+// neighbours, so the raster reaches under the coastline polygons (which cut cells at 45
+// degrees), and NaN (transparent) away from water.
+double rasterSpeed(const FlowField& f, int t, int j, int i) {
+  if (f.waterNode(j, i)) return std::hypot(f.u(t, j, i), f.v(t, j, i));
+  double sum = 0.0;
+  int n = 0;
+  for (int dj = -1; dj <= 1; ++dj)
+    for (int di = -1; di <= 1; ++di) {
+      const int jj = j + dj, ii = i + di;
+      if (jj < 0 || ii < 0 || jj >= f.ny() || ii >= f.nx() || !f.waterNode(jj, ii)) continue;
+      sum += std::hypot(f.u(t, jj, ii), f.v(t, jj, ii));
+      ++n;
+    }
+  return n > 0 ? sum / n : std::numeric_limits<double>::quiet_NaN();
 }
 
 }  // namespace
-
-// An item drawn into a cached image of the map area, redrawn in full only when the view
-// (ranges, size) or the content changes; subclasses may add to the cache incrementally.
-// Exports (PNG/PDF/SVG) bypass the cache and draw directly, so vector output stays vector.
-class CachedItem : public QCPAbstractItem {
- public:
-  explicit CachedItem(QCustomPlot* plot) : QCPAbstractItem(plot) { setSelectable(false); }
-  double selectTest(const QPointF&, bool, QVariant*) const override { return -1; }
-  void invalidate() { dirty_ = true; }
-
- protected:
-  virtual void paintAll(QCPPainter* p) = 0;
-  virtual bool hasIncrement() const { return false; }
-  virtual void paintIncrement(QCPPainter*) {}
-
-  void draw(QCPPainter* painter) override {
-    const QRect r = clipRect();
-    if (painter->modes() & (QCPPainter::pmVectorized | QCPPainter::pmNoCaching) || r.isEmpty()) {
-      paintAll(painter);
-      return;
-    }
-    const double dpr = parentPlot()->bufferDevicePixelRatio();
-    const QCPRange xr = parentPlot()->xAxis->range(), yr = parentPlot()->yAxis->range();
-    const bool same =
-        !dirty_ && !cache_.isNull() && r == rect_ && xr == xRange_ && yr == yRange_ && dpr == dpr_;
-    if (!same) {
-      cache_ = QImage((QSizeF(r.size()) * dpr).toSize(), QImage::Format_ARGB32_Premultiplied);
-      cache_.setDevicePixelRatio(dpr);
-      cache_.fill(Qt::transparent);
-      QCPPainter cp(&cache_);
-      cp.translate(-r.topLeft());
-      paintAll(&cp);
-      rect_ = r;
-      xRange_ = xr;
-      yRange_ = yr;
-      dpr_ = dpr;
-      dirty_ = false;
-    } else if (hasIncrement()) {
-      QCPPainter cp(&cache_);
-      cp.translate(-r.topLeft());
-      paintIncrement(&cp);
-    }
-    painter->drawImage(r.topLeft(), cache_);
-  }
-
- private:
-  QImage cache_;
-  QRect rect_;
-  QCPRange xRange_, yRange_;
-  double dpr_ = 1.0;
-  bool dirty_ = true;
-};
-
-// Current direction arrows on a pixel grid across the visible map. Each arrow's length is
-// its speed relative to the field's top speed; the grid is laid in pixels at every view
-// change, so the density stays ~kArrowSpacingPx whatever the zoom.
-class VectorFieldItem : public CachedItem {
- public:
-  explicit VectorFieldItem(QCustomPlot* plot) : CachedItem(plot) {}
-  void setField(std::shared_ptr<const FlowField> f, int t, double maxSpeed) {
-    field_ = std::move(f);
-    t_ = t;
-    maxSpeed_ = maxSpeed;
-    invalidate();
-  }
-
- protected:
-  void paintAll(QCPPainter* painter) override {
-    if (!field_ || !(maxSpeed_ > 0.0)) return;
-    QCPAxis* xa = parentPlot()->xAxis;
-    QCPAxis* ya = parentPlot()->yAxis;
-    const QRect r = clipRect();
-    const LocalProjection& proj = field_->projection();
-    QPainterPath path;
-    const double maxLen = 0.9 * kArrowSpacingPx;
-    // Anchor the grid to the map so arrows do not shimmer while panning.
-    const double ox = std::fmod(xa->coordToPixel(proj.lon0()) - r.left(), kArrowSpacingPx);
-    const double oy = std::fmod(ya->coordToPixel(proj.lat0()) - r.top(), kArrowSpacingPx);
-    for (double py = r.top() + (oy < 0 ? oy + kArrowSpacingPx : oy); py < r.bottom();
-         py += kArrowSpacingPx) {
-      for (double px = r.left() + (ox < 0 ? ox + kArrowSpacingPx : ox); px < r.right();
-           px += kArrowSpacingPx) {
-        const LonLat ll{xa->pixelToCoord(px), ya->pixelToCoord(py)};
-        const Vec2 xy = proj.toXY(ll);
-        if (!field_->isWater(xy.x, xy.y)) continue;
-        const Vec2 v = field_->velocity(xy.x, xy.y, t_);
-        const double speed = std::hypot(v.x, v.y);
-        if (speed <= 0.0) continue;
-        const double len = std::max(4.0, maxLen * std::min(1.0, speed / maxSpeed_));
-        const QPointF dir(v.x / speed, -v.y / speed);  // screen y grows downwards
-        const QPointF from = QPointF(px, py) - dir * (0.5 * len);
-        arrowPath(&path, from, from + dir * len, 6.0);
-      }
-    }
-    painter->setAntialiasing(true);
-    painter->setBrush(Qt::NoBrush);
-    painter->setPen(QPen(QColor(20, 20, 30, 170), 3.0, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
-    painter->drawPath(path);
-    painter->setPen(
-        QPen(QColor(255, 255, 255, 235), 1.3, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
-    painter->drawPath(path);
-  }
-
- private:
-  std::shared_ptr<const FlowField> field_;
-  int t_ = 0;
-  double maxSpeed_ = 0.0;
-};
-
-// Greedy-action arrows of the learned policy (computed on the worker thread).
-class PolicyArrowsItem : public CachedItem {
- public:
-  explicit PolicyArrowsItem(QCustomPlot* plot) : CachedItem(plot) {}
-  void setArrows(std::vector<PolicyArrow> a) {
-    arrows_ = std::move(a);
-    invalidate();
-  }
-
- protected:
-  void paintAll(QCPPainter* painter) override {
-    QCPAxis* xa = parentPlot()->xAxis;
-    QCPAxis* ya = parentPlot()->yAxis;
-    QPainterPath path, stays;
-    constexpr double kLen = 16.0;
-    for (const PolicyArrow& a : arrows_) {
-      const QPointF c(xa->coordToPixel(a.at.lon), ya->coordToPixel(a.at.lat));
-      const double m = std::hypot(a.east, a.north);
-      if (m < 1e-9) {
-        stays.addEllipse(c, 2.5, 2.5);
-        continue;
-      }
-      const QPointF dir(a.east / m, -a.north / m);
-      const double len = kLen * std::max(0.5, m);
-      const QPointF from = c - dir * (0.5 * len);
-      arrowPath(&path, from, from + dir * len, 6.0);
-    }
-    painter->setAntialiasing(true);
-    painter->setBrush(Qt::NoBrush);
-    painter->setPen(QPen(QColor(40, 0, 30, 200), 3.4, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
-    painter->drawPath(path);
-    painter->drawPath(stays);
-    painter->setPen(QPen(QColor(255, 80, 220), 1.6, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
-    painter->drawPath(path);
-    painter->setBrush(QColor(255, 80, 220));
-    painter->drawPath(stays);
-  }
-
- private:
-  std::vector<PolicyArrow> arrows_;
-};
-
-// End points of past episodes (paper Fig. 5): white = reached the goal, red = did not. The
-// most recent kMaxEndPoints are kept. New points are added to the cached image, so a frame
-// costs O(new episodes), not O(all episodes).
-class EndPointsItem : public CachedItem {
- public:
-  explicit EndPointsItem(QCustomPlot* plot) : CachedItem(plot) {
-    hit_ = sprite(QColor(255, 255, 255));
-    miss_ = sprite(QColor(235, 40, 40));
-  }
-  void add(const std::vector<EpisodeStats>& e) {
-    for (const EpisodeStats& s : e) points_.push_back({s.end, s.reachedGoal});
-    if (points_.size() > static_cast<size_t>(kMaxEndPoints)) {
-      // Drop the oldest tenth at once, so the full redraw this needs is rare.
-      const size_t drop = points_.size() - kMaxEndPoints * 9 / 10;
-      points_.erase(points_.begin(), points_.begin() + static_cast<long>(drop));
-      invalidate();
-    }
-  }
-  void clear() {
-    points_.clear();
-    invalidate();
-  }
-
- protected:
-  void paintAll(QCPPainter* painter) override {
-    if (painter->modes() & QCPPainter::pmVectorized) {
-      painter->setAntialiasing(true);
-      for (const Point& p : points_) {
-        painter->setPen(QPen(QColor(0, 0, 0, 200), 1.0));
-        painter->setBrush(p.reached ? QColor(255, 255, 255) : QColor(235, 40, 40));
-        painter->drawEllipse(pixel(p), 3.0, 3.0);
-      }
-    } else {
-      paintRange(painter, 0);
-    }
-    // Only a paint into the screen cache counts as drawn (exports paint separately).
-    if (!(painter->modes() & (QCPPainter::pmVectorized | QCPPainter::pmNoCaching)))
-      drawn_ = points_.size();
-  }
-  bool hasIncrement() const override { return drawn_ < points_.size(); }
-  void paintIncrement(QCPPainter* painter) override {
-    paintRange(painter, drawn_);
-    drawn_ = points_.size();
-  }
-
- private:
-  struct Point {
-    LonLat at;
-    bool reached;
-  };
-  static QImage sprite(const QColor& fill) {
-    QImage img(9, 9, QImage::Format_ARGB32_Premultiplied);
-    img.fill(Qt::transparent);
-    QPainter p(&img);
-    p.setRenderHint(QPainter::Antialiasing);
-    p.setPen(QPen(QColor(0, 0, 0, 200), 1.2));
-    p.setBrush(fill);
-    p.drawEllipse(QPointF(4.5, 4.5), 3.3, 3.3);
-    return img;
-  }
-  QPointF pixel(const Point& p) const {
-    return QPointF(parentPlot()->xAxis->coordToPixel(p.at.lon),
-                   parentPlot()->yAxis->coordToPixel(p.at.lat));
-  }
-  void paintRange(QCPPainter* painter, size_t from) {
-    for (size_t k = from; k < points_.size(); ++k)
-      painter->drawImage(pixel(points_[k]) - QPointF(4.5, 4.5), points_[k].reached ? hit_ : miss_);
-  }
-  std::deque<Point> points_;
-  size_t drawn_ = 0;
-  QImage hit_, miss_;
-};
 
 MapView::MapView(QWidget* parent) : QCustomPlot(parent) {
   setMouseTracking(true);
@@ -301,8 +85,7 @@ MapView::MapView(QWidget* parent) : QCustomPlot(parent) {
   speedGradient_.setColorStopAt(0.50, QColor(33, 145, 140));
   speedGradient_.setColorStopAt(0.75, QColor(94, 201, 98));
   speedGradient_.setColorStopAt(1.00, QColor(253, 231, 37));
-  speedGradient_.setNanHandling(QCPColorGradient::nhNanColor);
-  speedGradient_.setNanColor(landColor());
+  speedGradient_.setNanHandling(QCPColorGradient::nhTransparent);  // land: the coast item
   speedGradient_.setLevelCount(350);
 
   colorScale_ = new QCPColorScale(this);
@@ -310,6 +93,13 @@ MapView::MapView(QWidget* parent) : QCustomPlot(parent) {
   colorScale_->setBarWidth(14);
   colorScale_->axis()->setLabel(QStringLiteral("Current speed (m/s)"));
   plotLayout()->addElement(0, 1, colorScale_);
+  // Rasters, coast and arrows on one buffered layer, paths and markers on another above it:
+  // a training refresh redraws the paths layer alone.
+  addLayer(QStringLiteral("field"), layer(QStringLiteral("main")), limAbove);
+  addLayer(QStringLiteral("paths"), layer(QStringLiteral("field")), limAbove);
+  layer(QStringLiteral("field"))->setMode(QCPLayer::lmBuffered);
+  layer(QStringLiteral("paths"))->setMode(QCPLayer::lmBuffered);
+  setCurrentLayer(QStringLiteral("field"));
   auto* group = new QCPMarginGroup(this);
   axisRect()->setMarginGroup(QCP::msBottom | QCP::msTop, group);
   colorScale_->setMarginGroup(QCP::msBottom | QCP::msTop, group);
@@ -324,16 +114,18 @@ MapView::MapView(QWidget* parent) : QCustomPlot(parent) {
   valueMap_ = new QCPColorMap(xAxis, yAxis);
   valueMap_->setInterpolate(false);
   QCPColorGradient valueGradient(QCPColorGradient::gpThermal);
-  valueGradient.setNanHandling(QCPColorGradient::nhNanColor);
-  valueGradient.setNanColor(landColor());
+  valueGradient.setNanHandling(QCPColorGradient::nhTransparent);
   valueMap_->setGradient(valueGradient);
   valueMap_->setVisible(false);
   valueMap_->setSelectable(QCP::stNone);
 
+  coast_ = new CoastItem(this);
   currents_ = new VectorFieldItem(this);
-  endPoints_ = new EndPointsItem(this);
   policyArrows_ = new PolicyArrowsItem(this);
   policyArrows_->setVisible(false);
+
+  setCurrentLayer(QStringLiteral("paths"));
+  endPoints_ = new EndPointsItem(this);
 
   // Created first, so drawn under the learned paths; dashed, in a colour the speed map never
   // uses.
@@ -349,6 +141,20 @@ MapView::MapView(QWidget* parent) : QCustomPlot(parent) {
   greedyPath_->setPen(QPen(QColor(255, 0, 110), 3.0));
   greedyPath_->setName(QStringLiteral("Greedy path"));
   greedyPath_->setSelectable(QCP::stNone);
+  // The ends of the latest and the greedy path, above the end points of past episodes.
+  auto makeEnd = [this](QCPCurve* curve) {
+    auto* t = new QCPItemTracer(this);
+    t->setStyle(QCPItemTracer::tsCircle);
+    t->setSize(9);
+    t->setPen(QPen(QColor(20, 20, 20), 1.5));
+    t->setBrush(curve->pen().color());
+    t->setSelectable(false);
+    t->position->setType(QCPItemPosition::ptPlotCoords);
+    t->setVisible(false);
+    return t;
+  };
+  currentEnd_ = makeEnd(currentPath_);
+  greedyEnd_ = makeEnd(greedyPath_);
 
   // Legend: the paths only (not the colour maps), shown while at least one is drawn.
   legend->clearItems();
@@ -357,6 +163,14 @@ MapView::MapView(QWidget* parent) : QCustomPlot(parent) {
   legend->setSelectableParts(QCPLegend::spNone);
   axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
   legend->setVisible(false);
+  // Every full redraw (a view change too) puts the legend where it covers least.
+  connect(this, &QCustomPlot::beforeReplot, this, &MapView::placeLegend);
+  connect(this, &QCustomPlot::afterReplot, this, [this] {
+    staticDirty_ = false;
+    shownX_ = xAxis->range();
+    shownY_ = yAxis->range();
+    shownRect_ = axisRect()->rect();
+  });
 
   goalCircle_ = new QCPItemEllipse(this);
   goalCircle_->setPen(QPen(QColor(220, 20, 30), 2.0, Qt::DashLine));
@@ -391,10 +205,35 @@ MapView::MapView(QWidget* parent) : QCustomPlot(parent) {
   goalMarker_ = makeMarker(QColor(220, 20, 30));
   startLabel_ = makeLabel(startMarker_, tr("Start"));
   goalLabel_ = makeLabel(goalMarker_, tr("Goal"));
+  setCurrentLayer(QStringLiteral("main"));
   setMissionVisible(false);
 }
 
 MapView::~MapView() = default;
+
+QColor MapView::landColor() { return CoastItem::landColor(); }
+QColor MapView::noDataColor() { return CoastItem::noDataColor(); }
+
+MapView::Redraws MapView::redraws() const {
+  return {coast_->screenPaints(), endPoints_->screenPaints()};
+}
+
+void MapView::replot(QCustomPlot::RefreshPriority priority) {
+  const bool viewSame =
+      xAxis->range() == shownX_ && yAxis->range() == shownY_ && axisRect()->rect() == shownRect_;
+  if (priority == rpQueuedReplot || staticDirty_ || !viewSame) {
+    QCustomPlot::replot(priority);
+    return;
+  }
+  layer(QStringLiteral("paths"))->replot();  // a full redraw if the buffers were invalidated
+  if (priority == rpImmediateRefresh) repaint();
+}
+
+QString MapView::caption() const {
+  return mapCaption(field_.get(), timeIndex_,
+                    missionVisible_ ? std::optional(std::pair(start_, goal_)) : std::nullopt,
+                    captionNote_);
+}
 
 double MapView::aspectRatio() const {
   if (!field_) return 1.0;
@@ -418,6 +257,7 @@ void MapView::setField(std::shared_ptr<const FlowField> field, int timeIndex) {
   clearTrainingResults();
   hasOverlay_ = false;
   valueMap_->data()->clear();
+  coast_->setField(field_.get());
   rebuildSpeedMap();
   userNavigated_ = false;
   fitToField();
@@ -427,10 +267,11 @@ void MapView::setTimeIndex(int timeIndex) {
   if (!field_) return;
   timeIndex_ = std::clamp(timeIndex, 0, field_->nt() - 1);
   rebuildSpeedMap();
-  replot(rpQueuedReplot);
+  QCustomPlot::replot(rpQueuedReplot);
 }
 
 void MapView::rebuildSpeedMap() {
+  markStaticChanged();
   if (!field_ || field_->nx() < 1 || field_->ny() < 1) {
     speedMap_->data()->clear();
     currents_->setField(nullptr, 0, 0.0);
@@ -440,11 +281,8 @@ void MapView::rebuildSpeedMap() {
   const LonLat lo = f.projection().toLonLat({f.xMin(), f.yMin()});
   const LonLat hi = f.projection().toLonLat({f.xMax(), f.yMax()});
   auto* d = new QCPColorMapData(f.nx(), f.ny(), QCPRange(lo.lon, hi.lon), QCPRange(lo.lat, hi.lat));
-  const double nan = std::numeric_limits<double>::quiet_NaN();
   for (int j = 0; j < f.ny(); ++j)
-    for (int i = 0; i < f.nx(); ++i)
-      d->setCell(
-          i, j, f.waterNode(j, i) ? std::hypot(f.u(timeIndex_, j, i), f.v(timeIndex_, j, i)) : nan);
+    for (int i = 0; i < f.nx(); ++i) d->setCell(i, j, rasterSpeed(f, timeIndex_, j, i));
   speedMap_->setData(d, false);
   speedMap_->setDataRange(QCPRange(0.0, speedScaleMax_));
   currents_->setField(field_, timeIndex_, speedScaleMax_);
@@ -507,66 +345,86 @@ void MapView::updateMissionItems() {
   goalCircle_->setVisible(missionVisible_ && goalRadius_ > 0.0);
 }
 
-void MapView::setCurrentPath(const std::vector<PathPoint>& path) {
-  QVector<double> t, x, y;
-  t.reserve(static_cast<int>(path.size()));
-  x.reserve(t.capacity());
-  y.reserve(t.capacity());
-  for (size_t k = 0; k < path.size(); ++k) {
-    t.push_back(static_cast<double>(k));
-    x.push_back(path[k].position.lon);
-    y.push_back(path[k].position.lat);
+void MapView::setPathData(QCPCurve* curve, QCPItemTracer* end, const std::vector<LonLat>& points) {
+  QVector<double> t(static_cast<int>(points.size())), x(t.size()), y(t.size());
+  for (int k = 0; k < t.size(); ++k) {
+    t[k] = k;
+    x[k] = points[k].lon;
+    y[k] = points[k].lat;
   }
-  const bool wasEmpty = currentPath_->data()->isEmpty();
-  currentPath_->setData(t, x, y, true);
-  if (wasEmpty != path.empty()) updateLegend();
+  const bool wasEmpty = curve->data()->isEmpty();
+  curve->setData(t, x, y, true);
+  if (end) {
+    end->setVisible(!points.empty() && curve->visible());
+    if (!points.empty()) end->position->setCoords(points.back().lon, points.back().lat);
+  }
+  if (wasEmpty != points.empty()) updateLegend();
+}
+
+void MapView::setCurrentPath(const std::vector<PathPoint>& path) {
+  std::vector<LonLat> p(path.size());
+  for (size_t k = 0; k < path.size(); ++k) p[k] = path[k].position;
+  setPathData(currentPath_, currentEnd_, p);
 }
 
 void MapView::setGreedyPath(const std::vector<PathPoint>& path) {
-  QVector<double> t, x, y;
-  for (size_t k = 0; k < path.size(); ++k) {
-    t.push_back(static_cast<double>(k));
-    x.push_back(path[k].position.lon);
-    y.push_back(path[k].position.lat);
-  }
-  greedyPath_->setData(t, x, y, true);
-  updateLegend();
+  std::vector<LonLat> p(path.size());
+  for (size_t k = 0; k < path.size(); ++k) p[k] = path[k].position;
+  setPathData(greedyPath_, greedyEnd_, p);
 }
 
 void MapView::setOptimalPath(const std::vector<PlanPoint>& path) {
-  QVector<double> t, x, y;
-  for (size_t k = 0; k < path.size(); ++k) {
-    t.push_back(static_cast<double>(k));
-    x.push_back(path[k].lon);
-    y.push_back(path[k].lat);
-  }
-  optimalPath_->setData(t, x, y, true);
-  updateLegend();
+  std::vector<LonLat> p(path.size());
+  for (size_t k = 0; k < path.size(); ++k) p[k] = {path[k].lon, path[k].lat};
+  setPathData(optimalPath_, nullptr, p);
 }
 
 void MapView::setOptimalPathVisible(bool on) {
   optimalPathVisible_ = on;
   optimalPath_->setVisible(on);
   updateLegend();
-  replot(rpQueuedReplot);
+  QCustomPlot::replot(rpQueuedReplot);
 }
 
 void MapView::updateLegend() {
-  // Only the paths that are drawn are listed.
+  // Only what is drawn is listed.
+  markStaticChanged();
   legend->clearItems();
   for (QCPCurve* c : {optimalPath_, greedyPath_, currentPath_})
     if (c->visible() && !c->data()->isEmpty()) c->addToLegend();
+  if (!endPoints_->empty()) addEndPointEntries(legend);
+  if (policyArrows_->visible() && !policyArrows_->empty()) addGreedyActionEntries(legend);
   legend->setVisible(legend->itemCount() > 0);
 }
 
-void MapView::addEndPoints(const std::vector<EpisodeStats>& episodes) { endPoints_->add(episodes); }
+void MapView::placeLegend() {
+  if (!legend->visible() || !field_) return;
+  const FlowField& f = *field_;
+  auto score = [&](const QRectF& r) {
+    double s = coveredData(this, r, f, {optimalPath_, greedyPath_, currentPath_});
+    s += endPoints_->countIn(r);
+    if (missionVisible_)
+      for (LonLat m : {start_, goal_}) s += r.contains(lonLatToPixel(m)) ? 100.0 : 0.0;
+    return s;
+  };
+  axisRect()->insetLayout()->setInsetAlignment(
+      0, emptiestCorner(axisRect()->rect(), legend->minimumOuterSizeHint(), kLegendMargin, score));
+}
+
+void MapView::addEndPoints(const std::vector<EpisodeStats>& episodes) {
+  const bool wasEmpty = endPoints_->empty();
+  endPoints_->add(episodes);
+  if (wasEmpty && !endPoints_->empty()) updateLegend();
+}
 
 void MapView::clearTrainingResults() {
   currentPath_->data()->clear();
   greedyPath_->data()->clear();
-  updateLegend();
+  currentEnd_->setVisible(false);
+  greedyEnd_->setVisible(false);
   endPoints_->clear();
   policyArrows_->setArrows({});
+  updateLegend();
   hasOverlay_ = false;
   valueMap_->data()->clear();
   setValueMapVisible(valueMapVisible_);
@@ -590,17 +448,21 @@ void MapView::setPolicyOverlay(const PolicyOverlay& o) {
   if (std::isfinite(lo)) valueMap_->setDataRange(QCPRange(lo, hi > lo ? hi : lo + 1e-9));
   policyArrows_->setArrows(o.arrows);
   hasOverlay_ = true;
+  markStaticChanged();
+  if (policyArrows_->visible()) updateLegend();
   if (valueMapVisible_) setValueMapVisible(true);
 }
 
 void MapView::setCurrentArrowsVisible(bool on) {
   currents_->setVisible(on);
-  replot(rpQueuedReplot);
+  markStaticChanged();
+  QCustomPlot::replot(rpQueuedReplot);
 }
 
 void MapView::setPolicyArrowsVisible(bool on) {
   policyArrows_->setVisible(on);
-  replot(rpQueuedReplot);
+  updateLegend();
+  QCustomPlot::replot(rpQueuedReplot);
 }
 
 void MapView::setValueMapVisible(bool on) {
@@ -621,7 +483,8 @@ void MapView::setValueMapVisible(bool on) {
     colorScale_->setDataRange(QCPRange(0.0, speedScaleMax_));
     colorScale_->axis()->setLabel(tr("Current speed (m/s)"));
   }
-  replot(rpQueuedReplot);
+  markStaticChanged();
+  QCustomPlot::replot(rpQueuedReplot);
 }
 
 QPointF MapView::lonLatToPixel(LonLat p) const {
@@ -637,7 +500,14 @@ QString MapView::describePoint(LonLat p) const {
   if (!field_) return s;
   const Vec2 xy = field_->projection().toXY(p);
   if (!field_->inside(xy.x, xy.y)) return s + tr("   outside the data");
-  if (!field_->isWater(xy.x, xy.y)) return s + tr("   land");
+  switch (field_->kindAt(xy.x, xy.y)) {
+    case FlowField::NodeKind::Land:
+      return s + tr("   land");
+    case FlowField::NodeKind::NoData:
+      return s + tr("   no data");
+    case FlowField::NodeKind::Water:
+      break;
+  }
   const Vec2 v = field_->velocity(xy.x, xy.y, timeIndex_);
   return s + QStringLiteral("   u %1 m/s   v %2 m/s   speed %3 m/s")
                  .arg(v.x, 0, 'f', 3)

@@ -19,14 +19,19 @@ namespace oceanrl::ui {
 class VectorFieldItem;
 class PolicyArrowsItem;
 class EndPointsItem;
+class CoastItem;
 
 // The map: current speed as a colour map with a colour bar, direction arrows whose grid is
-// laid in screen pixels (so their density follows the zoom), land in a land colour, lon/lat
-// axes kept at the true aspect (1 deg of longitude is cos(lat) deg of latitude on screen),
-// wheel zoom and drag pan, the mission (start, goal, dashed goal circle) and training
-// overlays (latest episode path, end points of past episodes, greedy path, greedy action
-// arrows, value function) and the time-optimal path of the mission; a legend in the top left
-// corner names the paths that are drawn.
+// laid in screen pixels (so their density follows the zoom), land as filled coastline
+// polygons, nodes without data hatched, lon/lat axes kept at the true aspect (1 deg of
+// longitude is cos(lat) deg of latitude on screen), wheel zoom and drag pan, the mission
+// (start, goal, dashed goal circle) and training overlays (latest episode path, end points of
+// past episodes, greedy path, greedy action arrows, value function) and the time-optimal
+// path of the mission; a legend in the emptiest corner names what is drawn.
+//
+// Two buffered layers: "field" (rasters, coast, arrows) and "paths" (paths, end points,
+// markers). MapView::replot() redraws only the paths layer when nothing else changed since
+// the last full redraw (the training refresh); any view change redraws everything.
 //
 // Mouse: left click = set start, right click = set goal, drag a marker to move it, drag
 // elsewhere to pan, wheel to zoom; fitToField() restores the full view. The view only proposes
@@ -74,7 +79,21 @@ class MapView : public QCustomPlot {
   // "lon -118.4123°, lat 33.5012°  u 0.123 m/s  v -0.045 m/s  speed 0.131 m/s" (or land).
   QString describePoint(LonLat p) const;
 
-  static QColor landColor() { return QColor(214, 196, 152); }
+  // Redraws the paths layer alone when only paths, end points or markers changed since the
+  // last full redraw, else everything (hides QCustomPlot::replot for calls through MapView).
+  void replot(QCustomPlot::RefreshPriority priority = QCustomPlot::rpRefreshHint);
+  // Paints of the field layer and of the paths layer into the screen (not exports).
+  struct Redraws {
+    int field = 0, paths = 0;
+  };
+  Redraws redraws() const;
+
+  // The caption of exported images: file, hour, depth, mission, then `note` (e.g. the gap).
+  void setCaptionNote(const QString& note) { captionNote_ = note; }
+  QString caption() const;
+
+  static QColor landColor();
+  static QColor noDataColor();
   static QColor outsideColor() { return QColor(236, 238, 241); }
   // The colour of the slowest and of the fastest current.
   QColor speedColor(double fraction) const;
@@ -106,6 +125,9 @@ class MapView : public QCustomPlot {
   void updateMissionItems();
   double aspectRatio() const;
   void updateLegend();
+  void placeLegend();
+  void setPathData(QCPCurve* curve, QCPItemTracer* end, const std::vector<LonLat>& points);
+  void markStaticChanged() { staticDirty_ = true; }
 
   std::shared_ptr<const FlowField> field_;
   int timeIndex_ = 0;
@@ -117,6 +139,9 @@ class MapView : public QCustomPlot {
   VectorFieldItem* currents_ = nullptr;
   PolicyArrowsItem* policyArrows_ = nullptr;
   EndPointsItem* endPoints_ = nullptr;
+  CoastItem* coast_ = nullptr;
+  QCPItemTracer* currentEnd_ = nullptr;
+  QCPItemTracer* greedyEnd_ = nullptr;
   QCPCurve* currentPath_ = nullptr;
   QCPCurve* greedyPath_ = nullptr;
   QCPCurve* optimalPath_ = nullptr;
@@ -137,6 +162,10 @@ class MapView : public QCustomPlot {
   Drag drag_ = Drag::None;
   QPoint pressPos_;
   bool pressed_ = false;
+  bool staticDirty_ = true;
+  QCPRange shownX_, shownY_;  // the view of the last full redraw
+  QRect shownRect_;
+  QString captionNote_;
 };
 
 }  // namespace oceanrl::ui

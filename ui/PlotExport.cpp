@@ -17,6 +17,7 @@
 #include <fstream>
 #include <string>
 
+#include "MapView.h"
 #include "TrainingPlots.h"
 #include "io/AtomicFile.h"
 #include "io/RunFolder.h"
@@ -38,6 +39,37 @@ bool completePdf(const std::filesystem::path& file) {
   if (!in) return false;
   return tail.find("%%EOF") != std::string::npos;
 }
+
+// A map is exported with its caption (file, hour, depth, mission, gap) in a row under it,
+// for the time of the export only.
+class ExportCaption {
+ public:
+  explicit ExportCaption(QCustomPlot* plot) : plot_(plot) {
+    const auto* map = qobject_cast<const MapView*>(plot);
+    const QString text = map ? map->caption() : QString();
+    if (text.isEmpty()) return;
+    row_ = plot->plotLayout()->rowCount();
+    plot->plotLayout()->insertRow(row_);
+    caption_ =
+        new QCPTextElement(plot, text, QFont(plot->font().family(), plot->font().pointSize()));
+    caption_->setTextColor(QColor(40, 40, 40));
+    caption_->setMargins(QMargins(6, 2, 6, 4));
+    plot->plotLayout()->addElement(row_, 0, caption_);
+  }
+  ~ExportCaption() {
+    if (!caption_) return;
+    plot_->plotLayout()->remove(caption_);
+    plot_->plotLayout()->simplify();
+    plot_->QCustomPlot::replot(QCustomPlot::rpQueuedReplot);
+  }
+  ExportCaption(const ExportCaption&) = delete;
+  ExportCaption& operator=(const ExportCaption&) = delete;
+
+ private:
+  QCustomPlot* plot_;
+  QCPTextElement* caption_ = nullptr;
+  int row_ = 0;
+};
 
 int gArgc = 1;
 char gArgv0[] = "oceanrl";
@@ -73,6 +105,7 @@ bool savePlot(QCustomPlot* plot, const QString& path, QString* error, int width,
   // encoded in memory first, so a full disk is reported with its reason (and libpng does
   // not print its own error).
   const std::filesystem::path file(path.toStdString());
+  const ExportCaption caption(plot);
   try {
     if (suffix == "pdf") {
       writeFileAtomically(file, [&](const std::filesystem::path& tmp) {

@@ -156,6 +156,8 @@ TrainingPlots::TrainingPlots(QWidget* parent)
   layout->setContentsMargins(4, 4, 4, 4);
   layout->addWidget(steps_.plot());
   layout->addWidget(return_.plot());
+  redrawTimer_.setSingleShot(true);
+  connect(&redrawTimer_, &QTimer::timeout, this, &TrainingPlots::redraw);
 }
 
 void TrainingPlots::clear() {
@@ -188,6 +190,19 @@ int TrainingPlots::optimalSteps() const {
 }
 
 void TrainingPlots::replot() {
+  steps_.updateRanges();
+  return_.updateRanges();
+  if (redrawTimer_.isActive()) return;
+  const qint64 since = sinceRedraw_.isValid() ? sinceRedraw_.elapsed() : kMinRedrawMs;
+  if (since >= kMinRedrawMs)
+    redraw();
+  else
+    redrawTimer_.start(static_cast<int>(kMinRedrawMs - since));
+}
+
+void TrainingPlots::redraw() {
+  ++redraws_;
+  sinceRedraw_.start();
   steps_.updateRanges();
   return_.updateRanges();
   steps_.plot()->replot(QCustomPlot::rpQueuedReplot);

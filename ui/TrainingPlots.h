@@ -3,6 +3,8 @@
 
 #include <qcustomplot.h>
 
+#include <QElapsedTimer>
+#include <QTimer>
 #include <QWidget>
 #include <algorithm>
 #include <deque>
@@ -80,7 +82,12 @@ class TrainingPlots : public QWidget {
   void clear();
   void setExpectedEpisodes(int n);
   void append(const std::vector<EpisodeStats>& episodes);
-  void replot();  // fit ranges and redraw now
+  // Fits the ranges now and redraws at most every kMinRedrawMs: a call sooner after the last
+  // redraw is drawn once when the interval is over (the curves move little in 100 ms, and
+  // two plots of many thousand points redrawn 30 times a second cost more than learning).
+  void replot();
+  static constexpr int kMinRedrawMs = 100;
+  int redraws() const { return redraws_; }
   // The time-optimal decision steps of the mission; <= 0 removes the line.
   void setOptimalSteps(int steps);
   int optimalSteps() const;
@@ -92,8 +99,12 @@ class TrainingPlots : public QWidget {
   int pointCount() const { return stepsPlot()->graph(0)->dataCount(); }
 
  private:
+  void redraw();
   LearningCurve steps_;
   LearningCurve return_;
+  QTimer redrawTimer_;
+  QElapsedTimer sinceRedraw_;
+  int redraws_ = 0;
 };
 
 // Styles `plot` as a learning-curve plot (fonts, grid, labels, legend).

@@ -144,7 +144,7 @@ class FileSeriesReader : public OceanReader {
                       " is out of range: the series has " + std::to_string(nt) + " time(s), 0 to " +
                       std::to_string(nt - 1));
     FlowField out;
-    std::vector<std::uint8_t> water;
+    std::vector<std::uint8_t> water, land;
     std::vector<double> times;
     int t0 = 0;  // next time of `out` to fill
     for (const Part& p : parts_) {
@@ -167,6 +167,7 @@ class FileSeriesReader : public OceanReader {
         out.setOrigin(origin);
         out.setFirstTimeIndex(first);
         water.assign(piece.waterData(), piece.waterData() + size_t(piece.nx()) * piece.ny());
+        land.assign(water.size(), 0);
       } else if (piece.nx() != out.nx() || piece.ny() != out.ny() ||
                  std::fabs(piece.x0() - out.x0()) > 1e-6 * std::fabs(out.dx()) ||
                  std::fabs(piece.y0() - out.y0()) > 1e-6 * std::fabs(out.dy()) ||
@@ -177,6 +178,9 @@ class FileSeriesReader : public OceanReader {
       } else {
         for (size_t k = 0; k < water.size(); ++k) water[k] = water[k] && piece.waterData()[k];
       }
+      for (int j = 0; j < out.ny(); ++j)
+        for (int i = 0; i < out.nx(); ++i)
+          if (piece.nodeKind(j, i) == FlowField::NodeKind::Land) land[size_t(j) * out.nx() + i] = 1;
       if (piece.nt() != b - a + 1)
         throw DataError(p.path + ": read " + std::to_string(piece.nt()) + " time(s), expected " +
                         std::to_string(b - a + 1));
@@ -195,6 +199,7 @@ class FileSeriesReader : public OceanReader {
       for (int i = 0; i < out.nx(); ++i) {
         const bool w = water[size_t(j) * out.nx() + i] != 0;
         out.setWaterNode(j, i, w);
+        out.setNoDataNode(j, i, !w && !land[size_t(j) * out.nx() + i]);
         if (!w)
           for (int t = 0; t < out.nt(); ++t) out.u(t, j, i) = out.v(t, j, i) = 0.0f;
       }

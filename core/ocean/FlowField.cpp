@@ -55,4 +55,12 @@ double FlowField::landFraction() const {
   return water_.empty() ? 0.0 : static_cast<double>(land) / static_cast<double>(water_.size());
 }
 
+void FlowField::setNoDataNode(int j, int i, bool noData) {
+  if (noData_.empty()) {
+    if (!noData) return;
+    noData_.assign(water_.size(), 0);
+  }
+  noData_[static_cast<size_t>(j) * nx_ + i] = noData;
+}
+
 }  // namespace oceanrl

@@ -30,6 +30,9 @@ struct FieldOrigin {
 //
 // Water means "the model gives a current here at every time of the slice"; land, fill
 // values, NaN gaps and points below the seabed are all not water. Land nodes hold 0 m/s.
+// A node that is not water is land unless marked no data (setNoDataNode): the readers mark
+// as no data what the file does not say is land (outside a rotated grid, gaps without a
+// mask, points a mask calls water that hold no value); both are obstacles alike.
 //
 // Immutable after construction by a reader; safe to share between threads read-only.
 class FlowField {
@@ -158,6 +161,21 @@ class FlowField {
   // Fraction of nodes that are not water.
   double landFraction() const;
 
+  // What the file says of a node or a point: water, land (a mask, a declared fill value at
+  // every hour, the seabed) or no data. Outside the region is no data.
+  enum class NodeKind : std::uint8_t { Water, Land, NoData };
+  NodeKind nodeKind(int j, int i) const {
+    const size_t k = static_cast<size_t>(j) * nx_ + i;
+    if (water_[k]) return NodeKind::Water;
+    return !noData_.empty() && noData_[k] ? NodeKind::NoData : NodeKind::Land;
+  }
+  NodeKind kindAt(double x, double y) const {
+    if (!inside(x, y)) return NodeKind::NoData;
+    return nodeKind(static_cast<int>((y - y0_) * invDy_ + 0.5),
+                    static_cast<int>((x - x0_) * invDx_ + 0.5));
+  }
+  void setNoDataNode(int j, int i, bool noData);
+
  private:
   size_t index(int t, int j, int i) const {
     return 2 * ((static_cast<size_t>(t) * ny_ + j) * nx_ + i);
@@ -168,6 +186,7 @@ class FlowField {
   LocalProjection projection_;
   std::vector<float> uv_;
   std::vector<std::uint8_t> water_;
+  std::vector<std::uint8_t> noData_;  // empty: every node that is not water is land
   std::vector<double> times_;
   int firstTimeIndex_ = 0;
   FieldOrigin origin_;

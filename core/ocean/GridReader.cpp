@@ -231,6 +231,7 @@ GridReader::GridReader(const std::string& path) : path_(path) {
         gridRelative_ ? "grid x/y, rotated to east/north by the grid angle" : "east/north";
     const Packing pu = packingOf(u);
     if (pu.packed) info_.notes.push_back(pu.rawTypeName + " packed (scale_factor/add_offset)");
+    fillDeclared_ = !pu.missingRaw.empty();
     if (pu.missingRaw.empty())
       info_.notes.push_back("no _FillValue: NaN marks gaps/land");
     else
@@ -301,6 +302,10 @@ NativeSlice GridReader::readNative(const SliceRequest& request) const {
     if (!maskName_.empty()) mask = readUnpacked(file->getVar(maskName_), path_);
     std::vector<double> angle;
     if (gridRelative_) angle = gridAngleFromLonLat(slice.lon, slice.lat, nx_, ny_);
+    // Land is what the mask calls land; without a mask, a declared fill value at every time
+    // (models write it on land). NaN gaps of a file without a fill value are no data.
+    slice.land.assign(n, mask.empty() && fillDeclared_ ? 1 : 0);
+    for (size_t p = 0; p < n && !mask.empty(); ++p) slice.land[p] = !(mask[p] > 0.5);
 
     for (int t : timeIndices) {
       std::vector<size_t> start(rank_, 0), count(rank_, 1);
@@ -340,6 +345,7 @@ NativeSlice GridReader::readNative(const SliceRequest& request) const {
       if (gridRelative_) rotateToEastNorth(east, north, angle);
       for (size_t p = 0; p < n; ++p) {
         const bool land = !mask.empty() && !(mask[p] > 0.5);
+        if (mask.empty() && std::isfinite(east[p]) && std::isfinite(north[p])) slice.land[p] = 0;
         if (land || !(std::hypot(east[p], north[p]) < detail::kImplausibleSpeed))
           east[p] = north[p] = std::nan("");
       }

@@ -29,6 +29,7 @@ class GridReader : public OceanReader {
   std::string path_;
   DatasetInfo info_;
   std::string uName_, vName_, lonName_, latName_, maskName_;
+  bool fillDeclared_ = false;  // u has a _FillValue/missing_value: without a mask it marks land
   bool gridRelative_ = false;  // velocities along the grid's x/y axes, not east/north
   bool lonLat2d_ = false;
   int nx_ = 0, ny_ = 0, nt_ = 1, nz_ = 0;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numeric>
+#include <type_traits>
 
 #include "ocean/CfTime.h"
 #include "ocean/NcVariable.h"
@@ -95,10 +96,10 @@ std::vector<int> ascendingOrder(const std::vector<double>& axis) {
 }
 
 void reorderColumns(NativeSlice& s, const std::vector<int>& columns) {
-  auto apply = [&](std::vector<double>& a) {
-    std::vector<double> row(s.nx);
+  auto apply = [&](auto& a) {
+    std::vector<typename std::decay_t<decltype(a)>::value_type> row(s.nx);
     for (int j = 0; j < s.ny; ++j) {
-      double* p = a.data() + static_cast<size_t>(j) * s.nx;
+      auto* p = a.data() + static_cast<size_t>(j) * s.nx;
       for (int i = 0; i < s.nx; ++i) row[i] = p[columns[i]];
       std::copy(row.begin(), row.end(), p);
     }
@@ -107,6 +108,7 @@ void reorderColumns(NativeSlice& s, const std::vector<int>& columns) {
   apply(s.lat);
   for (auto& e : s.east) apply(e);
   for (auto& n : s.north) apply(n);
+  if (!s.land.empty()) apply(s.land);
 }
 
 std::string verticalLabel(const SliceRequest& request) {

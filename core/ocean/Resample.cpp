@@ -41,7 +41,7 @@ void checkSlice(const NativeSlice& s) {
   const size_t n = static_cast<size_t>(s.nx) * s.ny;
   if (s.nx < 2 || s.ny < 2) throw DataError("horizontal grid smaller than 2x2 points");
   if (s.lon.size() != n || s.lat.size() != n || s.east.empty() || s.east.size() != s.north.size() ||
-      s.east.size() != s.times.size())
+      s.east.size() != s.times.size() || (!s.land.empty() && s.land.size() != n))
     throw std::logic_error("inconsistent NativeSlice");
 }
 
@@ -101,6 +101,7 @@ FlowField buildFlowField(const NativeSlice& s, GridMapping* mapping) {
       for (int t = 0; t < nt; ++t)
         if (!std::isfinite(s.east[t][k]) || !std::isfinite(s.north[t][k])) water = false;
       field.setWaterNode(j, i, water);
+      field.setNoDataNode(j, i, !water && !s.land.empty() && !s.land[k]);
       for (int t = 0; t < nt && water; ++t) {
         field.u(t, j, i) = static_cast<float>(s.east[t][k]);
         field.v(t, j, i) = static_cast<float>(s.north[t][k]);
@@ -223,6 +224,13 @@ FlowField resampleCurvilinear(const NativeSlice& s, GridMapping* mapping) {
         for (size_t c : corners)
           if (!std::isfinite(s.east[t][c]) || !std::isfinite(s.north[t][c])) water = false;
       field.setWaterNode(tj, ti, water);
+      if (!water && !s.land.empty()) {
+        // Outside every quad, or a quad none of whose corners the file calls land: no data.
+        bool land = false;
+        if (w.quad >= 0)
+          for (size_t c : corners) land = land || s.land[c];
+        field.setNoDataNode(tj, ti, !land);
+      }
       if (!water) continue;
       for (int t = 0; t < nt; ++t) {
         double e = 0, nn = 0;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,10 @@ struct NativeSlice {
   std::vector<double> lon, lat;
   std::vector<std::vector<double>> east, north;
   std::vector<double> times;  // Unix seconds, one per east/north array
+  // ny*nx, 1 where the file says the point is land (its mask, a declared fill value at every
+  // time, the seabed); a point without data that is not land is no data. Empty: every point
+  // without data is land.
+  std::vector<std::uint8_t> land;
 };
 
 // How the native points were put onto the FlowField grid (for DatasetInfo notes).

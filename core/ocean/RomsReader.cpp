@@ -322,6 +322,9 @@ NativeSlice RomsReader::readNative(const SliceRequest& request) const {
     slice.ny = ny_;
     slice.lon = lon_;
     slice.lat = lat_;
+    // Land: mask_rho, and at depth the points where the depth is below the seabed.
+    slice.land.assign(n, 0);
+    for (size_t p = 0; p < n && !maskRho_.empty(); ++p) slice.land[p] = !(maskRho_[p] > 0.5);
     double maxWaterColumn = 0.0;
     for (int t : timeIndices) {
       std::vector<size_t> start(rank, 0), countU(rank, 1), countV(rank, 1);
@@ -360,7 +363,10 @@ NativeSlice RomsReader::readNative(const SliceRequest& request) const {
         const double target = request.depthMetres;
         for (size_t p = 0; p < n; ++p) {
           const double h = h_[p], eta = zeta[p];
-          if (!(h > 0)) continue;
+          if (!(h > 0)) {  // no water column
+            slice.land[p] = 1;
+            continue;
+          }
           maxWaterColumn = std::max(maxWaterColumn, h + eta);
           for (int q = 0; q < ns_; ++q) {
             const int k = order[q];
@@ -374,7 +380,10 @@ NativeSlice RomsReader::readNative(const SliceRequest& request) const {
             }
             depth[q] = eta - z;
           }
-          if (target > h + eta) continue;  // below the seabed
+          if (target > h + eta) {  // below the seabed
+            slice.land[p] = 1;
+            continue;
+          }
           detail::DepthBracket& br = bracket[p];
           if (fullColumn_ && target > depth[ns_ - 1])
             br.lower = ns_ - 1;  // between the deepest rho level and the bottom: its value

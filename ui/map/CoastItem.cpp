@@ -1,0 +1,145 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "map/CoastItem.h"
+
+#include <unordered_map>
+
+namespace oceanrl::ui {
+
+std::vector<QPolygonF> maskOutlines(const std::vector<std::uint8_t>& mask, int nx, int ny) {
+  // Nodes outside the grid count as outside the region, so every outline closes. Edge
+  // midpoints are keyed in doubled coordinates shifted by 2: (2i+1, 2j) lies between nodes
+  // (i, j) and (i+1, j), (2i, 2j+1) between (i, j) and (i, j+1).
+  auto in = [&](int i, int j) {
+    return i >= 0 && j >= 0 && i < nx && j < ny && mask[static_cast<size_t>(j) * nx + i] != 0;
+  };
+  const long width = 2L * nx + 6;
+  auto key = [&](int X, int Y) { return static_cast<long>(Y + 2) * width + (X + 2); };
+  std::unordered_map<long, std::pair<long, long>> links;  // midpoint -> its two neighbours
+  auto link = [&](long a, long b) {
+    for (auto [from, to] : {std::pair{a, b}, std::pair{b, a}}) {
+      auto [it, fresh] = links.try_emplace(from, to, -1);
+      if (!fresh) it->second.second = to;
+    }
+  };
+  for (int j = -1; j < ny; ++j)
+    for (int i = -1; i < nx; ++i) {
+      const bool bl = in(i, j), br = in(i + 1, j), tr = in(i + 1, j + 1), tl = in(i, j + 1);
+      const long bottom = key(2 * i + 1, 2 * j), right = key(2 * i + 2, 2 * j + 1);
+      const long top = key(2 * i + 1, 2 * j + 2), left = key(2 * i, 2 * j + 1);
+      const int n = bl + br + tr + tl;
+      if (n == 0 || n == 4) continue;
+      if (n == 2 && bl == tr) {  // saddle: cut off the two inside corners separately
+        if (bl) {
+          link(bottom, left);
+          link(top, right);
+        } else {
+          link(bottom, right);
+          link(top, left);
+        }
+        continue;
+      }
+      long ends[2];
+      int e = 0;
+      if (bl != br) ends[e++] = bottom;
+      if (br != tr) ends[e++] = right;
+      if (tr != tl) ends[e++] = top;
+      if (tl != bl) ends[e++] = left;
+      link(ends[0], ends[1]);
+    }
+  std::vector<QPolygonF> loops;
+  auto point = [&](long k) {
+    return QPointF(0.5 * static_cast<double>(k % width - 2),
+                   0.5 * static_cast<double>(k / width - 2));
+  };
+  while (!links.empty()) {
+    const long first = links.begin()->first;
+    QPolygonF loop;
+    long prev = -1, at = first;
+    do {
+      loop << point(at);
+      const auto it = links.find(at);
+      if (it == links.end()) break;
+      const long next = it->second.first != prev ? it->second.first : it->second.second;
+      links.erase(it);
+      prev = at;
+      at = next;
+    } while (at != first && at >= 0);
+    if (loop.size() >= 3) loops.push_back(loop);
+  }
+  return loops;
+}
+
+CoastItem::CoastItem(QCustomPlot* plot) : QCPAbstractItem(plot) { setSelectable(false); }
+
+void CoastItem::setField(const FlowField* f) {
+  land_.clear();
+  noData_.clear();
+  if (!f) return;
+  const int nx = f->nx(), ny = f->ny();
+  std::vector<std::uint8_t> land(static_cast<size_t>(nx) * ny), noData(land.size());
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const FlowField::NodeKind k = f->nodeKind(j, i);
+      land[static_cast<size_t>(j) * nx + i] = k == FlowField::NodeKind::Land;
+      noData[static_cast<size_t>(j) * nx + i] = k == FlowField::NodeKind::NoData;
+    }
+  const LonLat lo = f->projection().toLonLat({f->xMin(), f->yMin()});
+  const LonLat hi = f->projection().toLonLat({f->xMax(), f->yMax()});
+  const double dLon = (hi.lon - lo.lon) / (nx - 1), dLat = (hi.lat - lo.lat) / (ny - 1);
+  auto toLonLat = [&](std::vector<QPolygonF> loops) {
+    for (QPolygonF& loop : loops)
+      for (QPointF& p : loop) p = QPointF(lo.lon + p.x() * dLon, lo.lat + p.y() * dLat);
+    return loops;
+  };
+  land_ = toLonLat(maskOutlines(land, nx, ny));
+  noData_ = toLonLat(maskOutlines(noData, nx, ny));
+  bounds_ = QRectF(QPointF(lo.lon - 0.5 * dLon, lo.lat - 0.5 * dLat),
+                   QPointF(hi.lon + 0.5 * dLon, hi.lat + 0.5 * dLat));
+}
+
+QPainterPath CoastItem::toPixels(const std::vector<QPolygonF>& loops) const {
+  QPainterPath path;
+  path.setFillRule(Qt::OddEvenFill);
+  QCPAxis* xa = parentPlot()->xAxis;
+  QCPAxis* ya = parentPlot()->yAxis;
+  for (const QPolygonF& loop : loops) {
+    QPolygonF px(loop.size());
+    for (int k = 0; k < loop.size(); ++k)
+      px[k] = QPointF(xa->coordToPixel(loop[k].x()), ya->coordToPixel(loop[k].y()));
+    path.addPolygon(px);
+    path.closeSubpath();
+  }
+  return path;
+}
+
+void CoastItem::paintNoData(QPainter* p, const QPainterPath& area) {
+  p->setPen(Qt::NoPen);
+  p->setBrush(noDataColor());
+  p->drawPath(area);
+  p->setBrush(QBrush(hatchColor(), Qt::BDiagPattern));
+  p->drawPath(area);
+}
+
+void CoastItem::draw(QCPPainter* painter) {
+  if (!(painter->modes() & (QCPPainter::pmVectorized | QCPPainter::pmNoCaching))) ++screenPaints_;
+  if (land_.empty() && noData_.empty()) return;
+  // The outlines close on the half-cell border around the grid: clip there.
+  QCPAxis* xa = parentPlot()->xAxis;
+  QCPAxis* ya = parentPlot()->yAxis;
+  const QRectF clip =
+      QRectF(QPointF(xa->coordToPixel(bounds_.left()), ya->coordToPixel(bounds_.top())),
+             QPointF(xa->coordToPixel(bounds_.right()), ya->coordToPixel(bounds_.bottom())))
+          .normalized();
+  painter->save();
+  painter->setClipRect(clip, Qt::IntersectClip);
+  painter->setAntialiasing(true);
+  if (!noData_.empty()) paintNoData(painter, toPixels(noData_));
+  if (!land_.empty()) {
+    painter->setPen(QPen(coastColor(), 1.0));
+    painter->setBrush(landColor());
+    painter->drawPath(toPixels(land_));
+  }
+  painter->restore();
+}
+
+}  // namespace oceanrl::ui
