@@ -766,6 +766,9 @@ void MainWindow::refresh() {
 }
 
 bool MainWindow::exportMap(const QString& path, QString* error) {
+  const auto gap =
+      lastGreedy_ && baseline_ && baseline_->steps > 0 ? optimalityGap() : std::nullopt;
+  map_->setCaptionNote(gap ? tr("optimality gap %1").arg(*gap, 0, 'f', 3) : QString());
   return savePlot(map_, path, error, 0, 0, 2.0);
 }
 

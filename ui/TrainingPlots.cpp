@@ -156,8 +156,9 @@ TrainingPlots::TrainingPlots(QWidget* parent)
   layout->setContentsMargins(4, 4, 4, 4);
   layout->addWidget(steps_.plot());
   layout->addWidget(return_.plot());
-  redrawTimer_.setSingleShot(true);
-  connect(&redrawTimer_, &QTimer::timeout, this, &TrainingPlots::redraw);
+  redrawTimer_ = new QTimer(this);
+  redrawTimer_->setSingleShot(true);
+  connect(redrawTimer_, &QTimer::timeout, this, &TrainingPlots::redraw);
 }
 
 void TrainingPlots::clear() {
@@ -192,12 +193,12 @@ int TrainingPlots::optimalSteps() const {
 void TrainingPlots::replot() {
   steps_.updateRanges();
   return_.updateRanges();
-  if (redrawTimer_.isActive()) return;
+  if (redrawTimer_->isActive()) return;
   const qint64 since = sinceRedraw_.isValid() ? sinceRedraw_.elapsed() : kMinRedrawMs;
   if (since >= kMinRedrawMs)
     redraw();
   else
-    redrawTimer_.start(static_cast<int>(kMinRedrawMs - since));
+    redrawTimer_->start(static_cast<int>(kMinRedrawMs - since));
 }
 
 void TrainingPlots::redraw() {

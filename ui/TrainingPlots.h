@@ -102,7 +102,7 @@ class TrainingPlots : public QWidget {
   void redraw();
   LearningCurve steps_;
   LearningCurve return_;
-  QTimer redrawTimer_;
+  QTimer* redrawTimer_;  // owned by this widget
   QElapsedTimer sinceRedraw_;
   int redraws_ = 0;
 };
