@@ -149,6 +149,13 @@ std::vector<PathPoint> pathAcross(const FlowField& f, int j, int iFrom, int iTo)
   return path;
 }
 
+// The map at 900 x 600 px with a path across the water of `field`.
+void showWithPath(MapView& map, const std::shared_ptr<const FlowField>& field) {
+  map.resize(900, 600);
+  map.setField(field, 0);
+  map.setCurrentPath(pathAcross(*field, 7, 7, 16));
+}
+
 int pixelsNear(const QImage& image, QColor c, int tolerance, QRect within = {}) {
   const QRect r = within.isNull() ? image.rect() : within.intersected(image.rect());
   int n = 0;
@@ -268,9 +275,7 @@ TEST(MapView, LegendGoesToTheCornerThatCoversLeastData) {
   // Land on the left: the legend sits over land, not over the water on the right.
   const auto field = threeKindField();
   MapView map;
-  map.resize(900, 600);
-  map.setField(field, 0);
-  map.setCurrentPath(pathAcross(*field, 7, 7, 16));
+  showWithPath(map, field);
   map.replot();
   EXPECT_TRUE(map.axisRect()->insetLayout()->insetAlignment(0) & Qt::AlignLeft);
 }
@@ -278,9 +283,7 @@ TEST(MapView, LegendGoesToTheCornerThatCoversLeastData) {
 TEST(MapView, PathOnlyUpdatesDoNotRedrawTheFieldLayer) {
   const auto field = threeKindField();
   MapView map;
-  map.resize(900, 600);
-  map.setField(field, 0);
-  map.setCurrentPath(pathAcross(*field, 7, 7, 16));
+  showWithPath(map, field);
   EpisodeStats first;
   first.end = field->projection().toLonLat({0.0, 0.0});
   map.addEndPoints({first});  // the legend gains its entries: a full redraw
