@@ -28,7 +28,8 @@ if(OCEANRL_UI_TEST_SOURCES AND OCEANRL_GUI)
   add_executable(oceanrl_ui_tests ${OCEANRL_UI_TEST_SOURCES})
   target_link_libraries(oceanrl_ui_tests PRIVATE oceanrl_ui Qt6::Test GTest::gtest)
   target_compile_definitions(oceanrl_ui_tests PRIVATE
-    OCEANRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    OCEANRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" OCEANRL_EXE="$<TARGET_FILE:oceanrl>")
+  add_dependencies(oceanrl_ui_tests oceanrl)  # test_continue.cpp compares with the CLI
   gtest_discover_tests(oceanrl_ui_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES
     PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 endif()

@@ -1,88 +1,160 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "BaselinePlanner.h"
 
+#include <QThread>
 #include <exception>
 
 #include "sim/Environment.h"
 
 namespace oceanrl::ui {
 
-BaselinePlanner::BaselinePlanner(QObject* parent) : QObject(parent) {
-  static const int registered = qRegisterMetaType<OptimalBaseline>();
-  (void)registered;
-  thread_ = std::thread([this] { loop(); });
+bool samePlan(const RunSettings& a, const RunSettings& b) {
+  return a.mission.start.lon == b.mission.start.lon && a.mission.start.lat == b.mission.start.lat &&
+         a.mission.goal.lon == b.mission.goal.lon && a.mission.goal.lat == b.mission.goal.lat &&
+         a.mission.goalRadiusMetres == b.mission.goalRadiusMetres &&
+         a.mission.goalRadiusFraction == b.mission.goalRadiusFraction &&
+         a.vehicle.vmax == b.vehicle.vmax && a.vehicle.dt == b.vehicle.dt &&
+         a.data.timeIndex == b.data.timeIndex && a.data.timeVarying == b.data.timeVarying &&
+         a.data.pastLastTime == b.data.pastLastTime && a.data.surface == b.data.surface &&
+         a.data.depthMetres == b.data.depthMetres && a.data.path == b.data.path;
 }
 
-BaselinePlanner::~BaselinePlanner() {
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    quit_ = true;
-    pending_.reset();
+std::optional<double> optimalityGapOf(const std::optional<RolloutResult>& greedy, int greedyHour,
+                                      const std::optional<OptimalBaseline>& plan) {
+  if (!greedy || !greedy->reachedGoal || !plan || plan->steps <= 0 ||
+      plan->settings.data.timeIndex != greedyHour)
+    return std::nullopt;
+  return static_cast<double>(greedy->steps) / plan->steps;
+}
+
+QString resultSummary(const std::optional<RolloutResult>& greedy, int greedyHour,
+                      const std::optional<OptimalBaseline>& plan, bool planPending,
+                      bool connected) {
+  QStringList lines;
+  const int planHour = plan ? plan->settings.data.timeIndex : greedyHour;
+  const QString hour =
+      planHour != greedyHour ? QObject::tr(" (hour %1)").arg(greedyHour + 1) : QString();
+  if (greedy) {
+    lines << (greedy->reachedGoal
+                  ? QObject::tr("Greedy policy%1 reaches the goal in %2 steps (%3 h of travel).")
+                        .arg(hour)
+                        .arg(greedy->steps)
+                        .arg(greedy->travelTime / 3600.0, 0, 'f', 1)
+                  : QObject::tr("Greedy policy%1 does not reach the goal within %2 steps.")
+                        .arg(hour)
+                        .arg(greedy->steps));
   }
-  wake_.notify_all();
-  thread_.join();
-}
-
-int BaselinePlanner::request(std::shared_ptr<const FlowField> field, const RunSettings& settings) {
-  const int number = ++lastRequest_;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    pending_ = Job{number, std::move(field), settings};
+  if (!connected)
+    lines << QObject::tr("No time-optimal path: start and goal are not connected through water.");
+  else if (plan && !plan->error.isEmpty())
+    lines << QObject::tr("No time-optimal path: %1").arg(plan->error);
+  else if (plan && !plan->reachable)
+    lines << QObject::tr("No time-optimal path: the goal cannot be reached at full speed.");
+  else if (plan)
+    lines << QObject::tr("Time-optimal path%1: %2 steps (%3 h).")
+                 .arg(hour.isEmpty() ? hour : QObject::tr(" (hour %1)").arg(planHour + 1))
+                 .arg(plan->steps)
+                 .arg(plan->travelTime / 3600.0, 0, 'f', 1);
+  else if (planPending)
+    lines << QObject::tr("Planning the time-optimal path…");
+  if (greedy && plan && plan->steps > 0) {
+    if (const auto gap = optimalityGapOf(greedy, greedyHour, plan))
+      lines << QObject::tr("Optimality gap: %1 (greedy %2 / optimal %3 steps).")
+                   .arg(*gap, 0, 'f', 3)
+                   .arg(greedy->steps)
+                   .arg(plan->steps);
+    else if (planHour != greedyHour)
+      lines << QObject::tr(
+                   "Optimality gap: n/a (the greedy path is of hour %1, the time-optimal "
+                   "path of hour %2: train in this hour to compare).")
+                   .arg(greedyHour + 1)
+                   .arg(planHour + 1);
+    else
+      lines << QObject::tr("Optimality gap: n/a (the greedy path does not reach the goal).");
   }
-  wake_.notify_one();
-  return number;
+  return lines.join('\n');
 }
 
-bool BaselinePlanner::busy() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return working_ || pending_.has_value();
-}
+PlannerWorker::PlannerWorker(int request, std::shared_ptr<const FlowField> field,
+                             const RunSettings& settings)
+    : request_(request), field_(std::move(field)), settings_(settings) {}
 
-OptimalBaseline BaselinePlanner::plan(const Job& job) {
+void PlannerWorker::run() {
   OptimalBaseline out;
-  out.request = job.request;
-  out.settings = job.settings;
+  out.request = request_;
+  out.settings = settings_;
   try {
-    const Environment environment(job.field, job.settings);
+    const Environment environment(field_, settings_);
     const OptimalPath best = planTimeOptimal(environment, PlannerOptions{});
     out.reachable = best.reachable;
     if (best.reachable) {
       out.travelTime = best.travelTime;
-      out.steps = optimalSteps(best.travelTime, job.settings.vehicle.dt);
+      out.steps = optimalSteps(best.travelTime, settings_.vehicle.dt);
       out.path = best.path;
     }
   } catch (const std::exception& e) {
     out.error = QString::fromStdString(e.what());
   }
-  return out;
+  emit planned(out);
+  emit finished();
 }
 
-void BaselinePlanner::loop() {
-  while (true) {
-    Job job;
-    {
-      std::unique_lock<std::mutex> lock(mutex_);
-      wake_.wait(lock, [this] { return quit_ || pending_.has_value(); });
-      if (quit_) return;
-      job = std::move(*pending_);
-      pending_.reset();
-      working_ = true;
-    }
-    OptimalBaseline result = plan(job);
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      working_ = false;
-      if (quit_) return;
-    }
-    // Runs on the GUI thread; dropped by Qt if this object is gone by then.
-    QMetaObject::invokeMethod(
-        this,
-        [this, result = std::move(result)] {
-          if (result.request != lastRequest_) return;  // a newer request is on its way
-          latest_ = result;
-          emit planned(result);
-        },
-        Qt::QueuedConnection);
+BaselinePlanner::BaselinePlanner(QObject* parent) : QObject(parent) {
+  static const int registered = qRegisterMetaType<OptimalBaseline>();
+  (void)registered;
+}
+
+BaselinePlanner::~BaselinePlanner() {
+  pending_.reset();
+  if (thread_) thread_->wait();  // the worker quits its thread when its plan is done
+}
+
+int BaselinePlanner::request(std::shared_ptr<const FlowField> field, const RunSettings& settings) {
+  const int number = ++lastRequest_;
+  lastSettings_ = settings;
+  forceNext_ = false;
+  latest_.reset();
+  Job job{number, std::move(field), settings};
+  if (thread_)
+    pending_ = std::move(job);  // planned when the running plan is done
+  else
+    launch(std::move(job));
+  return number;
+}
+
+void BaselinePlanner::requestIfChanged(std::shared_ptr<const FlowField> field,
+                                       const RunSettings& settings) {
+  // The plan shown, or the one on its way, answers it already.
+  if (!forceNext_ && lastRequest_ > 0 && samePlan(lastSettings_, settings)) return;
+  request(std::move(field), settings);
+}
+
+void BaselinePlanner::launch(Job job) {
+  auto* thread = new QThread(this);
+  thread->setObjectName("BaselinePlanner");
+  auto* worker = new PlannerWorker(job.request, std::move(job.field), job.settings);
+  worker->moveToThread(thread);
+  connect(thread, &QThread::started, worker, &PlannerWorker::run);
+  connect(worker, &PlannerWorker::finished, thread, &QThread::quit, Qt::DirectConnection);
+  connect(thread, &QThread::finished, worker, &QObject::deleteLater);
+  connect(thread, &QThread::finished, thread, &QObject::deleteLater);
+  connect(worker, &PlannerWorker::planned, this, [this](const OptimalBaseline& result) {
+    if (result.request != lastRequest_) return;  // a newer request is on its way
+    latest_ = result;
+    emit planned(result);
+  });
+  connect(worker, &PlannerWorker::finished, this, &BaselinePlanner::onFinished);
+  thread_ = thread;
+  thread->start();
+}
+
+void BaselinePlanner::onFinished() {
+  if (thread_) thread_->wait();
+  thread_.clear();
+  if (pending_) {
+    Job next = std::move(*pending_);
+    pending_.reset();
+    launch(std::move(next));
   }
 }
 

@@ -3,16 +3,16 @@
 
 #include <QMetaType>
 #include <QObject>
+#include <QPointer>
 #include <QString>
-#include <condition_variable>
+#include <QThread>
 #include <memory>
-#include <mutex>
 #include <optional>
-#include <thread>
 #include <vector>
 
 #include "ocean/FlowField.h"
 #include "plan/OptimalPlanner.h"
+#include "rl/Trainer.h"
 #include "sim/Settings.h"
 
 namespace oceanrl::ui {
@@ -30,14 +30,47 @@ struct OptimalBaseline {
   QString error;  // the mission could not be planned (bad mission, ...)
 };
 
+// Whether a plan for `a` also answers `b` (same mission, vehicle, hour and current rule).
+bool samePlan(const RunSettings& a, const RunSettings& b);
+
+// Greedy steps / optimal steps when the greedy path (rolled out in model hour `greedyHour`)
+// reaches the goal and the plan is of the same hour; nullopt otherwise ("n/a").
+std::optional<double> optimalityGapOf(const std::optional<RolloutResult>& greedy, int greedyHour,
+                                      const std::optional<OptimalBaseline>& plan);
+// The result lines of the panel: greedy path, time-optimal path (or why there is none;
+// `connected` = start and goal connected through water) and the gap, never of two hours.
+QString resultSummary(const std::optional<RolloutResult>& greedy, int greedyHour,
+                      const std::optional<OptimalBaseline>& plan, bool planPending, bool connected);
+
+// One plan on its own thread: run() plans and sends planned(), then finished().
+class PlannerWorker : public QObject {
+  Q_OBJECT
+
+ public:
+  PlannerWorker(int request, std::shared_ptr<const FlowField> field, const RunSettings& settings);
+
+ public slots:
+  void run();
+
+ signals:
+  void planned(const oceanrl::ui::OptimalBaseline& result);
+  void finished();
+
+ private:
+  int request_;
+  std::shared_ptr<const FlowField> field_;
+  RunSettings settings_;
+};
+
 // Plans time-optimal paths off the GUI thread, one at a time, always for the most recent
 // request: while a plan runs, newer requests replace each other and only the last one is
 // planned next, so a burst of mission edits costs at most two plans.
 //
-// Threading contract: construct, call request() and destroy on the GUI thread. Planning
-// runs on one std::thread owned by this object; results come back as the planned() signal
-// on the GUI thread (posted with a queued invocation). The FlowField is shared read-only.
-// The destructor waits for a plan in progress (~0.2 s at most on the bundled field).
+// Threading: the app's one pattern. Each plan is a parentless PlannerWorker moved to a
+// QThread owned by this object (started -> run, the worker's finished -> quit, the thread's
+// finished -> deleteLater of both); the result comes back by queued signal as a value.
+// The FlowField is shared read-only. The destructor waits for a plan in progress (~0.2 s at
+// most on the bundled field).
 class BaselinePlanner : public QObject {
   Q_OBJECT
 
@@ -48,10 +81,19 @@ class BaselinePlanner : public QObject {
   // Plans `settings` (mission, vehicle, data.timeIndex / timeVarying) on `field`; returns
   // the request number the planned() result will carry.
   int request(std::shared_ptr<const FlowField> field, const RunSettings& settings);
+  // As request(), unless the plan shown (or on its way) already answers `settings`.
+  void requestIfChanged(std::shared_ptr<const FlowField> field, const RunSettings& settings);
   int lastRequest() const { return lastRequest_; }
-  // Result of the newest request, once it has arrived.
+  // Result of the newest request, once it has arrived (empty while it is planned).
   const std::optional<OptimalBaseline>& latest() const { return latest_; }
-  bool busy() const;
+  bool pending() const { return lastRequest_ > 0 && !latest_; }
+  // Forgets the plan shown (another field).
+  void clear() {
+    latest_.reset();
+    ++lastRequest_;  // a plan still on its way is for the old field
+    forceNext_ = true;
+  }
+  bool busy() const { return thread_ != nullptr || pending_.has_value(); }
 
  signals:
   void planned(const oceanrl::ui::OptimalBaseline& result);
@@ -62,17 +104,15 @@ class BaselinePlanner : public QObject {
     std::shared_ptr<const FlowField> field;
     RunSettings settings;
   };
-  void loop();
-  static OptimalBaseline plan(const Job& job);
+  void launch(Job job);
+  void onFinished();
 
-  mutable std::mutex mutex_;
-  std::condition_variable wake_;
+  QPointer<QThread> thread_;
   std::optional<Job> pending_;
-  bool working_ = false;
-  bool quit_ = false;
   int lastRequest_ = 0;
+  RunSettings lastSettings_;  // of the newest request
+  bool forceNext_ = false;
   std::optional<OptimalBaseline> latest_;
-  std::thread thread_;
 };
 
 }  // namespace oceanrl::ui

@@ -296,6 +296,7 @@ void TrainingPanel::setRunState(RunState s) {
   reset_->setEnabled(idle);
   for (QWidget* w : settingWidgets_) w->setEnabled(idle);
   if (s == RunState::Paused) rate_->setText(tr("Paused"));
+  if (idle) rate_->clear();  // no rate or time left once a run has ended
 }
 
 void TrainingPanel::setProgress(int done, int total, double episodesPerSecond,

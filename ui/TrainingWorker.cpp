@@ -23,6 +23,7 @@ struct TypeRegistration {
     qRegisterMetaType<TrainingSnapshot>();
     qRegisterMetaType<PolicyOverlay>();
     qRegisterMetaType<RolloutResult>();
+    qRegisterMetaType<std::shared_ptr<const Trainer>>();
   }
 };
 
@@ -39,20 +40,12 @@ TrainingWorker::TrainingWorker(std::shared_ptr<const FlowField> field, const Run
 
 TrainingWorker::~TrainingWorker() = default;
 
-void TrainingWorker::requestPolicySave(const QString& path) {
-  {
-    std::lock_guard<std::mutex> lock(saveMutex_);
-    savePath_ = path;
-  }
-  saveWanted_.store(true);
-}
-
 void TrainingWorker::savePolicyIfAsked() {
-  if (!saveWanted_.exchange(false)) return;
+  if (!control_->saveWanted.exchange(false)) return;
   QString path;
   {
-    std::lock_guard<std::mutex> lock(saveMutex_);
-    path = savePath_;
+    std::lock_guard<std::mutex> lock(control_->saveMutex);
+    path = control_->savePath;
   }
   QString error;
   try {
@@ -153,9 +146,10 @@ void TrainingWorker::run() {
     return trainedSeconds + secondsBetween(segmentStart, now);
   };
   auto emitSnapshot = [&](Clock::time_point now, bool force) {
-    if (!force && inFlight_.load() >= 2) return false;
+    if (!force && control_->inFlight.load() >= 2) return false;
     TrainingSnapshot s;
     s.newEpisodes = std::move(buffer);
+    for (EpisodeStats& e : s.newEpisodes) e.episode += episodeOffset_;
     buffer = {};
     buffer.reserve(1024);
     if (pathFresh) {
@@ -170,28 +164,29 @@ void TrainingWorker::run() {
       s.stepsPerSecond = s.totalSteps / s.trainingSeconds;
       s.episodesPerSecond = s.episodesDone / s.trainingSeconds;
     }
-    inFlight_.fetch_add(1);
+    control_->inFlight.fetch_add(1);
     emit snapshot(s);
     lastEmit = now;
     pathFresh = false;
     return true;
   };
 
+  TrainingControl& control = *control_;
   while (trainer->episodesDone() < total) {
-    if (stop_.load(std::memory_order_relaxed)) break;
-    if (paused_.load(std::memory_order_relaxed)) {
+    if (control.stop.load(std::memory_order_relaxed)) break;
+    if (control.paused.load(std::memory_order_relaxed)) {
       const Clock::time_point now = Clock::now();
       emitSnapshot(now, true);
       trainedSeconds = elapsedTraining(now);
       emit paused(trainer->episodesDone());
-      while (paused_.load() && !stop_.load()) {
+      while (control.paused.load() && !control.stop.load()) {
         savePolicyIfAsked();
         std::this_thread::sleep_for(std::chrono::milliseconds(5));
       }
       segmentStart = Clock::now();
       continue;
     }
-    if (saveWanted_.load(std::memory_order_relaxed)) savePolicyIfAsked();
+    if (control.saveWanted.load(std::memory_order_relaxed)) savePolicyIfAsked();
     const bool record = recordNext && pathsWanted_.load(std::memory_order_relaxed);
     const EpisodeStats stats = trainer->runEpisode(record ? &path : nullptr);
     if (record) {
@@ -208,7 +203,7 @@ void TrainingWorker::run() {
         emitSnapshot(now, false);
       }
     }
-    if (overlaysWanted_.load(std::memory_order_relaxed) &&
+    if (control.overlaysWanted.load(std::memory_order_relaxed) &&
         secondsBetween(lastOverlay, now) * 1000.0 >= overlayIntervalMs_.load()) {
       emit overlay(sampleOverlay(*trainer));
       lastOverlay = Clock::now();
@@ -219,6 +214,7 @@ void TrainingWorker::run() {
   emit overlay(sampleOverlay(*trainer));
   emit greedyPath(trainer->greedyRollout());
   savePolicyIfAsked();
+  emit trainerReleased(std::shared_ptr<const Trainer>(std::move(trainer_)));
   emit finished(completed);
 }
 

@@ -46,6 +46,25 @@ struct PolicyOverlay {
   int episode = 0;                                        // episodes learned when sampled
 };
 
+// The flags a TrainingWorker reads while it trains, shared with whoever controls the run
+// (TrainingController): set from any thread, read by the worker between episodes.
+struct TrainingControl {
+  std::atomic<bool> paused{false};
+  std::atomic<bool> stop{false};
+  std::atomic<bool> overlaysWanted{false};
+  std::atomic<int> inFlight{0};  // snapshots sent and not yet acknowledged
+  std::atomic<bool> saveWanted{false};
+  std::mutex saveMutex;
+  QString savePath;  // guarded by saveMutex
+  void requestPolicySave(const QString& path) {
+    {
+      std::lock_guard<std::mutex> lock(saveMutex);
+      savePath = path;
+    }
+    saveWanted.store(true);
+  }
+};
+
 // Runs a Trainer on its own thread.
 //
 // Threading contract: construct on the GUI thread, then moveToThread() a QThread and connect
@@ -56,9 +75,13 @@ struct PolicyOverlay {
 // name), callable from any thread, not slots. All signals carry value types and reach the
 // GUI through queued connections. The FlowField is shared read-only.
 //
+// The flags live in a TrainingControl the worker shares (control()), so a controller can keep
+// the flags and never hold a pointer to the worker once it runs.
+//
 // The Trainer belongs to the worker thread while run() runs (policy files asked for with
-// requestPolicySave() are written there, between episodes or while paused). Once run() has
-// returned and the thread has been joined, takeTrainer() hands it to the caller's thread.
+// requestPolicySave() are written there, between episodes or while paused). When run() ends
+// it hands the Trainer over by trainerReleased() (ownership moves, the worker never touches
+// it again), then sends finished().
 class TrainingWorker : public QObject {
   Q_OBJECT
 
@@ -74,22 +97,24 @@ class TrainingWorker : public QObject {
   // Record and send the latest path with each snapshot (on by default).
   void setPathsWanted(bool on) { pathsWanted_.store(on); }
   // Sample the greedy policy and value function every overlayIntervalMs while training.
-  void setOverlaysWanted(bool on) { overlaysWanted_.store(on); }
+  void setOverlaysWanted(bool on) { control_->overlaysWanted.store(on); }
   void setOverlayIntervalMs(int ms) { overlayIntervalMs_.store(ms); }
+  // Added to the 1-based episode numbers of the snapshots: a run that continues training
+  // from a policy of N episodes numbers its episodes N + 1, N + 2, ...
+  void setEpisodeOffset(int offset) { episodeOffset_ = offset; }
 
-  void requestPause() { paused_.store(true); }
-  void requestResume() { paused_.store(false); }
-  void requestStop() { stop_.store(true); }
-  bool isPaused() const { return paused_.load(); }
+  void requestPause() { control_->paused.store(true); }
+  void requestResume() { control_->paused.store(false); }
+  void requestStop() { control_->stop.store(true); }
+  bool isPaused() const { return control_->paused.load(); }
+  const std::shared_ptr<TrainingControl>& control() const { return control_; }
   // Writes the learner as it is now to `path` (policy.nc, io/PolicyFile.h) on the worker
   // thread before the next episode (or while paused); policySaved() reports the outcome.
-  void requestPolicySave(const QString& path);
+  void requestPolicySave(const QString& path) { control_->requestPolicySave(path); }
 
-  // After finished() and QThread::wait(): the trained Trainer (null if it failed to start).
-  std::unique_ptr<Trainer> takeTrainer() { return std::move(trainer_); }
   // The GUI calls this after handling a snapshot; at most two are in flight, the worker
   // keeps accumulating episodes meanwhile, so a slow GUI never slows training.
-  void acknowledgeSnapshot() { inFlight_.fetch_sub(1); }
+  void acknowledgeSnapshot() { control_->inFlight.fetch_sub(1); }
 
   // Samples the policy overlay from a trainer (any thread that owns the trainer).
   static PolicyOverlay sampleOverlay(const Trainer& trainer, int maxCells = 160,
@@ -108,6 +133,8 @@ class TrainingWorker : public QObject {
   void failed(const QString& message);
   // A requestPolicySave() was handled: `error` is empty on success.
   void policySaved(const QString& path, const QString& error);
+  // At the end of run(), before finished(), when the Trainer was built: the trained Trainer.
+  void trainerReleased(std::shared_ptr<const oceanrl::Trainer> trainer);
   void finished(bool completed);  // completed = all episodes ran
 
  private:
@@ -116,16 +143,11 @@ class TrainingWorker : public QObject {
   std::vector<double> initialWeights_;
   std::unique_ptr<Trainer> trainer_;
   void savePolicyIfAsked();
-  std::mutex saveMutex_;
-  QString savePath_;  // guarded by saveMutex_
-  std::atomic<bool> saveWanted_{false};
+  std::shared_ptr<TrainingControl> control_ = std::make_shared<TrainingControl>();
+  int episodeOffset_ = 0;
   std::atomic<int> intervalMs_{33};
   std::atomic<int> overlayIntervalMs_{400};
   std::atomic<bool> pathsWanted_{true};
-  std::atomic<bool> overlaysWanted_{false};
-  std::atomic<bool> paused_{false};
-  std::atomic<bool> stop_{false};
-  std::atomic<int> inFlight_{0};
 };
 
 }  // namespace oceanrl::ui
@@ -133,3 +155,4 @@ class TrainingWorker : public QObject {
 Q_DECLARE_METATYPE(oceanrl::ui::TrainingSnapshot)
 Q_DECLARE_METATYPE(oceanrl::ui::PolicyOverlay)
 Q_DECLARE_METATYPE(oceanrl::RolloutResult)
+Q_DECLARE_METATYPE(std::shared_ptr<const oceanrl::Trainer>)

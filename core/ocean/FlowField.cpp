@@ -2,6 +2,8 @@
 #include "ocean/FlowField.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace oceanrl {
@@ -53,6 +55,64 @@ double FlowField::maxSpeed() const {
 double FlowField::landFraction() const {
   const auto land = std::count(water_.begin(), water_.end(), std::uint8_t{0});
   return water_.empty() ? 0.0 : static_cast<double>(land) / static_cast<double>(water_.size());
+}
+
+long FlowField::waterCell(double x, double y) const {
+  if (!isWater(x, y)) return -1;
+  const long i = static_cast<long>((x - x0_) * invDx_ + 0.5);
+  const long j = static_cast<long>((y - y0_) * invDy_ + 0.5);
+  return j * nx_ + i;
+}
+
+std::vector<std::uint8_t> FlowField::waterReachableFrom(long seed) const {
+  std::vector<std::uint8_t> seen(water_.size(), 0);
+  if (seed < 0 || !water_[static_cast<size_t>(seed)]) return seen;
+  std::vector<long> stack{seed};
+  seen[static_cast<size_t>(seed)] = 1;
+  while (!stack.empty()) {
+    const long c = stack.back();
+    stack.pop_back();
+    const long i = c % nx_, j = c / nx_;
+    const long next[4] = {i > 0 ? c - 1 : -1, i + 1 < nx_ ? c + 1 : -1, j > 0 ? c - nx_ : -1,
+                          j + 1 < ny_ ? c + nx_ : -1};
+    for (long n : next) {
+      if (n < 0 || seen[static_cast<size_t>(n)] || !water_[static_cast<size_t>(n)]) continue;
+      seen[static_cast<size_t>(n)] = 1;
+      stack.push_back(n);
+    }
+  }
+  return seen;
+}
+
+std::optional<LonLat> FlowField::nearestWater(LonLat p, std::optional<LonLat> connectedTo) const {
+  std::vector<std::uint8_t> allowed;
+  if (connectedTo) {
+    const Vec2 from = projection_.toXY(*connectedTo);
+    allowed = waterReachableFrom(waterCell(from.x, from.y));
+  }
+  const Vec2 target = projection_.toXY(p);
+  double best = std::numeric_limits<double>::infinity();
+  std::optional<Vec2> at;
+  for (int j = 0; j < ny_; ++j)
+    for (int i = 0; i < nx_; ++i) {
+      const size_t c = static_cast<size_t>(j) * nx_ + i;
+      if (!water_[c] || (connectedTo && !allowed[c])) continue;
+      const double x = x0_ + i * dx_, y = y0_ + j * dy_;
+      const double d = std::hypot(x - target.x, y - target.y);
+      if (d < best) {
+        best = d;
+        at = Vec2{x, y};
+      }
+    }
+  if (!at) return std::nullopt;
+  return projection_.toLonLat(*at);
+}
+
+bool FlowField::connectedThroughWater(LonLat a, LonLat b) const {
+  const Vec2 pa = projection_.toXY(a), pb = projection_.toXY(b);
+  const long ca = waterCell(pa.x, pa.y), cb = waterCell(pb.x, pb.y);
+  if (ca < 0 || cb < 0) return false;
+  return ca == cb || waterReachableFrom(ca)[static_cast<size_t>(cb)] != 0;
 }
 
 }  // namespace oceanrl

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -153,12 +154,32 @@ class FlowField {
   // model times; before the first and after the last time the end values are held.
   Vec2 velocityAtElapsed(double x, double y, double elapsed) const;
 
+  // Queries in lon/lat for choosing and checking missions (not for the hot loop).
+  // Water at p, as isWater(x, y) in this field's plane.
+  bool isWater(LonLat p) const {
+    const Vec2 xy = projection_.toXY(p);
+    return isWater(xy.x, xy.y);
+  }
+  // The water node nearest to p (in the plane), or nullopt when the field has no water.
+  // With `connectedTo`, only nodes connected through water to the cell of that point count
+  // (nullopt when that point is not in water).
+  std::optional<LonLat> nearestWater(LonLat p,
+                                     std::optional<LonLat> connectedTo = std::nullopt) const;
+  // Both points are in water and a vehicle can pass from one to the other through water:
+  // a flood fill over the water cells of isWater(), side to side (the cells a segment
+  // crosses in segmentIsClear() always share a side).
+  bool connectedThroughWater(LonLat a, LonLat b) const;
+
   // Largest current speed over water nodes and all times (m/s); 0 if no water.
   double maxSpeed() const;
   // Fraction of nodes that are not water.
   double landFraction() const;
 
  private:
+  // The cell of isWater() holding (x, y), as j * nx + i; -1 outside or on land.
+  long waterCell(double x, double y) const;
+  // 1 for every water cell connected side to side to water cell `seed`.
+  std::vector<std::uint8_t> waterReachableFrom(long seed) const;
   size_t index(int t, int j, int i) const {
     return 2 * ((static_cast<size_t>(t) * ny_ + j) * nx_ + i);
   }

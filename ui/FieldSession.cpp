@@ -1,0 +1,186 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "FieldSession.h"
+
+#include <QFileInfo>
+#include <algorithm>
+#include <cmath>
+#include <exception>
+
+#include "ocean/CfTime.h"
+#include "sim/Environment.h"
+
+namespace oceanrl::ui {
+
+QString lonLatText(LonLat p) {
+  return QStringLiteral("%1°, %2°").arg(p.lon, 0, 'f', 4).arg(p.lat, 0, 'f', 4);
+}
+
+FieldSession::FieldSession(QObject* parent) : QObject(parent) {}
+
+FieldSession::~FieldSession() = default;
+
+bool FieldSession::open(const QString& path, QString* error) {
+  std::unique_ptr<OceanReader> reader;
+  DatasetInfo info;
+  try {
+    reader = openOceanFile(path.toStdString());
+    info = reader->info();
+  } catch (const std::exception& e) {
+    *error = QString::fromStdString(e.what());
+    return false;
+  }
+  std::swap(reader_, reader);
+  std::swap(info_, info);
+  const QString oldPath = path_;
+  path_ = QFileInfo(path).absoluteFilePath();
+  if (!loadSlice(true, 0.0, error)) {
+    std::swap(reader_, reader);
+    std::swap(info_, info);
+    path_ = oldPath;
+    return false;
+  }
+  return true;
+}
+
+bool FieldSession::loadSlice(bool surface, double depthMetres, QString* error) {
+  if (!reader_) return false;
+  if (!surface && !info_.depthInterpolation) {
+    *error = tr("%1 offers the surface only: %2")
+                 .arg(QFileInfo(path_).fileName(), QString::fromStdString(info_.depthNote));
+    return false;
+  }
+  std::shared_ptr<FlowField> field;
+  try {
+    SliceRequest req;
+    req.surface = surface;
+    req.depthMetres = depthMetres;
+    field = std::make_shared<FlowField>(reader_->read(req));
+  } catch (const std::exception& e) {
+    *error = QString::fromStdString(e.what());
+    return false;
+  }
+  if (field->nx() < 2 || field->ny() < 2 || field->nt() < 1) {
+    *error = tr("%1 has no usable grid").arg(path_);
+    return false;
+  }
+  field_ = field;
+  surface_ = surface;
+  depthMetres_ = depthMetres;
+  setTimeIndex(timeIndex_);
+  return true;
+}
+
+void FieldSession::setTimeIndex(int t) {
+  timeIndex_ = field_ ? std::clamp(t, 0, field_->nt() - 1) : std::max(0, t);
+}
+
+QString FieldSession::landCheck(LonLat p) const {
+  if (!field_) return tr("no current field is loaded");
+  const Vec2 xy = field_->projection().toXY(p);
+  if (!field_->inside(xy.x, xy.y)) return tr("%1 is outside the data region").arg(lonLatText(p));
+  if (!field_->isWater(p)) return tr("%1 is on land").arg(lonLatText(p));
+  return QString();
+}
+
+QString FieldSession::missionProblem(const MissionSettings& m) const {
+  for (const auto& [what, p] : {std::pair{tr("start"), m.start}, std::pair{tr("goal"), m.goal}}) {
+    const QString why = landCheck(p);
+    if (!why.isEmpty()) return tr("the %1 %2").arg(what, why);
+  }
+  if (!field_->connectedThroughWater(m.start, m.goal))
+    return tr("start and goal are not connected through water");
+  return QString();
+}
+
+QString FieldSession::runProblem(const RunSettings& s) const {
+  if (!field_) return tr("Open a current field first");
+  QStringList all;
+  for (const auto& p : s.validate()) all << QString::fromStdString(p);
+  if (!all.isEmpty()) return all.join('\n');
+  QString problem = missionProblem(s.mission);
+  try {
+    if (problem.isEmpty()) resolveMission(*field_, s.mission);
+  } catch (const std::exception& e) {
+    problem = QString::fromStdString(e.what());
+  }
+  return problem;
+}
+
+double FieldSession::goalRadiusMetres(const MissionSettings& m) const {
+  if (m.goalRadiusMetres > 0.0) return m.goalRadiusMetres;
+  if (!field_) return 0.0;
+  const Vec2 a = field_->projection().toXY(m.start), b = field_->projection().toXY(m.goal);
+  return m.goalRadiusFraction * std::hypot(b.x - a.x, b.y - a.y);
+}
+
+bool FieldSession::placeMission(const MissionSettings& wanted) {
+  mission_ = wanted;
+  if (!field_ || missionProblem(wanted).isEmpty()) return false;
+  const MissionSettings defaults;
+  if (missionProblem(defaults).isEmpty()) {
+    mission_.start = defaults.start;
+    mission_.goal = defaults.goal;
+    return false;
+  }
+  const FlowField& f = *field_;
+  auto third = [&](double fx) {
+    return f.projection().toLonLat(
+        {f.xMin() + fx * (f.xMax() - f.xMin()), f.yMin() + 0.5 * (f.yMax() - f.yMin())});
+  };
+  const auto start = f.nearestWater(third(0.25));
+  if (!start) return false;  // a field without water: nothing can be placed
+  mission_.start = *start;
+  mission_.goal = f.nearestWater(third(0.75), *start).value_or(*start);
+  return true;
+}
+
+RunSettings FieldSession::withData(RunSettings s) const {
+  s.mission = mission_;
+  s.data.path = path_.toStdString();
+  s.data.surface = surface_;
+  s.data.depthMetres = depthMetres_;
+  s.data.timeIndex = timeIndex_;
+  return s;
+}
+
+std::vector<double> FieldSession::depthChoices() const {
+  std::vector<double> depths;
+  if (!info_.depthInterpolation) return depths;
+  // Round depths a user thinks in, down to the deepest level of a z-level file.
+  double deepest = 1e9;
+  const bool zLevels =
+      QString::fromStdString(info_.verticalKind).contains("z", Qt::CaseInsensitive);
+  if (zLevels && !info_.levels.empty())
+    deepest = *std::max_element(info_.levels.begin(), info_.levels.end());
+  for (double d : {5.0, 10.0, 20.0, 30.0, 50.0, 75.0, 100.0, 150.0, 200.0, 300.0, 500.0, 1000.0,
+                   2000.0, 3000.0})
+    if (d <= deepest) depths.push_back(d);
+  if (!surface_ && std::find(depths.begin(), depths.end(), depthMetres_) == depths.end()) {
+    depths.push_back(depthMetres_);
+    std::sort(depths.begin(), depths.end());
+  }
+  return depths;
+}
+
+QString FieldSession::sliceText() const {
+  if (!field_) return QString();
+  return tr("%1 · %2 · %3×%4 nodes · %5 h")
+      .arg(QString::fromStdString(info_.family),
+           surface_ ? tr("surface") : tr("%1 m").arg(depthMetres_))
+      .arg(field_->nx())
+      .arg(field_->ny())
+      .arg(field_->nt());
+}
+
+QString FieldSession::timeText(int t) const {
+  if (!field_ || field_->times().empty()) return QString();
+  t = std::clamp(t, 0, static_cast<int>(field_->times().size()) - 1);
+  const double hours = (field_->times()[t] - field_->times().front()) / 3600.0;
+  return tr(" %1  (+%2 h, %3 of %4)")
+      .arg(QString::fromStdString(isoUtc(field_->times()[t])))
+      .arg(hours, 0, 'f', 1)
+      .arg(t + 1)
+      .arg(field_->nt());
+}
+
+}  // namespace oceanrl::ui

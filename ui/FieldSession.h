@@ -1,0 +1,79 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <QObject>
+#include <QString>
+#include <memory>
+#include <vector>
+
+#include "ocean/FlowField.h"
+#include "ocean/OceanReader.h"
+#include "sim/Settings.h"
+
+namespace oceanrl::ui {
+
+// The data and mission the app trains on: the open file and its reader, the slice (surface
+// or a depth) and model hour, what the reader says about the file, and the mission checked
+// against the field (start and goal in open water, connected through water). A new field
+// keeps the mission where it still fits, else the default mission, else start and goal
+// placed automatically in water connected to each other.
+//
+// Threading: GUI thread only. The field is immutable and shared (shared_ptr<const>) with
+// the training worker and the planner threads.
+class FieldSession : public QObject {
+  Q_OBJECT
+
+ public:
+  explicit FieldSession(QObject* parent = nullptr);
+  ~FieldSession() override;
+
+  // Opens `path` and reads its surface; on failure nothing changes and *error says why.
+  bool open(const QString& path, QString* error);
+  // Reads another slice of the open file; on failure nothing changes.
+  bool loadSlice(bool surface, double depthMetres, QString* error);
+
+  const std::shared_ptr<const FlowField>& field() const { return field_; }
+  const DatasetInfo& info() const { return info_; }
+  const QString& path() const { return path_; }
+  bool surface() const { return surface_; }
+  double depthMetres() const { return depthMetres_; }
+  int timeIndex() const { return timeIndex_; }
+  void setTimeIndex(int t);
+
+  const MissionSettings& mission() const { return mission_; }
+  void setMission(const MissionSettings& m) { mission_ = m; }
+  // Empty when p is open water of the field, else why not ("… is on land").
+  QString landCheck(LonLat p) const;
+  // Empty when the mission can be flown here: start and goal in water and connected.
+  QString missionProblem(const MissionSettings& m) const;
+  double goalRadiusMetres(const MissionSettings& m) const;
+  // Empty when a run with `s` can start here, else every problem, one a line.
+  QString runProblem(const RunSettings& s) const;
+  // Sets the mission for the field: `wanted` if it fits, else the default mission if that
+  // fits, else start and goal at the water nearest to the west and east thirds of the
+  // middle row, connected through water. Returns true when the points were auto-placed.
+  bool placeMission(const MissionSettings& wanted);
+
+  // `s` with this session's data (file, slice, hour) and mission.
+  RunSettings withData(RunSettings s) const;
+  // Depths offered for the slice (metres; empty for a surface-only file).
+  std::vector<double> depthChoices() const;
+  // "ROMS native · surface · 120×90 nodes · 25 h", the time label of hour t.
+  QString sliceText() const;
+  QString timeText(int t) const;
+
+ private:
+  std::unique_ptr<OceanReader> reader_;
+  DatasetInfo info_;
+  QString path_;
+  bool surface_ = true;
+  double depthMetres_ = 0.0;
+  int timeIndex_ = 0;
+  std::shared_ptr<const FlowField> field_;
+  MissionSettings mission_;
+};
+
+// "-118.7000°, 33.3800°"
+QString lonLatText(LonLat p);
+
+}  // namespace oceanrl::ui

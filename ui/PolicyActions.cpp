@@ -1,0 +1,141 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "PolicyActions.h"
+
+#include <QAction>
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMenu>
+#include <QStandardPaths>
+#include <exception>
+
+#include "FieldSession.h"
+#include "sim/Environment.h"
+
+namespace oceanrl::ui {
+namespace {
+
+// Throws SettingsError unless the policy's tiles cover this field as `s` tiles it.
+void requireLayoutFits(const PolicyData& policy, const FlowField& field, const RunSettings& s,
+                       const QString& path) {
+  requireSameLayout(policy, makeTileCoder(field, s), field.projection(), kNumActions,
+                    path.toStdString());
+}
+
+}  // namespace
+
+PolicyActions::PolicyActions(const FieldSession* session, TrainingController* training,
+                             QObject* parent)
+    : QObject(parent), session_(session), training_(training) {}
+
+QString PolicyActions::defaultPath() {
+  return QDir(QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation))
+      .filePath("policy.nc");
+}
+
+void PolicyActions::addActions(QMenu* menu, QWidget* parent) {
+  menu->addAction(tr("Save &policy…"), this, [this, parent] {
+    const QString p = QFileDialog::getSaveFileName(parent, tr("Save policy"), defaultPath(),
+                                                   tr("Policy files (*.nc)"));
+    if (!p.isEmpty()) emit saveChosen(QFileInfo(p).suffix().isEmpty() ? p + ".nc" : p);
+  });
+  menu->addAction(tr("&Load policy…"), this, [this, parent] {
+    const QString p = QFileDialog::getOpenFileName(parent, tr("Load policy"),
+                                                   QFileInfo(defaultPath()).absolutePath(),
+                                                   tr("Policy files (*.nc);;All files (*)"));
+    if (!p.isEmpty()) emit loadChosen(p);
+  });
+  continue_ = menu->addAction(tr("Start from the loaded policy"));
+  continue_->setCheckable(true);
+  continue_->setEnabled(false);
+  continue_->setToolTip(
+      tr("Start training from the loaded policy's weights instead of a fresh learner"));
+}
+
+bool PolicyActions::continues() const { return policy_ && continue_ && continue_->isChecked(); }
+
+void PolicyActions::setContinues(bool on) {
+  if (continue_) continue_->setChecked(on);
+}
+
+bool PolicyActions::save(const QString& path, QString* error) {
+  return training_->savePolicy(path, error);
+}
+
+std::optional<PolicyActions::Loaded> PolicyActions::load(const QString& path, QString* error) {
+  const auto& field = session_->field();
+  if (!field) {
+    *error = tr("Open a current field first");
+    return std::nullopt;
+  }
+  // Everything that can fail happens before any state changes.
+  auto policy = std::make_shared<PolicyData>();
+  Loaded out;
+  try {
+    *policy = readPolicyFile(path.toStdString());
+    // The policy's own mission, vehicle and learner on the session's field, slice and hour.
+    out.settings = policy->settings;
+    const RunSettings data = session_->withData(out.settings);
+    out.settings.data = data.data;
+    for (const auto& [what, p] : {std::pair{tr("start"), out.settings.mission.start},
+                                  std::pair{tr("goal"), out.settings.mission.goal}}) {
+      const QString why = session_->landCheck(p);
+      if (!why.isEmpty())
+        throw SettingsError(
+            tr("the policy's %1 does not fit this field: %2").arg(what, why).toStdString());
+    }
+    out.replay = greedyRolloutOfPolicy(*policy, field, out.settings);
+  } catch (const std::exception& e) {
+    *error = tr("%1: %2").arg(QFileInfo(path).fileName(), QString::fromStdString(e.what()));
+    return std::nullopt;
+  }
+  try {
+    requireLayoutFits(*policy, *field, out.settings, path);
+    out.layoutFits = true;
+  } catch (const std::exception&) {
+    out.layoutFits = false;
+  }
+  out.status = tr("Loaded %1 (%2 episodes on %3): greedy path %4 in %5 steps%6")
+                   .arg(QFileInfo(path).fileName())
+                   .arg(policy->episodesTrained)
+                   .arg(QString::fromStdString(policy->sourceFile))
+                   .arg(out.replay.reachedGoal ? tr("reaches the goal") : tr("misses the goal"))
+                   .arg(out.replay.steps)
+                   .arg(out.layoutFits ? tr("; Start continues training from it")
+                                       : tr("; its tiles do not fit this field, so training "
+                                            "starts fresh"));
+  policy_ = policy;
+  settings_ = policy->settings;
+  path_ = QFileInfo(path).absoluteFilePath();
+  if (continue_) {
+    continue_->setEnabled(out.layoutFits);
+    continue_->setChecked(out.layoutFits);
+  }
+  return out;
+}
+
+void PolicyActions::forget() {
+  policy_.reset();
+  settings_.reset();
+  path_.clear();
+  if (continue_) continue_->setEnabled(false);
+}
+
+std::optional<TrainingRequest> PolicyActions::continueRequest(const RunSettings& shown,
+                                                              QString* error) const {
+  if (!policy_ || !session_->field()) return std::nullopt;
+  try {
+    requireLayoutFits(*policy_, *session_->field(), shown, path_);
+  } catch (const std::exception& e) {
+    *error = QString::fromStdString(e.what());
+    return std::nullopt;
+  }
+  TrainingRequest r;
+  r.field = session_->field();
+  r.settings = shown;
+  r.initialWeights = policy_->weights;
+  r.episodeOffset = policy_->episodesTrained;
+  return r;
+}
+
+}  // namespace oceanrl::ui

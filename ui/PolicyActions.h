@@ -1,0 +1,79 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <QObject>
+#include <QString>
+#include <memory>
+#include <optional>
+
+#include "TrainingController.h"
+#include "io/PolicyFile.h"
+
+class QAction;
+class QMenu;
+class QWidget;
+
+namespace oceanrl::ui {
+
+class FieldSession;
+
+// File > Save policy, Load policy and "Start from the loaded policy": a loaded policy's
+// file, its full settings (also those the panel has no widget for) and its greedy replay on
+// the session's field and hour, and the run that continues training from its weights.
+//
+// Threading: GUI thread only.
+class PolicyActions : public QObject {
+  Q_OBJECT
+
+ public:
+  PolicyActions(const FieldSession* session, TrainingController* training,
+                QObject* parent = nullptr);
+
+  // The File menu's Save policy…, Load policy… (dialogs opening in the user's documents
+  // folder) and the "Start from the loaded policy" toggle.
+  void addActions(QMenu* menu, QWidget* dialogParent);
+  // Where Save policy proposes to write: the user's documents folder.
+  static QString defaultPath();
+  // A policy is loaded and the toggle is on: Start continues from it.
+  bool continues() const;
+  void setContinues(bool on);
+
+  // Save policy: the training controller's learned policy.
+  bool save(const QString& path, QString* error);
+
+  struct Loaded {
+    RunSettings settings;     // the policy's, with the session's data (file, slice, hour)
+    RolloutResult replay;     // its greedy path on the session's field and hour
+    bool layoutFits = false;  // its tiles cover this field's region: Start can continue
+    QString status;           // what was loaded, for the status bar
+  };
+  // Reads a policy and replays it. A damaged file, another version or a mission that does
+  // not fit the field is an error (*error names the file) and changes nothing.
+  std::optional<Loaded> load(const QString& path, QString* error);
+  void forget();
+
+  const PolicyData* policy() const { return policy_.get(); }
+  const QString& path() const { return path_; }
+  // The loaded policy's full settings as stored (nullopt when none is loaded).
+  const std::optional<RunSettings>& settings() const { return settings_; }
+
+  // The run that trains on from the loaded policy's weights with `shown`: the panel's
+  // settings over the policy's full settings (SettingsStore::fromPanel after the load put
+  // settings() in the panel) and the session's data; episodes numbered after the policy's.
+  // Nullopt with *error when its tile layout does not fit this field (requireSameLayout).
+  std::optional<TrainingRequest> continueRequest(const RunSettings& shown, QString* error) const;
+
+ signals:
+  void saveChosen(const QString& path);
+  void loadChosen(const QString& path);
+
+ private:
+  const FieldSession* session_;
+  TrainingController* training_;
+  std::shared_ptr<const PolicyData> policy_;
+  std::optional<RunSettings> settings_;
+  QString path_;
+  QAction* continue_ = nullptr;
+};
+
+}  // namespace oceanrl::ui

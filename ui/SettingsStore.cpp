@@ -1,0 +1,92 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "SettingsStore.h"
+
+#include <QSettings>
+#include <exception>
+
+#include "TrainingPanel.h"
+#include "io/ConfigJson.h"
+#include "sim/Presets.h"
+
+namespace oceanrl::ui {
+namespace {
+
+using nlohmann::json;
+
+constexpr const char* kRunKey = "run/settings";
+
+// Where `shown` lost a value of `full` and `now` still holds the lost one, `full`'s value.
+void restoreHidden(const json& full, const json& shown, json* now) {
+  for (auto it = full.begin(); it != full.end(); ++it) {
+    const auto s = shown.find(it.key());
+    const auto n = now->find(it.key());
+    if (s == shown.end() || n == now->end()) continue;
+    if (it->is_object() && s->is_object() && n->is_object())
+      restoreHidden(*it, *s, &*n);
+    else if (*it != *s && *n == *s)
+      *n = *it;
+  }
+}
+
+}  // namespace
+
+std::optional<RunSettings> SettingsStore::loadRun() {
+  const QByteArray text = QSettings().value(kRunKey).toByteArray();
+  if (text.isEmpty()) return std::nullopt;
+  try {
+    return settingsFromJson(json::parse(text.toStdString()));
+  } catch (const std::exception&) {
+    return std::nullopt;  // settings of another version: start as on a first start
+  }
+}
+
+void SettingsStore::saveRun(const RunSettings& s) {
+  QSettings().setValue(kRunKey, QByteArray::fromStdString(settingsToJson(s).dump()));
+}
+
+SettingsStore::WindowState SettingsStore::loadWindow() {
+  QSettings q;
+  WindowState w;
+  w.geometry = q.value("window/geometry").toByteArray();
+  w.dockState = q.value("window/state").toByteArray();
+  w.recent = q.value("data/recent").toStringList();
+  w.currents = q.value("view/currents", true).toBool();
+  w.policy = q.value("view/policy", false).toBool();
+  w.value = q.value("view/value", false).toBool();
+  return w;
+}
+
+void SettingsStore::saveWindow(const WindowState& w) {
+  QSettings q;
+  q.setValue("window/geometry", w.geometry);
+  q.setValue("window/state", w.dockState);
+  q.setValue("data/recent", w.recent);
+  q.setValue("view/currents", w.currents);
+  q.setValue("view/policy", w.policy);
+  q.setValue("view/value", w.value);
+}
+
+RunSettings SettingsStore::firstStartSettings() {
+  RunSettings s;
+  applyPreset("best", &s);
+  return s;
+}
+
+void SettingsStore::applyToPanel(TrainingPanel* panel, const RunSettings& full) {
+  panel->setSettings(full);
+  full_ = full;
+  shown_ = panel->settings();
+}
+
+RunSettings SettingsStore::fromPanel(const TrainingPanel& panel) const {
+  const RunSettings now = panel.settings();
+  if (!full_) return now;
+  const json full = settingsToJson(*full_), shown = settingsToJson(*shown_);
+  json merged = settingsToJson(now);
+  // Data and mission belong to the session, not the panel.
+  for (const char* section : {"vehicle", "environment", "learner"})
+    restoreHidden(full[section], shown[section], &merged[section]);
+  return settingsFromJson(merged, now);
+}
+
+}  // namespace oceanrl::ui

@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <QByteArray>
+#include <QString>
+#include <QStringList>
+#include <optional>
+
+#include "sim/Settings.h"
+
+namespace oceanrl::ui {
+
+class TrainingPanel;
+
+// The app's persistence, in QSettings: the run settings as one JSON value (config.json's
+// format, core/io/ConfigJson.h: data file, slice and hour, mission, vehicle, learner) and the
+// window's own state (geometry, docks, recent files, map layers).
+//
+// It also keeps the full settings last shown in the panel, so settings the panel has no
+// widget for (annealing, initial value, ...) are not lost between the panel and a run:
+// fromPanel() is the panel's values over the full settings, for every value the user has
+// not changed since.
+//
+// Threading: GUI thread only.
+class SettingsStore {
+ public:
+  struct WindowState {
+    QByteArray geometry, dockState;
+    QStringList recent;
+    bool currents = true, policy = false, value = false;
+  };
+
+  // The saved run settings; nullopt on a first start (or unreadable settings).
+  static std::optional<RunSettings> loadRun();
+  static void saveRun(const RunSettings& s);
+  static WindowState loadWindow();
+  static void saveWindow(const WindowState& w);
+  // What the app starts with when nothing is saved: the core's best preset.
+  static RunSettings firstStartSettings();
+
+  // Shows `full` in the panel and remembers it.
+  void applyToPanel(TrainingPanel* panel, const RunSettings& full);
+  // The panel's vehicle, episode and learner values; where the panel cannot show a value
+  // of the settings last applied and the user left it alone, that value.
+  RunSettings fromPanel(const TrainingPanel& panel) const;
+
+ private:
+  std::optional<RunSettings> full_;   // as applied
+  std::optional<RunSettings> shown_;  // as the panel gave it back right after
+};
+
+}  // namespace oceanrl::ui
