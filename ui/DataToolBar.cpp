@@ -58,6 +58,8 @@ void DataToolBar::showSession(const FieldSession& session) {
   showTime(session);
 }
 
+void DataToolBar::setTimeIndex(int index) { time_->setValue(index); }
+
 void DataToolBar::showTime(const FieldSession& session) {
   timeLabel_->setText(session.timeText(session.timeIndex()));
 }

@@ -25,6 +25,8 @@ class DataToolBar : public QToolBar {
   void showTime(const FieldSession& session);
   QComboBox* depthBox() const { return depth_; }
   QSlider* timeSlider() const { return time_; }
+  // As the user moving the slider to `index` (timeChosen is sent).
+  void setTimeIndex(int index);
 
  signals:
   void depthChosen(bool surface, double depthMetres);

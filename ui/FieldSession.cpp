@@ -82,6 +82,20 @@ QString FieldSession::landCheck(LonLat p) const {
   return QString();
 }
 
+bool FieldSession::accepts(const MissionSettings& m, const QString& what, QString* message) const {
+  for (const auto& [name, p] : {std::pair{tr("Start"), m.start}, std::pair{tr("Goal"), m.goal}}) {
+    if (const QString why = landCheck(p); !why.isEmpty()) {
+      *message = tr("%1 refused: %2").arg(what.isEmpty() ? name : what, why);
+      return false;
+    }
+  }
+  const QString problem = missionProblem(m);
+  *message = what.isEmpty()
+                 ? problem
+                 : tr("%1 set").arg(what) + (problem.isEmpty() ? QString() : "; " + problem);
+  return true;
+}
+
 QString FieldSession::missionProblem(const MissionSettings& m) const {
   for (const auto& [what, p] : {std::pair{tr("start"), m.start}, std::pair{tr("goal"), m.goal}}) {
     const QString why = landCheck(p);

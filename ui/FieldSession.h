@@ -44,6 +44,10 @@ class FieldSession : public QObject {
   void setMission(const MissionSettings& m) { mission_ = m; }
   // Empty when p is open water of the field, else why not ("… is on land").
   QString landCheck(LonLat p) const;
+  // Whether the proposed mission `m` may replace the current one: false when a point is on
+  // land or outside. *message says so ("Goal refused: …"; `what` names the point proposed,
+  // empty = either), or what was set and whether start and goal are connected.
+  bool accepts(const MissionSettings& m, const QString& what, QString* message) const;
   // Empty when the mission can be flown here: start and goal in water and connected.
   QString missionProblem(const MissionSettings& m) const;
   double goalRadiusMetres(const MissionSettings& m) const;

@@ -3,7 +3,6 @@
 
 #include <QAction>
 #include <QCloseEvent>
-#include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
 #include <QFileDialog>
@@ -12,13 +11,10 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
-#include <QPushButton>
 #include <QScrollArea>
-#include <QSlider>
 #include <QStatusBar>
 #include <QToolBar>
 #include <algorithm>
-#include <exception>
 
 #include "DataPaths.h"
 #include "DataToolBar.h"
@@ -27,27 +23,21 @@
 #include "RunView.h"
 #include "TrainingPanel.h"
 #include "TrainingPlots.h"
-#include "sim/Environment.h"
 
 namespace oceanrl::ui {
 namespace {
 
 constexpr const char* kBundledFile = "caroms_scb_san_pedro_bay_surface_20220101.nc";
-constexpr int kMaxRecent = 8;
 
-QAction* addToggle(QMenu* menu, const QString& text, bool on, const QString& tip = {}) {
-  QAction* a = menu->addAction(text);
-  a->setCheckable(true);
-  a->setChecked(on);
-  a->setToolTip(tip);
-  return a;
+// The local file of a drag and drop, or empty.
+QString droppedFile(const QMimeData* m) {
+  const QList<QUrl> urls = m->hasUrls() ? m->urls() : QList<QUrl>();
+  return !urls.isEmpty() && urls.first().isLocalFile() ? urls.first().toLocalFile() : QString();
 }
 
 }  // namespace
 
 QString MainWindow::bundledDataPath() { return findDataFile(kBundledFile); }
-
-QString MainWindow::defaultPolicyPath() { return PolicyActions::defaultPath(); }
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setWindowTitle(QStringLiteral("oceanrl"));
@@ -60,14 +50,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   panel_ = new TrainingPanel;
   plots_ = new TrainingPlots;
   experiments_ = new ExperimentsPanel;
-  view_ = new RunView(training_, panel_, plots_, map_, this);
-  connect(planner_, &BaselinePlanner::planned, this, [this](const OptimalBaseline& b) {
-    map_->setOptimalPath(b.path);
-    plots_->setOptimalSteps(b.steps);
-    updateResultText();
-    scheduleRefresh();
-    emit baselineReady();
-  });
+  view_ = new RunView(training_, planner_, panel_, plots_, map_, this);
   refreshTimer_.setSingleShot(true);
   connect(&refreshTimer_, &QTimer::timeout, this, &MainWindow::refresh);
   buildActions();
@@ -120,22 +103,11 @@ void MainWindow::buildActions() {
   trainMore_->setEnabled(false);
 
   viewMenu_ = menuBar()->addMenu(tr("&View"));
-  showCurrents_ = addToggle(viewMenu_, tr("Current &arrows"), true);
-  connect(showCurrents_, &QAction::toggled, map_, &MapView::setCurrentArrowsVisible);
-  showPolicy_ = addToggle(viewMenu_, tr("&Greedy actions"), false,
-                          tr("Arrows of the learned policy's greedy action"));
-  showValue_ = addToggle(viewMenu_, tr("&Value function"), false,
-                         tr("Learned state value max over actions, as a colour map"));
-  for (QAction* a : {showPolicy_, showValue_})
-    connect(a, &QAction::toggled, this, [this] {
-      map_->setPolicyArrowsVisible(showPolicy_->isChecked());
-      map_->setValueMapVisible(showValue_->isChecked());
-      training_->setOverlaysWanted(showPolicy_->isChecked() || showValue_->isChecked());
-    });
-  showOptimal_ = addToggle(viewMenu_, tr("&Time-optimal path"), true,
-                           tr("The fastest path at full speed for this mission (the baseline "
-                              "of the optimality gap)"));
-  connect(showOptimal_, &QAction::toggled, map_, &MapView::setOptimalPathVisible);
+  const RunView::Layers& layers = view_->addLayerActions(viewMenu_);
+  showCurrents_ = layers.currents;
+  showPolicy_ = layers.policy;
+  showValue_ = layers.value;
+  showOptimal_ = layers.optimal;
   viewMenu_->addSeparator();
   QAction* fit = viewMenu_->addAction(tr("&Fit map"), map_, [this] { map_->fitToField(); });
   fit->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_0));
@@ -191,6 +163,10 @@ void MainWindow::buildLayout() {
 void MainWindow::wireTraining() {
   connect(view_, &RunView::changed, this, &MainWindow::scheduleRefresh);
   connect(view_, &RunView::greedyShown, this, &MainWindow::updateResultText);
+  connect(view_, &RunView::planShown, this, [this] {
+    updateResultText();
+    emit baselineReady();
+  });
   connect(view_, &RunView::message, this, [this](const QString& text, bool error) {
     error ? showError(tr("oceanrl"), text) : showStatus(text);
   });
@@ -227,7 +203,8 @@ bool MainWindow::openFile(const QString& path) {
   policies_->forget();
   hoverLabel_->clear();  // it spoke of the previous file
   showSlice();
-  addRecentFile(currentFile());
+  recent_ = SettingsStore::withRecent(recent_, currentFile());
+  rebuildRecentMenu();
   setWindowTitle(QStringLiteral("oceanrl — %1").arg(QFileInfo(currentFile()).fileName()));
   showStatus(tr("Opened %1").arg(currentFile()));
   emit fileLoaded(currentFile());
@@ -260,8 +237,6 @@ bool MainWindow::setDepth(bool surface, double depthMetres) {
   return ok;
 }
 
-void MainWindow::setTimeIndex(int index) { data_->timeSlider()->setValue(index); }
-
 void MainWindow::applyMission(const MissionSettings& m) {
   session_->setMission(m);
   panel_->setMission(m);
@@ -271,36 +246,19 @@ void MainWindow::applyMission(const MissionSettings& m) {
   updateResultText();
 }
 
-RunSettings MainWindow::currentRunSettings() const {
-  return session_->withData(store_.fromPanel(*panel_));
-}
-
 void MainWindow::requestBaseline() {
   if (!field()) return;
   planner_->requestIfChanged(field(), currentRunSettings());
-  if (planner_->pending()) {
-    map_->setOptimalPath({});
-    plots_->setOptimalSteps(-1);
-  }
+  view_->showPlanRequested();
   updateResultText();
   scheduleRefresh();
-}
-
-std::optional<double> MainWindow::optimalityGap() const {
-  return optimalityGapOf(training_->greedy(), training_->greedyTimeIndex(), planner_->latest());
 }
 
 void MainWindow::updateResultText() {
   const MissionSettings& m = mission();
   const bool connected = !field() || field()->connectedThroughWater(m.start, m.goal);
-  resultText_ = resultSummary(training_->greedy(), training_->greedyTimeIndex(), planner_->latest(),
-                              planner_->pending(), connected);
-  panel_->setResultText(resultText_);
+  resultText_ = view_->showResults(connected);
 }
-
-bool MainWindow::setStart(LonLat p) { return setMissionPoint(true, p); }
-
-bool MainWindow::setGoal(LonLat p) { return setMissionPoint(false, p); }
 
 bool MainWindow::setMissionPoint(bool start, LonLat p) {
   MissionSettings m = mission();
@@ -311,25 +269,12 @@ bool MainWindow::setMissionPoint(bool start, LonLat p) {
 void MainWindow::onMissionEdited() { proposeMission(panel_->mission(), QString()); }
 
 bool MainWindow::proposeMission(const MissionSettings& m, const QString& what) {
-  if (isTraining()) {
-    showStatus(tr("Stop training to change the mission"));
-    return false;
-  }
-  for (const auto& [name, p] : {std::pair{tr("Start"), m.start}, std::pair{tr("Goal"), m.goal}}) {
-    if (const QString why = session_->landCheck(p); !why.isEmpty()) {
-      lastError_ = tr("%1 refused: %2").arg(what.isEmpty() ? name : what, why);
-      showStatus(lastError_);
-      applyMission(mission());
-      return false;
-    }
-  }
-  applyMission(m);
-  const QString problem = session_->missionProblem(m);
-  const QString text =
-      what.isEmpty() ? problem
-                     : tr("%1 set").arg(what) + (problem.isEmpty() ? QString() : "; " + problem);
-  if (!text.isEmpty()) showStatus(text);
-  return true;
+  QString message = tr("Stop training to change the mission");
+  const bool ok = !isTraining() && session_->accepts(m, what, &message);
+  if (!ok) lastError_ = message;
+  applyMission(ok ? m : mission());
+  if (!message.isEmpty()) showStatus(message);
+  return ok;
 }
 
 bool MainWindow::startTraining() {
@@ -343,11 +288,7 @@ bool MainWindow::startTraining() {
     return launch(TrainingRequest{field(), s, {}, 0}, tr("Training %1 episodes…"));
   QString error;
   auto request = policies_->continueRequest(s, &error);
-  if (!request)
-    showError(tr("Cannot start from the loaded policy"),
-              tr("%1\nChange the tile settings back, or untick File > Start from the loaded "
-                 "policy.")
-                  .arg(error));
+  if (!request) showError(tr("Cannot start from the loaded policy"), error);
   return launch(std::move(request), tr("Training %1 episodes from the policy %2…")
                                         .arg("%1", QFileInfo(policies_->path()).fileName()));
 }
@@ -373,8 +314,6 @@ bool MainWindow::launch(std::optional<TrainingRequest> request, const QString& w
   return true;
 }
 
-void MainWindow::pauseTraining() { training_->pause(); }
-
 void MainWindow::resumeTraining() {
   training_->resume();
   showStatus(tr("Resumed"));
@@ -394,15 +333,7 @@ void MainWindow::resetResults() {
 }
 
 void MainWindow::onFinished(bool completed) {
-  QString gap;
-  if (training_->greedy() && baseline() && baseline()->steps > 0) {
-    const auto g = optimalityGap();
-    gap = g ? tr("; optimality gap %1").arg(*g, 0, 'f', 3) : tr("; optimality gap n/a");
-  }
-  const int n = static_cast<int>(history().size());
-  showStatus((completed ? tr("Training finished: %1 episodes").arg(n)
-                        : tr("Training stopped after %1 episodes").arg(n)) +
-             gap);
+  showStatus(view_->finishedText(completed));
   refresh();
   emit trainingFinished(completed);
 }
@@ -420,24 +351,6 @@ void MainWindow::refresh() {
   map_->replot(QCustomPlot::rpImmediateRefresh);
   plots_->replot();
 }
-
-bool MainWindow::exportMap(const QString& p, QString* e) { return view_->exportMap(p, e); }
-
-bool MainWindow::exportStepsPlot(const QString& p, QString* e) {
-  return view_->exportStepsPlot(p, e);
-}
-
-bool MainWindow::exportReturnPlot(const QString& p, QString* e) {
-  return view_->exportReturnPlot(p, e);
-}
-
-bool MainWindow::exportLearningCurve(const QString& path, QString* error) {
-  return view_->exportLearningCurve(path, error, baseline() ? baseline()->steps : -1);
-}
-
-bool MainWindow::continuesFromPolicy() const { return policies_->continues(); }
-
-void MainWindow::setContinueFromPolicy(bool on) { policies_->setContinues(on); }
 
 bool MainWindow::savePolicy(const QString& path, QString* error) {
   QString why;
@@ -469,13 +382,6 @@ bool MainWindow::loadPolicy(const QString& path) {
   return true;
 }
 
-void MainWindow::addRecentFile(const QString& path) {
-  recent_.removeAll(path);
-  recent_.prepend(path);
-  while (recent_.size() > kMaxRecent) recent_.removeLast();
-  rebuildRecentMenu();
-}
-
 void MainWindow::rebuildRecentMenu() {
   recentMenu_->clear();
   for (const QString& p : recent_)
@@ -497,8 +403,7 @@ void MainWindow::loadSettings() {
   const RunSettings s = saved.value_or(SettingsStore::firstStartSettings());
   store_.applyToPanel(panel_, s);
   session_->setMission(s.mission);
-  const QString last = saved ? QString::fromStdString(s.data.path) : QString();
-  const QString file = QFileInfo(last).isFile() ? last : bundledDataPath();
+  const QString file = SettingsStore::fileToOpen(saved, bundledDataPath());
   if (file.isEmpty()) {
     showStatus(tr("The bundled data file %1 was not found: use File > Open").arg(kBundledFile));
     return;
@@ -523,16 +428,14 @@ void MainWindow::closeEvent(QCloseEvent* event) {
 }
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
-  const QMimeData* m = event->mimeData();
-  if (m->hasUrls() && !m->urls().isEmpty() && m->urls().first().isLocalFile())
-    event->acceptProposedAction();
+  if (!droppedFile(event->mimeData()).isEmpty()) event->acceptProposedAction();
 }
 
 void MainWindow::dropEvent(QDropEvent* event) {
-  const QList<QUrl> urls = event->mimeData()->urls();
-  if (urls.isEmpty() || !urls.first().isLocalFile()) return;
+  const QString file = droppedFile(event->mimeData());
+  if (file.isEmpty()) return;
   event->acceptProposedAction();
-  openFile(urls.first().toLocalFile());
+  openFile(file);
 }
 
 }  // namespace oceanrl::ui

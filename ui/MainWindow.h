@@ -12,6 +12,7 @@
 #include "DataToolBar.h"
 #include "FieldSession.h"
 #include "PolicyActions.h"
+#include "RunView.h"
 #include "SettingsStore.h"
 #include "TrainingController.h"
 
@@ -27,7 +28,6 @@ class ExperimentsPanel;
 class MapView;
 class TrainingPanel;
 class TrainingPlots;
-class RunView;
 
 // The desktop app's window: layout, menus and the wiring between the model objects and the
 // views. The model lives in FieldSession (file, slice, hour, mission), TrainingController
@@ -55,47 +55,57 @@ class MainWindow : public QMainWindow {
   bool openFile(const QString& path);
   // Chooses the slice shown and trained on: depth in metres (ignored when surface).
   bool setDepth(bool surface, double depthMetres);
-  void setTimeIndex(int index);
+  void setTimeIndex(int index) { data_->setTimeIndex(index); }
 
   // Mission proposals, as from the map; refused (status bar message) on land or outside.
-  bool setStart(LonLat p);
-  bool setGoal(LonLat p);
+  bool setStart(LonLat p) { return setMissionPoint(true, p); }
+  bool setGoal(LonLat p) { return setMissionPoint(false, p); }
   const MissionSettings& mission() const { return session_->mission(); }
 
   // Run control, as the panel's buttons. Start continues from the loaded policy when
   // continuesFromPolicy(); trainMore() continues the last run's learner (Run > Train more).
   bool startTraining();
   bool trainMore();
-  void pauseTraining();
+  void pauseTraining() { training_->pause(); }
   void resumeTraining();
   void stopTraining();
   void resetResults();
   bool isTraining() const { return training_->isRunning(); }
   TrainingController* training() const { return training_; }
   // Every setting Start would train with: the panel's, the ones it cannot show, the data.
-  RunSettings currentRunSettings() const;
+  RunSettings currentRunSettings() const { return session_->withData(store_.fromPanel(*panel_)); }
 
-  bool exportMap(const QString& path, QString* error = nullptr);
-  bool exportStepsPlot(const QString& path, QString* error = nullptr);
-  bool exportReturnPlot(const QString& path, QString* error = nullptr);
-  bool exportLearningCurve(const QString& path, QString* error = nullptr);
+  bool exportMap(const QString& path, QString* error = nullptr) {
+    return view_->exportMap(path, error);
+  }
+  bool exportStepsPlot(const QString& path, QString* error = nullptr) {
+    return view_->exportStepsPlot(path, error);
+  }
+  bool exportReturnPlot(const QString& path, QString* error = nullptr) {
+    return view_->exportReturnPlot(path, error);
+  }
+  bool exportLearningCurve(const QString& path, QString* error = nullptr) {
+    return view_->exportLearningCurve(path, error, baseline() ? baseline()->steps : -1);
+  }
 
   // Writes the learned policy (the last run's, or the running one's between episodes).
   bool savePolicy(const QString& path, QString* error = nullptr);
   // Where File > Save policy proposes to write: the user's documents folder.
-  static QString defaultPolicyPath();
+  static QString defaultPolicyPath() { return PolicyActions::defaultPath(); }
   // Reads a policy.nc, shows its settings and mission, replays it greedily on the current
   // field and hour and offers it as the start of the next run. A damaged file, another
   // version or a mission that does not fit this field is reported and changes nothing.
   bool loadPolicy(const QString& path);
   const PolicyData* loadedPolicy() const { return policies_->policy(); }
-  bool continuesFromPolicy() const;
-  void setContinueFromPolicy(bool on);
+  bool continuesFromPolicy() const { return policies_->continues(); }
+  void setContinueFromPolicy(bool on) { policies_->setContinues(on); }
 
   const std::optional<RolloutResult>& lastGreedy() const { return training_->greedy(); }
   const std::optional<OptimalBaseline>& baseline() const { return planner_->latest(); }
   bool baselinePending() const { return planner_->pending(); }
-  std::optional<double> optimalityGap() const;
+  std::optional<double> optimalityGap() const {
+    return optimalityGapOf(training_->greedy(), training_->greedyTimeIndex(), planner_->latest());
+  }
   QString resultText() const { return resultText_; }
   ExperimentsPanel* experiments() const { return experiments_; }
   QAction* optimalPathAction() const { return showOptimal_; }
@@ -150,7 +160,6 @@ class MainWindow : public QMainWindow {
   void refresh();
   void requestBaseline();
   void updateResultText();
-  void addRecentFile(const QString& path);
   void rebuildRecentMenu();
 
   FieldSession* session_;

@@ -127,7 +127,9 @@ std::optional<TrainingRequest> PolicyActions::continueRequest(const RunSettings&
   try {
     requireLayoutFits(*policy_, *session_->field(), shown, path_);
   } catch (const std::exception& e) {
-    *error = QString::fromStdString(e.what());
+    *error = tr("%1\nChange the tile settings back, or untick File > Start from the loaded "
+                "policy.")
+                 .arg(QString::fromStdString(e.what()));
     return std::nullopt;
   }
   TrainingRequest r;

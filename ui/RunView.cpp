@@ -14,9 +14,20 @@
 
 namespace oceanrl::ui {
 
-RunView::RunView(TrainingController* training, TrainingPanel* panel, TrainingPlots* plots,
-                 MapView* map, QObject* parent)
-    : QObject(parent), training_(training), panel_(panel), plots_(plots), map_(map) {
+RunView::RunView(TrainingController* training, BaselinePlanner* planner, TrainingPanel* panel,
+                 TrainingPlots* plots, MapView* map, QObject* parent)
+    : QObject(parent),
+      training_(training),
+      planner_(planner),
+      panel_(panel),
+      plots_(plots),
+      map_(map) {
+  connect(planner_, &BaselinePlanner::planned, this, [this](const OptimalBaseline& b) {
+    map_->setOptimalPath(b.path);
+    plots_->setOptimalSteps(b.steps);
+    emit planShown();
+    emit changed();
+  });
   using State = TrainingController::State;
   connect(training_, &TrainingController::stateChanged, this, [this](State s) {
     panel_->setRunState(s == State::Idle     ? TrainingPanel::RunState::Idle
@@ -55,6 +66,58 @@ RunView::RunView(TrainingController* training, TrainingPanel* panel, TrainingPlo
             emit message(error.isEmpty() ? tr("Saved the policy to %1").arg(path) : error,
                          !error.isEmpty());
           });
+}
+
+const RunView::Layers& RunView::addLayerActions(QMenu* menu) {
+  auto toggle = [menu](const QString& text, bool on, const QString& tip) {
+    QAction* a = menu->addAction(text);
+    a->setCheckable(true);
+    a->setChecked(on);
+    a->setToolTip(tip);
+    return a;
+  };
+  layers_.currents = toggle(tr("Current &arrows"), true, QString());
+  connect(layers_.currents, &QAction::toggled, map_, &MapView::setCurrentArrowsVisible);
+  layers_.policy =
+      toggle(tr("&Greedy actions"), false, tr("Arrows of the learned policy's greedy action"));
+  layers_.value = toggle(tr("&Value function"), false,
+                         tr("Learned state value max over actions, as a colour map"));
+  for (QAction* a : {layers_.policy, layers_.value})
+    connect(a, &QAction::toggled, this, [this] {
+      map_->setPolicyArrowsVisible(layers_.policy->isChecked());
+      map_->setValueMapVisible(layers_.value->isChecked());
+      training_->setOverlaysWanted(layers_.policy->isChecked() || layers_.value->isChecked());
+    });
+  layers_.optimal = toggle(tr("&Time-optimal path"), true,
+                           tr("The fastest path at full speed for this mission (the baseline "
+                              "of the optimality gap)"));
+  connect(layers_.optimal, &QAction::toggled, map_, &MapView::setOptimalPathVisible);
+  return layers_;
+}
+
+void RunView::showPlanRequested() {
+  if (!planner_->pending()) return;
+  map_->setOptimalPath({});
+  plots_->setOptimalSteps(-1);
+}
+
+QString RunView::showResults(bool connected) {
+  const QString text = resultSummary(training_->greedy(), training_->greedyTimeIndex(),
+                                     planner_->latest(), planner_->pending(), connected);
+  panel_->setResultText(text);
+  return text;
+}
+
+QString RunView::finishedText(bool completed) const {
+  const int n = static_cast<int>(training_->history().size());
+  QString text = completed ? tr("Training finished: %1 episodes").arg(n)
+                           : tr("Training stopped after %1 episodes").arg(n);
+  const auto& plan = planner_->latest();
+  if (training_->greedy() && plan && plan->steps > 0) {
+    const auto g = optimalityGapOf(training_->greedy(), training_->greedyTimeIndex(), plan);
+    text += g ? tr("; optimality gap %1").arg(*g, 0, 'f', 3) : tr("; optimality gap n/a");
+  }
+  return text;
 }
 
 void RunView::prepare(const TrainingRequest& request) {

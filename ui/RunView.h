@@ -3,9 +3,12 @@
 
 #include <QObject>
 #include <QString>
+#include <functional>
 
+#include "BaselinePlanner.h"
 #include "TrainingController.h"
 
+class QAction;
 class QMenu;
 class QWidget;
 
@@ -17,14 +20,33 @@ class TrainingPlots;
 
 // Shows the TrainingController's run on the views: the panel's run controls and progress
 // (no "time left" unless running), the learning curves, and the map's episode ends, latest
-// path, overlays and greedy path; and exports those views (File > Export …).
+// path, overlays and greedy path; the BaselinePlanner's time-optimal path on the map and the
+// steps plot; the result lines of the panel; the map's layer toggles (View menu) and the
+// exports of the views (File > Export …).
 // Threading: GUI thread only.
 class RunView : public QObject {
   Q_OBJECT
 
  public:
-  RunView(TrainingController* training, TrainingPanel* panel, TrainingPlots* plots, MapView* map,
-          QObject* parent = nullptr);
+  RunView(TrainingController* training, BaselinePlanner* planner, TrainingPanel* panel,
+          TrainingPlots* plots, MapView* map, QObject* parent = nullptr);
+
+  struct Layers {
+    QAction* currents = nullptr;
+    QAction* policy = nullptr;  // greedy-action arrows (the run samples overlays for them)
+    QAction* value = nullptr;
+    QAction* optimal = nullptr;
+  };
+  // The map's layer toggles, added to `menu`.
+  const Layers& addLayerActions(QMenu* menu);
+  const Layers& layers() const { return layers_; }
+
+  // After a plan was asked for: no optimal path shown while it is planned.
+  void showPlanRequested();
+  // The panel's result lines (resultSummary) for a mission with start and goal `connected`.
+  QString showResults(bool connected);
+  // "Training finished: N episodes; optimality gap G" for the status bar.
+  QString finishedText(bool completed) const;
 
   // Before a run: the episodes expected, progress at 0, mission markers locked.
   void prepare(const TrainingRequest& request);
@@ -42,13 +64,16 @@ class RunView : public QObject {
  signals:
   void changed();      // something to redraw
   void greedyShown();  // the run's greedy path is on the map
+  void planShown();    // a time-optimal plan is on the map
   void message(const QString& text, bool error);
 
  private:
   TrainingController* training_;
+  BaselinePlanner* planner_;
   TrainingPanel* panel_;
   TrainingPlots* plots_;
   MapView* map_;
+  Layers layers_;
 };
 
 }  // namespace oceanrl::ui

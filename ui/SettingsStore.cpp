@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "SettingsStore.h"
 
+#include <QFileInfo>
 #include <QSettings>
 #include <exception>
 
@@ -64,6 +65,18 @@ void SettingsStore::saveWindow(const WindowState& w) {
   q.setValue("view/currents", w.currents);
   q.setValue("view/policy", w.policy);
   q.setValue("view/value", w.value);
+}
+
+QStringList SettingsStore::withRecent(QStringList recent, const QString& path) {
+  recent.removeAll(path);
+  recent.prepend(path);
+  while (recent.size() > 8) recent.removeLast();
+  return recent;
+}
+
+QString SettingsStore::fileToOpen(const std::optional<RunSettings>& saved, const QString& bundled) {
+  const QString last = saved ? QString::fromStdString(saved->data.path) : QString();
+  return QFileInfo(last).isFile() ? last : bundled;
 }
 
 RunSettings SettingsStore::firstStartSettings() {

@@ -35,6 +35,10 @@ class SettingsStore {
   static void saveRun(const RunSettings& s);
   static WindowState loadWindow();
   static void saveWindow(const WindowState& w);
+  // `recent` with `path` first, at most 8 files.
+  static QStringList withRecent(QStringList recent, const QString& path);
+  // The data file to open: the saved one if it still exists, else the bundled one.
+  static QString fileToOpen(const std::optional<RunSettings>& saved, const QString& bundled);
   // What the app starts with when nothing is saved: the core's best preset.
   static RunSettings firstStartSettings();
 
