@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "io/ConfigJson.h"
 
+#include <algorithm>
 #include <climits>
 #include <filesystem>
 #include <fstream>
@@ -9,173 +10,133 @@
 #include <sstream>
 
 #include "sim/Environment.h"
+#include "sim/SettingsSchema.h"
 
 namespace oceanrl {
 namespace {
 
 using nlohmann::json;
+using T = SettingType;
 
-json lonLat(LonLat p) { return json::array({p.lon, p.lat}); }
+// Exactly -1 is how config.json and policy.nc files written before null spelled "not set";
+// they still read as such. Any other value is kept, so validate() refuses a negative one.
+constexpr double kLegacyUnset = -1.0;
 
-class Reader {
- public:
-  Reader(const json& j, std::string section) : j_(j), section_(std::move(section)) {
-    if (!j_.is_object()) fail("", "an object");
-  }
-  void number(const char* key, double* out) {
-    if (const json* v = get(key)) {
-      if (!v->is_number()) fail(key, "a number");
-      *out = v->get<double>();
+json toJson(const SettingDescriptor& d, const SettingValue& v) {
+  switch (d.type) {
+    case T::Int:
+      return std::get<int>(v);
+    case T::UInt64:
+      return std::get<std::uint64_t>(v);
+    case T::Double:
+      return std::get<double>(v);
+    case T::OptionalDouble: {
+      // null: not set (the key is kept so studies can sweep it)
+      const auto& o = std::get<std::optional<double>>(v);
+      return o ? json(*o) : json(nullptr);
     }
+    case T::Bool:
+      return std::get<bool>(v);
+    case T::Enum:
+      return formatSettingValue(d, v);
+    case T::LonLat:
+      return json::array({std::get<LonLat>(v).lon, std::get<LonLat>(v).lat});
+    case T::IntRange: {
+      const auto [first, last] = std::get<std::pair<int, int>>(v);
+      return json::array({first, last});
+    }
+    case T::String:
+      return std::get<std::string>(v);
   }
-  void integer(const char* key, int* out) {
-    if (const json* v = get(key)) {
-      if (!v->is_number_integer()) fail(key, "a whole number");
+  return nullptr;
+}
+
+[[noreturn]] void fail(const SettingDescriptor& d, const std::string& expected) {
+  throw SettingsError("config: " + d.path() + " must be " + expected);
+}
+
+// "\"stay\" or \"end\"": the names of an enum setting for a message.
+std::string quotedNames(const SettingDescriptor& d) {
+  std::string s;
+  for (size_t i = 0; i < d.names.size(); ++i)
+    s += (i == 0 ? "" : i + 1 == d.names.size() ? " or " : ", ") + ("\"" + d.names[i] + "\"");
+  return s;
+}
+
+// The value `v` gives setting `d`; nullopt keeps the current one (an empty enum name).
+// Throws SettingsError naming the key for a value of the wrong type.
+std::optional<SettingValue> fromJson(const SettingDescriptor& d, const json& v) {
+  switch (d.type) {
+    case T::Int: {
+      if (!v.is_number_integer()) fail(d, "a whole number");
       // Unsigned values above INT64_MAX and signed ones outside int: named, never wrapped.
-      const bool fits = v->is_number_unsigned() ? v->get<std::uint64_t>() <= std::uint64_t(INT_MAX)
-                                                : v->get<std::int64_t>() >= INT_MIN &&
-                                                      v->get<std::int64_t>() <= INT_MAX;
+      const bool fits = v.is_number_unsigned()
+                            ? v.get<std::uint64_t>() <= std::uint64_t(INT_MAX)
+                            : v.get<std::int64_t>() >= INT_MIN && v.get<std::int64_t>() <= INT_MAX;
       if (!fits)
-        throw SettingsError("config: " + prefix() + key + " " + v->dump() +
-                            " is out of range (at most " + std::to_string(INT_MAX) + ")");
-      *out = static_cast<int>(v->get<std::int64_t>());
+        throw SettingsError("config: " + d.path() + " " + v.dump() + " is out of range (at most " +
+                            std::to_string(INT_MAX) + ")");
+      return static_cast<int>(v.get<std::int64_t>());
     }
-  }
-  // A number, or absent / null for "not set". Exactly -1 is how config.json and policy.nc
-  // files written before null spelled "not set"; they still read as such. Any other value
-  // is kept, so validate() refuses a negative one.
-  void optionalNumber(const char* key, std::optional<double>* out) {
-    if (const json* v = get(key)) {
-      if (v->is_null()) {
-        out->reset();
-        return;
-      }
-      if (!v->is_number()) fail(key, "a number, or null (or left out) for none");
-      const double x = v->get<double>();
-      if (x == kLegacyUnset)
-        out->reset();
-      else
-        *out = x;
-    }
-  }
-  static constexpr double kLegacyUnset = -1.0;
-  void seed(const char* key, std::uint64_t* out) {
-    if (const json* v = get(key)) {
+    case T::UInt64:
       // nlohmann keeps integers above INT64_MAX as uint64: every seed reads back exactly.
-      if (!v->is_number_unsigned() && !(v->is_number_integer() && v->get<std::int64_t>() >= 0))
-        fail(key, "a whole number from 0 to 18446744073709551615");
-      *out = v->get<std::uint64_t>();
+      if (!v.is_number_unsigned() && !(v.is_number_integer() && v.get<std::int64_t>() >= 0))
+        fail(d, "a whole number from 0 to 18446744073709551615");
+      return v.get<std::uint64_t>();
+    case T::Double:
+      if (!v.is_number()) fail(d, "a number");
+      return v.get<double>();
+    case T::OptionalDouble: {
+      if (v.is_null()) return std::optional<double>{};
+      if (!v.is_number()) fail(d, "a number, or null (or left out) for none");
+      const double x = v.get<double>();
+      return x == kLegacyUnset ? std::optional<double>{} : std::optional<double>{x};
     }
-  }
-  void boolean(const char* key, bool* out) {
-    if (const json* v = get(key)) {
-      if (!v->is_boolean()) fail(key, "true or false");
-      *out = v->get<bool>();
+    case T::Bool:
+      if (!v.is_boolean()) fail(d, "true or false");
+      return v.get<bool>();
+    case T::Enum: {
+      if (!v.is_string()) fail(d, "a string");
+      const std::string name = v.get<std::string>();
+      if (name.empty()) return std::nullopt;
+      for (size_t i = 0; i < d.names.size(); ++i)
+        if (d.names[i] == name) return static_cast<int>(i);
+      fail(d, quotedNames(d));
     }
+    case T::LonLat:
+      if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
+        fail(d, "[lon, lat] in degrees");
+      return LonLat{v[0].get<double>(), v[1].get<double>()};
+    case T::IntRange:
+      if (!v.is_array() || v.size() != 2 || !v[0].is_number_integer() || !v[1].is_number_integer())
+        fail(d, "[first, last] model time indices");
+      return std::pair<int, int>{v[0].get<int>(), v[1].get<int>()};
+    case T::String:
+      if (!v.is_string()) fail(d, "a string");
+      return v.get<std::string>();
   }
-  void string(const char* key, std::string* out) {
-    if (const json* v = get(key)) {
-      if (!v->is_string()) fail(key, "a string");
-      *out = v->get<std::string>();
-    }
-  }
-  void lonLat(const char* key, LonLat* out) {
-    if (const json* v = get(key)) {
-      if (!v->is_array() || v->size() != 2 || !(*v)[0].is_number() || !(*v)[1].is_number())
-        fail(key, "[lon, lat] in degrees");
-      *out = {(*v)[0].get<double>(), (*v)[1].get<double>()};
-    }
-  }
-  void timeRange(const char* key, int* first, int* last) {
-    if (const json* v = get(key)) {
-      if (!v->is_array() || v->size() != 2 || !(*v)[0].is_number_integer() ||
-          !(*v)[1].is_number_integer())
-        fail(key, "[first, last] model time indices");
-      *first = (*v)[0].get<int>();
-      *last = (*v)[1].get<int>();
-    }
-  }
-  template <typename E>
-  void choice(const char* key, E* out, bool (*parse)(const std::string&, E*), const char* names) {
-    std::string s;
-    string(key, &s);
-    if (!s.empty() && !parse(s, out)) fail(key, names);
-  }
-  // Call last: every key must have been read.
-  void finish() const {
-    for (const auto& item : j_.items())
-      if (!seen_.count(item.key()))
-        throw SettingsError("config: unknown setting '" + prefix() + item.key() + "'");
-  }
-
- private:
-  const json* get(const char* key) {
-    seen_.insert(key);
-    const auto it = j_.find(key);
-    return it == j_.end() ? nullptr : &*it;
-  }
-  std::string prefix() const { return section_.empty() ? "" : section_ + "."; }
-  [[noreturn]] void fail(const std::string& key, const char* expected) const {
-    throw SettingsError("config: " + prefix() + key + " must be " + expected);
-  }
-  const json& j_;
-  std::string section_;
-  std::set<std::string> seen_;
-};
+  return std::nullopt;
+}
 
 }  // namespace
 
-json settingsToJson(const RunSettings& s) {
-  json j;
-  j["data"] = {{"path", s.data.path},
-               {"surface", s.data.surface},
-               {"depth_m", s.data.depthMetres},
-               {"time_index", s.data.timeIndex},
-               {"time_varying", s.data.timeVarying},
-               {"past_last_time", toString(s.data.pastLastTime)}};
-  if (s.data.timeRangeFirst >= 0)
-    j["data"]["time_range"] = {s.data.timeRangeFirst, s.data.timeRangeLast};
-  if (!s.data.grid.empty()) j["data"]["grid"] = s.data.grid;
-  j["mission"] = {{"start", lonLat(s.mission.start)},
-                  {"goal", lonLat(s.mission.goal)},
-                  {"goal_radius_m", s.mission.goalRadiusMetres},
-                  {"goal_radius_fraction", s.mission.goalRadiusFraction}};
-  j["vehicle"] = {{"vmax_mps", s.vehicle.vmax},
-                  {"dt_s", s.vehicle.dt},
-                  {"turn_deg", s.vehicle.turnDegrees},
-                  {"rk4_substeps", s.vehicle.rk4Substeps},
-                  {"heading_mode", toString(s.vehicle.headingMode)}};
-  j["environment"] = {{"max_steps", s.environment.maxSteps},
-                      {"obstacle_rule", toString(s.environment.obstacleRule)}};
-  j["learner"] = {
-      {"episodes", s.learner.episodes},
-      {"epsilon", s.learner.epsilon},
-      {"alpha", s.learner.alpha},
-      {"lambda", s.learner.lambda},
-      {"gamma", s.learner.gamma},
-      {"seed", s.learner.seed},
-      {"tilings", s.learner.tilings},
-      {"tiles", s.learner.tiles},
-      {"tile_heading", s.learner.tileHeading},
-      {"tile_time", s.learner.tileTime},
-      {"time_tiles", s.learner.timeTiles},
-      {"tile_region", toString(s.learner.tileRegion)},
-      {"tile_margin", s.learner.tileMargin},
-      {"initial_value", s.learner.initialValue},
-      // null: no annealing (the key is kept so studies can sweep it)
-      {"epsilon_final", s.learner.epsilonFinal ? json(*s.learner.epsilonFinal) : json(nullptr)},
-      {"alpha_final", s.learner.alphaFinal ? json(*s.learner.alphaFinal) : json(nullptr)}};
+json settingsToJson(const RunSettings& s,
+                    const std::function<bool(const SettingDescriptor&)>& include) {
+  json j = json::object();
+  for (const SettingDescriptor& d : settingsSchema()) {
+    if (include && !include(d)) continue;
+    const SettingValue v = d.get(s);
+    if (d.omitUnset && !d.isSet(v)) continue;
+    j[d.section][d.key] = toJson(d, v);
+  }
   return j;
 }
+
+json settingsToJson(const RunSettings& s) { return settingsToJson(s, nullptr); }
 
 RunSettings settingsFromJson(const json& j, const RunSettings& base) {
   RunSettings s = base;
   if (!j.is_object()) throw SettingsError("config: the top level must be a JSON object");
-  static const json kEmpty = json::object();
-  auto section = [&](const char* name) -> const json& {
-    const auto it = j.find(name);
-    return it == j.end() ? kEmpty : *it;
-  };
   if (const auto v = j.find("version"); v != j.end()) {
     const bool known = v->is_number_unsigned()  ? v->get<std::uint64_t>() == kConfigVersion
                        : v->is_number_integer() ? v->get<std::int64_t>() == kConfigVersion
@@ -188,72 +149,29 @@ RunSettings settingsFromJson(const json& j, const RunSettings& base) {
   }
   if (const auto v = j.find("program"); v != j.end() && !v->is_string())
     throw SettingsError("config: program must be a string");
-  for (const char* name : {"data", "mission", "vehicle", "environment", "learner"})
+  const std::vector<std::string>& sections = settingSections();
+  for (const std::string& name : sections)
     if (j.contains(name) && !j[name].is_object())
-      throw SettingsError(std::string("config: ") + name + " must be an object");
-  {
-    Reader r(section("data"), "data");
-    r.string("path", &s.data.path);
-    r.boolean("surface", &s.data.surface);
-    r.number("depth_m", &s.data.depthMetres);
-    r.integer("time_index", &s.data.timeIndex);
-    r.boolean("time_varying", &s.data.timeVarying);
-    r.choice("past_last_time", &s.data.pastLastTime, parsePastLastTime, "\"hold\" or \"loop\"");
-    r.timeRange("time_range", &s.data.timeRangeFirst, &s.data.timeRangeLast);
-    r.string("grid", &s.data.grid);
-    r.finish();
+      throw SettingsError("config: " + name + " must be an object");
+  for (const std::string& name : sections) {
+    const auto section = j.find(name);
+    if (section == j.end()) continue;
+    std::set<std::string> known;
+    for (const SettingDescriptor& d : settingsSchema()) {
+      if (d.section != name) continue;
+      known.insert(d.key);
+      if (const auto v = section->find(d.key); v != section->end())
+        if (const auto value = fromJson(d, *v)) d.set(s, *value);
+    }
+    // Every key must be a setting: a typo never runs silently with a default.
+    for (const auto& item : section->items())
+      if (!known.count(item.key()))
+        throw SettingsError("config: unknown setting '" + name + "." + item.key() + "'");
   }
-  {
-    Reader r(section("mission"), "mission");
-    r.lonLat("start", &s.mission.start);
-    r.lonLat("goal", &s.mission.goal);
-    r.number("goal_radius_m", &s.mission.goalRadiusMetres);
-    r.number("goal_radius_fraction", &s.mission.goalRadiusFraction);
-    r.finish();
-  }
-  {
-    Reader r(section("vehicle"), "vehicle");
-    r.number("vmax_mps", &s.vehicle.vmax);
-    r.number("dt_s", &s.vehicle.dt);
-    r.number("turn_deg", &s.vehicle.turnDegrees);
-    r.integer("rk4_substeps", &s.vehicle.rk4Substeps);
-    r.choice("heading_mode", &s.vehicle.headingMode, parseHeadingMode,
-             "\"goal-relative\" or \"incremental\"");
-    r.finish();
-  }
-  {
-    Reader r(section("environment"), "environment");
-    r.integer("max_steps", &s.environment.maxSteps);
-    r.choice("obstacle_rule", &s.environment.obstacleRule, parseObstacleRule,
-             "\"stay\" or \"end\"");
-    r.finish();
-  }
-  {
-    Reader r(section("learner"), "learner");
-    r.integer("episodes", &s.learner.episodes);
-    r.number("epsilon", &s.learner.epsilon);
-    r.number("alpha", &s.learner.alpha);
-    r.number("lambda", &s.learner.lambda);
-    r.number("gamma", &s.learner.gamma);
-    r.seed("seed", &s.learner.seed);
-    r.integer("tilings", &s.learner.tilings);
-    r.integer("tiles", &s.learner.tiles);
-    r.boolean("tile_heading", &s.learner.tileHeading);
-    r.boolean("tile_time", &s.learner.tileTime);
-    r.integer("time_tiles", &s.learner.timeTiles);
-    r.choice("tile_region", &s.learner.tileRegion, parseTileRegion, "\"field\" or \"mission\"");
-    r.number("tile_margin", &s.learner.tileMargin);
-    r.number("initial_value", &s.learner.initialValue);
-    r.optionalNumber("epsilon_final", &s.learner.epsilonFinal);
-    r.optionalNumber("alpha_final", &s.learner.alphaFinal);
-    r.finish();
-  }
-  for (const auto& item : j.items()) {
-    static const std::set<std::string> kSections{"data",    "mission", "vehicle", "environment",
-                                                 "learner", "version", "program"};
-    if (!kSections.count(item.key()))
+  for (const auto& item : j.items())
+    if (item.key() != "version" && item.key() != "program" &&
+        std::find(sections.begin(), sections.end(), item.key()) == sections.end())
       throw SettingsError("config: unknown setting '" + item.key() + "'");
-  }
   return s;
 }
 

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -13,6 +14,10 @@ namespace oceanrl {
 // Reading is strict: an unknown key or a value of the wrong type is a SettingsError naming
 // the key, so a typo in a study's config never runs silently with a default.
 nlohmann::json settingsToJson(const RunSettings& s);
+// Only the settings `include` accepts (a preset file: the panel's settings but the mission).
+struct SettingDescriptor;
+nlohmann::json settingsToJson(const RunSettings& s,
+                              const std::function<bool(const SettingDescriptor&)>& include);
 // The "version" of config.json this program writes and reads; another one is refused.
 inline constexpr int kConfigVersion = 1;
 // A config or study file larger than this is refused before it is read.

@@ -1,40 +1,55 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "sim/Presets.h"
 
+#include <cstring>
+#include <stdexcept>
+
 namespace oceanrl {
 
 const std::vector<Preset>& presets() {
   static const std::vector<Preset> k{
       {"paper",
-       "Padrao et al.: 2000 episodes, epsilon 0.15, alpha 0.7, lambda 0.9, 8 tilings of 8x8"},
+       "Padrao et al.: 2000 episodes, epsilon 0.15, alpha 0.7, lambda 0.9, 8 tilings of 8x8",
+       {}},
       {"best",
        "near time-optimal: 8 tilings of 40x40 over the mission's region, gamma 0.99, optimistic "
-       "q = 100, epsilon 0.1 -> 0 and alpha 0.4 -> 0.02 over 30000 episodes"}};
+       "q = 100, epsilon 0.1 -> 0 and alpha 0.4 -> 0.02 over 30000 episodes",
+       {{"learner.episodes", 30000},
+        {"learner.tilings", 8},
+        {"learner.tiles", 40},
+        {"learner.gamma", 0.99},
+        {"learner.lambda", 0.9},
+        {"learner.initial_value", 100.0},
+        {"learner.epsilon", 0.1},
+        {"learner.epsilon_final", 0.0},
+        {"learner.alpha", 0.4},
+        {"learner.alpha_final", 0.02},
+        // scripts/learner_suite.sh: better on 8 of 9 missions
+        {"learner.tile_region", int(TileRegion::Mission)}}}};
   return k;
 }
 
+const Preset* findPreset(const std::string& name) {
+  for (const Preset& p : presets())
+    if (p.name == name) return &p;
+  return nullptr;
+}
+
+void applyPreset(const Preset& p, RunSettings* s) {
+  const RunSettings defaults;
+  for (const SettingDescriptor& d : settingsSchema())
+    if (std::strcmp(d.section, "learner") == 0) d.set(*s, d.get(defaults));
+  for (const auto& [path, value] : p.values) {
+    const SettingDescriptor* d = findSetting(path);
+    if (!d) throw std::logic_error("preset " + p.name + " names no setting " + path);
+    d->set(*s, value);
+  }
+}
+
 bool applyPreset(const std::string& name, RunSettings* s) {
-  if (name == "paper") {
-    s->learner = LearnerSettings{};
-    return true;
-  }
-  if (name == "best") {
-    LearnerSettings& l = s->learner;
-    l = LearnerSettings{};
-    l.episodes = 30000;
-    l.tilings = 8;
-    l.tiles = 40;
-    l.gamma = 0.99;
-    l.lambda = 0.9;
-    l.initialValue = 100.0;
-    l.epsilon = 0.1;
-    l.epsilonFinal = 0.0;
-    l.alpha = 0.4;
-    l.alphaFinal = 0.02;
-    l.tileRegion = TileRegion::Mission;  // scripts/learner_suite.sh: mean gap 1.066 against 1.107
-    return true;
-  }
-  return false;
+  const Preset* p = findPreset(name);
+  if (p) applyPreset(*p, s);
+  return p != nullptr;
 }
 
 }  // namespace oceanrl

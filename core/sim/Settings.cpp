@@ -1,21 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "sim/Settings.h"
 
-#include <cmath>
 #include <cstdio>
 #include <limits>
-#include <sstream>
+
+#include "sim/SettingsSchema.h"
 
 namespace oceanrl {
-namespace {
-
-std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
-}  // namespace
 
 std::uint64_t learnerFeatureCount(const RunSettings& s) {
   const LearnerSettings& l = s.learner;
@@ -51,41 +42,11 @@ std::string formatBytes(double bytes) {
 std::vector<std::string> RunSettings::validate() const {
   using L = SettingsLimits;
   std::vector<std::string> p;
-  auto inUnit = [&](const char* name, double v) {
-    if (!(v >= 0.0 && v <= 1.0))
-      p.push_back(std::string(name) + " must be in [0, 1], got " + num(v));
-  };
-  auto between = [&](const char* name, long long v, long long lo, long long hi) {
-    if (v < lo || v > hi)
-      p.push_back(std::string(name) + " must be between " + std::to_string(lo) + " and " +
-                  std::to_string(hi) + ", got " + std::to_string(v));
-  };
-  auto finite = [&](const char* name, double v) {
-    if (!std::isfinite(v)) p.push_back(std::string(name) + " must be a finite number");
-  };
-  inUnit("epsilon", learner.epsilon);
-  inUnit("lambda", learner.lambda);
-  inUnit("gamma", learner.gamma);
-  if (learner.epsilonFinal && !(*learner.epsilonFinal >= 0.0 && *learner.epsilonFinal <= 1.0))
-    p.push_back("final epsilon must be in [0, 1] (leave it out for no annealing), got " +
-                num(*learner.epsilonFinal));
-  if (learner.alphaFinal && !(*learner.alphaFinal > 0.0 && std::isfinite(*learner.alphaFinal)))
-    p.push_back("final alpha must be > 0 (leave it out for no annealing), got " +
-                num(*learner.alphaFinal));
-  if (!(learner.alpha > 0.0) || !std::isfinite(learner.alpha))
-    p.push_back("alpha must be > 0, got " + num(learner.alpha));
-  if (learner.episodes <= 0)
-    p.push_back("episodes must be > 0, got " + num(learner.episodes));
-  else if (learner.episodes > L::kMaxEpisodes)
-    p.push_back("episodes must be at most " + std::to_string(L::kMaxEpisodes) + ", got " +
-                std::to_string(learner.episodes));
-  finite("initial value", learner.initialValue);
-  if (!(learner.tileMargin >= 0.0 && learner.tileMargin <= 100.0))
-    p.push_back("tile margin must be in [0, 100] (times the start-goal distance), got " +
-                num(learner.tileMargin));
-  between("tilings", learner.tilings, 1, L::kMaxTilings);
-  between("tiles", learner.tiles, 1, L::kMaxTiles);
-  between("time tiles", learner.timeTiles, 1, L::kMaxTimeTiles);
+  // The range of every setting, as the schema gives it.
+  for (const SettingDescriptor& d : settingsSchema())
+    if (!d.applies || d.applies(*this))
+      if (auto problem = settingProblem(d, d.get(*this))) p.push_back(std::move(*problem));
+  // What the settings need together: the learner's memory.
   if (learner.tilings >= 1 && learner.tilings <= L::kMaxTilings && learner.tiles >= 1 &&
       learner.tiles <= L::kMaxTiles && learner.timeTiles >= 1 &&
       learner.timeTiles <= L::kMaxTimeTiles) {
@@ -102,73 +63,48 @@ std::vector<std::string> RunSettings::validate() const {
                   formatBytes(double(L::kLearnerMemoryLimit)) + " (fewer tiles or tilings)");
     }
   }
-  if (!(vehicle.vmax > 0.0) || !std::isfinite(vehicle.vmax))
-    p.push_back("vmax must be > 0 m/s, got " + num(vehicle.vmax));
-  if (!(vehicle.dt > 0.0) || !std::isfinite(vehicle.dt))
-    p.push_back("dt must be > 0 s, got " + num(vehicle.dt));
-  if (!(vehicle.turnDegrees > 0.0 && vehicle.turnDegrees <= 180.0))
-    p.push_back("turn must be in (0, 180] degrees, got " + num(vehicle.turnDegrees));
-  between("rk4 substeps", vehicle.rk4Substeps, 1, 1000);
-  between("max steps", environment.maxSteps, 1, L::kMaxSteps);
-  if (!(mission.goalRadiusMetres >= 0.0) || !std::isfinite(mission.goalRadiusMetres))
-    p.push_back("goal radius must be >= 0 m (0 = fraction of the distance), got " +
-                num(mission.goalRadiusMetres));
-  if (!(mission.goalRadiusFraction > 0.0 && mission.goalRadiusFraction < 1.0))
-    p.push_back("goal radius fraction must be in (0, 1), got " + num(mission.goalRadiusFraction));
-  for (const auto& [name, point] :
-       {std::pair<const char*, LonLat>{"start", mission.start}, {"goal", mission.goal}})
-    if (!(point.lat >= -90.0 && point.lat <= 90.0 && point.lon >= -360.0 && point.lon <= 360.0))
-      p.push_back(std::string(name) + " " + num(point.lon) + "," + num(point.lat) +
-                  " is not a valid longitude,latitude");
-  if (!data.surface && !(data.depthMetres >= 0.0 && std::isfinite(data.depthMetres)))
-    p.push_back("depth must be >= 0 m (positive down), got " + num(data.depthMetres));
-  if (data.timeIndex < 0) p.push_back("time index must be >= 0, got " + num(data.timeIndex));
   return p;
 }
 
-const char* toString(HeadingMode m) {
-  return m == HeadingMode::GoalRelative ? "goal-relative" : "incremental";
+namespace {
+
+// The spellings of an enum setting are the schema's names, in enumerator order.
+const std::vector<std::string>& namesOf(const char* path) { return findSetting(path)->names; }
+
+template <typename E>
+bool parseName(const char* path, const std::string& s, E* out) {
+  const auto& names = namesOf(path);
+  for (size_t i = 0; i < names.size(); ++i)
+    if (names[i] == s) {
+      *out = static_cast<E>(i);
+      return true;
+    }
+  return false;
 }
-const char* toString(ObstacleRule r) { return r == ObstacleRule::Stay ? "stay" : "end"; }
-const char* toString(PastLastTime p) { return p == PastLastTime::Hold ? "hold" : "loop"; }
-const char* toString(TileRegion r) { return r == TileRegion::Field ? "field" : "mission"; }
+
+}  // namespace
+
+const char* toString(HeadingMode m) {
+  return namesOf("vehicle.heading_mode").at(size_t(m)).c_str();
+}
+const char* toString(ObstacleRule r) {
+  return namesOf("environment.obstacle_rule").at(size_t(r)).c_str();
+}
+const char* toString(PastLastTime p) {
+  return namesOf("data.past_last_time").at(size_t(p)).c_str();
+}
 
 bool parseHeadingMode(const std::string& s, HeadingMode* out) {
-  if (s == "goal-relative")
-    *out = HeadingMode::GoalRelative;
-  else if (s == "incremental")
-    *out = HeadingMode::Incremental;
-  else
-    return false;
-  return true;
+  return parseName("vehicle.heading_mode", s, out);
 }
 bool parseObstacleRule(const std::string& s, ObstacleRule* out) {
-  if (s == "stay")
-    *out = ObstacleRule::Stay;
-  else if (s == "end")
-    *out = ObstacleRule::EndEpisode;
-  else
-    return false;
-  return true;
+  return parseName("environment.obstacle_rule", s, out);
 }
 bool parsePastLastTime(const std::string& s, PastLastTime* out) {
-  if (s == "hold")
-    *out = PastLastTime::Hold;
-  else if (s == "loop")
-    *out = PastLastTime::Loop;
-  else
-    return false;
-  return true;
+  return parseName("data.past_last_time", s, out);
 }
-
 bool parseTileRegion(const std::string& s, TileRegion* out) {
-  if (s == "field")
-    *out = TileRegion::Field;
-  else if (s == "mission")
-    *out = TileRegion::Mission;
-  else
-    return false;
-  return true;
+  return parseName("learner.tile_region", s, out);
 }
 
 }  // namespace oceanrl

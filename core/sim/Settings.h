@@ -12,7 +12,8 @@ namespace oceanrl {
 
 // Every setting of a run, with its default, in one place. Defaults reproduce Padrao et al.
 // (8 tilings of 8x8, 2000 episodes, epsilon 0.15, alpha 0.7, lambda 0.9) on the bundled
-// Southern California Bight field with an EcoMapper-class AUV.
+// Southern California Bight field with an EcoMapper-class AUV. sim/SettingsSchema describes
+// each member (config.json key, option, range, help) for everything that reads or writes one.
 
 enum class HeadingMode { GoalRelative, Incremental };
 enum class ObstacleRule { Stay, EndEpisode };
@@ -103,7 +104,7 @@ struct RunSettings {
   LearnerSettings learner;
 
   // Every problem with the values, one message each naming the setting and its valid
-  // range; empty when the settings are usable.
+  // range (the schema's, see SettingsSchema.h); empty when the settings are usable.
   std::vector<std::string> validate() const;
 };
 
