@@ -1,55 +1,37 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "TrainingPanel.h"
 
-#include <QCheckBox>
 #include <QComboBox>
-#include <QDoubleSpinBox>
+#include <QDir>
+#include <QFileInfo>
 #include <QFormLayout>
 #include <QGridLayout>
 #include <QGroupBox>
+#include <QHBoxLayout>
+#include <QInputDialog>
 #include <QLabel>
+#include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QRegularExpression>
+#include <QSaveFile>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSpinBox>
+#include <QStandardPaths>
 #include <QVBoxLayout>
-#include <climits>
 #include <cmath>
+
+#include "SettingEditors.h"
+#include "io/ConfigJson.h"
+#include "sim/Environment.h"
+#include "sim/Presets.h"
+#include "sim/SettingsSchema.h"
 
 namespace oceanrl::ui {
 namespace {
 
-QDoubleSpinBox* doubleBox(double lo, double hi, int decimals, double step, const QString& suffix,
-                          const QString& tip) {
-  auto* b = new QDoubleSpinBox;
-  b->setRange(lo, hi);
-  b->setDecimals(decimals);
-  b->setSingleStep(step);
-  b->setSuffix(suffix);
-  b->setToolTip(tip);
-  b->setKeyboardTracking(false);
-  b->setAlignment(Qt::AlignRight);
-  return b;
-}
-
-QSpinBox* intBox(int lo, int hi, const QString& suffix, const QString& tip) {
-  auto* b = new QSpinBox;
-  b->setRange(lo, hi);
-  b->setSuffix(suffix);
-  b->setToolTip(tip);
-  b->setKeyboardTracking(false);
-  b->setGroupSeparatorShown(true);
-  b->setAlignment(Qt::AlignRight);
-  return b;
-}
-
-QFormLayout* form(QGroupBox* g) {
-  auto* f = new QFormLayout(g);
-  f->setLabelAlignment(Qt::AlignRight);
-  f->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
-  f->setContentsMargins(8, 6, 8, 6);
-  f->setVerticalSpacing(4);
-  return f;
-}
+constexpr char kUserPrefix[] = "user:";  // item data of a user's preset in the selector
 
 QString duration(double seconds) {
   if (!std::isfinite(seconds) || seconds < 0) return QStringLiteral("–");
@@ -65,104 +47,53 @@ QString compact(double v) {
   return QString::number(v, 'f', 0);
 }
 
+// What the panel shows: everything but the data settings, which the window chooses.
+bool inPanel(const SettingDescriptor& d) { return d.group != SettingGroup::Data; }
+// What a preset file holds: the panel's settings but the mission.
+bool inPresetFile(const SettingDescriptor& d) {
+  return inPanel(d) && d.group != SettingGroup::Mission;
+}
+
+QString builtinTitle(const std::string& name) {
+  QString t = QString::fromStdString(name);
+  if (!t.isEmpty()) t[0] = t[0].toUpper();
+  return t;
+}
+
 }  // namespace
 
 TrainingPanel::TrainingPanel(QWidget* parent) : QWidget(parent) {
   auto* top = new QVBoxLayout(this);
   top->setContentsMargins(6, 6, 6, 6);
   top->setSpacing(6);
+  top->addWidget(buildRunBox());
+  top->addWidget(buildPresetRow());
+  scroll_ = new QScrollArea;
+  scroll_->setWidgetResizable(true);
+  scroll_->setFrameShape(QFrame::NoFrame);
+  scroll_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  settingsBox_ = buildSettings();
+  scroll_->setWidget(settingsBox_);
+  scroll_->setMinimumWidth(settingsBox_->sizeHint().width() +
+                           scroll_->verticalScrollBar()->sizeHint().width());
+  top->addWidget(scroll_, 1);
 
-  auto* missionBox = new QGroupBox(tr("Mission"));
-  auto* mf = form(missionBox);
-  startLon_ = doubleBox(-180, 360, 4, 0.01, QStringLiteral("°"), tr("Start longitude (°E)"));
-  startLat_ = doubleBox(-90, 90, 4, 0.01, QStringLiteral("°"), tr("Start latitude (°N)"));
-  goalLon_ = doubleBox(-180, 360, 4, 0.01, QStringLiteral("°"), tr("Goal longitude (°E)"));
-  goalLat_ = doubleBox(-90, 90, 4, 0.01, QStringLiteral("°"), tr("Goal latitude (°N)"));
-  radiusFraction_ = doubleBox(0.1, 99, 1, 1, QStringLiteral(" %"),
-                              tr("Goal radius as a share of the start-goal distance"));
-  radiusMetres_ = doubleBox(0, 1e7, 0, 100, QStringLiteral(" m"),
-                            tr("Fixed goal radius in metres; 0 = use the share of the distance"));
-  radiusMetres_->setSpecialValueText(tr("from share"));
-  auto pair = [](QWidget* a, QWidget* b) {
-    auto* w = new QWidget;
-    auto* l = new QHBoxLayout(w);
-    l->setContentsMargins(0, 0, 0, 0);
-    l->addWidget(a);
-    l->addWidget(b);
-    return w;
-  };
-  mf->addRow(tr("Start lon / lat"), pair(startLon_, startLat_));
-  mf->addRow(tr("Goal lon / lat"), pair(goalLon_, goalLat_));
-  mf->addRow(tr("Goal radius"), pair(radiusFraction_, radiusMetres_));
-  auto* hint = new QLabel(tr("Left click: start · right click: goal · drag a marker to move it"));
-  hint->setWordWrap(true);
-  hint->setStyleSheet(QStringLiteral("color: palette(mid);"));
-  mf->addRow(hint);
-  for (QDoubleSpinBox* b :
-       {startLon_, startLat_, goalLon_, goalLat_, radiusFraction_, radiusMetres_})
-    connect(b, &QDoubleSpinBox::editingFinished, this, &TrainingPanel::missionEdited);
+  connect(start_, &QPushButton::clicked, this, &TrainingPanel::startRequested);
+  connect(pause_, &QPushButton::clicked, this, &TrainingPanel::pauseRequested);
+  connect(resume_, &QPushButton::clicked, this, &TrainingPanel::resumeRequested);
+  connect(stop_, &QPushButton::clicked, this, &TrainingPanel::stopRequested);
+  connect(reset_, &QPushButton::clicked, this, &TrainingPanel::resetRequested);
+  connect(defaults_, &QPushButton::clicked, this, [this] {
+    RunSettings d;
+    d.mission = this->mission();
+    setSettings(d);
+  });
+  connect(this, &TrainingPanel::presetFailed, this, &TrainingPanel::setResultText);
+  setSettings(RunSettings{});
+  setRunState(RunState::Idle);
+}
 
-  auto* vehicle = new QGroupBox(tr("Vehicle"));
-  auto* vf = form(vehicle);
-  vmax_ = doubleBox(0.01, 50, 2, 0.1, QStringLiteral(" m/s"), tr("Top speed through the water"));
-  dt_ = doubleBox(1, 86400, 0, 30, QStringLiteral(" s"), tr("Time per decision step"));
-  turn_ = doubleBox(1, 180, 1, 5, QStringLiteral("°"), tr("Heading change of the turning actions"));
-  rk4_ = intBox(1, 1000, QString(), tr("RK4 sub-steps per decision step"));
-  heading_ = new QComboBox;
-  heading_->addItem(tr("goal-relative"), static_cast<int>(HeadingMode::GoalRelative));
-  heading_->addItem(tr("incremental"), static_cast<int>(HeadingMode::Incremental));
-  heading_->setToolTip(
-      tr("Goal-relative: turn relative to the goal bearing (paper Eq. 2). "
-         "Incremental: turn relative to the current heading."));
-  vf->addRow(tr("Top speed vmax"), vmax_);
-  vf->addRow(tr("Decision step dt"), dt_);
-  vf->addRow(tr("Turn angle Δφ"), turn_);
-  vf->addRow(tr("RK4 sub-steps"), rk4_);
-  vf->addRow(tr("Heading mode"), heading_);
-
-  auto* episode = new QGroupBox(tr("Episode"));
-  auto* ef = form(episode);
-  maxSteps_ = intBox(1, 10000000, QString(), tr("Episode step limit"));
-  obstacle_ = new QComboBox;
-  obstacle_->addItem(tr("stay in place"), static_cast<int>(ObstacleRule::Stay));
-  obstacle_->addItem(tr("end the episode"), static_cast<int>(ObstacleRule::EndEpisode));
-  obstacle_->setToolTip(tr("What a step into land or out of the region does"));
-  timeVarying_ = new QCheckBox(tr("Currents change with time"));
-  timeVarying_->setToolTip(tr("Interpolate between model hours from the chosen hour on"));
-  pastLast_ = new QComboBox;
-  pastLast_->addItem(tr("hold last hour"), static_cast<int>(PastLastTime::Hold));
-  pastLast_->addItem(tr("loop"), static_cast<int>(PastLastTime::Loop));
-  ef->addRow(tr("Step limit"), maxSteps_);
-  ef->addRow(tr("Obstacle"), obstacle_);
-  ef->addRow(QString(), timeVarying_);
-  ef->addRow(tr("After last hour"), pastLast_);
-
-  auto* learner = new QGroupBox(tr("Learner: SARSA(λ)"));
-  auto* lf = form(learner);
-  episodes_ = intBox(1, 100000000, QString(), tr("Learning episodes"));
-  epsilon_ = doubleBox(0, 1, 3, 0.01, QString(), tr("Exploration rate ε"));
-  alpha_ = doubleBox(0.0001, 100, 4, 0.05, QString(), tr("Step size α, shared across tilings"));
-  lambda_ = doubleBox(0, 1, 3, 0.05, QString(), tr("Trace decay λ"));
-  gamma_ = doubleBox(0, 1, 3, 0.01, QString(), tr("Discount γ"));
-  seed_ = intBox(0, INT_MAX, QString(), tr("Random seed"));
-  seed_->setGroupSeparatorShown(false);
-  tilings_ = intBox(1, 64, QString(), tr("Number of tilings"));
-  tiles_ = intBox(1, 256, QString(), tr("Tiles per dimension"));
-  tileHeading_ = new QCheckBox(tr("Tile the heading too"));
-  tileTime_ = new QCheckBox(tr("Tile elapsed time"));
-  timeTiles_ = intBox(1, 256, QString(), tr("Tiles along elapsed time"));
-  lf->addRow(tr("Episodes"), episodes_);
-  lf->addRow(tr("Exploration ε"), epsilon_);
-  lf->addRow(tr("Step size α"), alpha_);
-  lf->addRow(tr("Trace decay λ"), lambda_);
-  lf->addRow(tr("Discount γ"), gamma_);
-  lf->addRow(tr("Seed"), seed_);
-  lf->addRow(tr("Tilings"), tilings_);
-  lf->addRow(tr("Tiles per dimension"), tiles_);
-  lf->addRow(QString(), tileHeading_);
-  lf->addRow(QString(), tileTime_);
-  lf->addRow(tr("Time tiles"), timeTiles_);
-
+QWidget* TrainingPanel::buildRunBox() {
   auto* run = new QGroupBox(tr("Training"));
   auto* rl = new QGridLayout(run);
   rl->setContentsMargins(8, 6, 8, 6);
@@ -194,96 +125,189 @@ TrainingPanel::TrainingPanel(QWidget* parent) : QWidget(parent) {
   rl->addWidget(progress_, 2, 0, 1, 3);
   rl->addWidget(rate_, 3, 0, 1, 3);
   rl->addWidget(result_, 4, 0, 1, 3);
+  return run;
+}
 
-  top->addWidget(run);
-  top->addWidget(missionBox);
-  top->addWidget(learner);
-  top->addWidget(vehicle);
-  top->addWidget(episode);
-  top->addStretch(1);
-
-  settingWidgets_ = {vehicle,       episode,   learner,   defaults_, radiusFraction_,
-                     radiusMetres_, startLon_, startLat_, goalLon_,  goalLat_};
-  connect(start_, &QPushButton::clicked, this, &TrainingPanel::startRequested);
-  connect(pause_, &QPushButton::clicked, this, &TrainingPanel::pauseRequested);
-  connect(resume_, &QPushButton::clicked, this, &TrainingPanel::resumeRequested);
-  connect(stop_, &QPushButton::clicked, this, &TrainingPanel::stopRequested);
-  connect(reset_, &QPushButton::clicked, this, &TrainingPanel::resetRequested);
-  connect(defaults_, &QPushButton::clicked, this, [this] {
-    RunSettings d;
-    d.mission = this->mission();
-    setSettings(d);
+QWidget* TrainingPanel::buildPresetRow() {
+  auto* w = new QWidget;
+  auto* l = new QHBoxLayout(w);
+  l->setContentsMargins(0, 0, 0, 0);
+  preset_ = new QComboBox;
+  preset_->setObjectName(QStringLiteral("preset"));
+  SettingEditor::guardWheel(preset_);  // a wheel over it never applies a preset
+  preset_->setToolTip(
+      tr("Applies a preset's learner settings; every learner setting it does not name goes "
+         "back to its default. Your own presets also hold the vehicle and episode settings."));
+  savePreset_ = new QPushButton(tr("Save as preset…"));
+  savePreset_->setToolTip(tr("Save these settings (but the mission) as a preset of your own"));
+  l->addWidget(new QLabel(tr("Preset")));
+  l->addWidget(preset_, 1);
+  l->addWidget(savePreset_);
+  listPresets();
+  connect(preset_, &QComboBox::activated, this, [this](int index) {
+    QString key = preset_->itemData(index).toString();
+    if (key.startsWith(kUserPrefix)) key = key.mid(int(sizeof kUserPrefix) - 1);
+    applyPreset(key);
   });
-  setSettings(RunSettings{});
-  setRunState(RunState::Idle);
+  connect(savePreset_, &QPushButton::clicked, this, &TrainingPanel::saveAsPresetDialog);
+  return w;
 }
 
-MissionSettings TrainingPanel::mission() const {
-  MissionSettings m;
-  m.start = {startLon_->value(), startLat_->value()};
-  m.goal = {goalLon_->value(), goalLat_->value()};
-  m.goalRadiusFraction = radiusFraction_->value() / 100.0;
-  m.goalRadiusMetres = radiusMetres_->value();
-  return m;
+QWidget* TrainingPanel::buildSettings() {
+  auto* content = new QWidget;
+  auto* layout = new QVBoxLayout(content);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->setSpacing(6);
+  const std::pair<SettingGroup, QString> groups[] = {
+      {SettingGroup::Mission, tr("Mission")},
+      {SettingGroup::Learner, tr("Learner: SARSA(λ)")},
+      {SettingGroup::Vehicle, tr("Vehicle")},
+      {SettingGroup::Episode, tr("Episode")}};
+  for (const auto& [group, title] : groups) {
+    auto* box = new QGroupBox(title);
+    auto* form = new QFormLayout(box);
+    form->setLabelAlignment(Qt::AlignRight);
+    form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    form->setContentsMargins(8, 6, 8, 6);
+    form->setVerticalSpacing(4);
+    for (const SettingDescriptor& d : settingsSchema()) {
+      if (d.group != group || !inPanel(d)) continue;
+      SettingEditor* e = SettingEditor::create(d);
+      editors_.insert(d.path(), e);
+      // A check box carries its own words.
+      const QString label = d.type == SettingType::Bool ? QString() : QString::fromUtf8(d.title);
+      form->addRow(label, e);
+      if (auto* l = qobject_cast<QLabel*>(form->labelForField(e))) {
+        l->setToolTip(e->toolTip());
+        l->setWordWrap(true);
+      }
+      if (group == SettingGroup::Mission)
+        connect(e, &SettingEditor::edited, this, &TrainingPanel::missionEdited);
+    }
+    if (group == SettingGroup::Mission) {
+      auto* hint =
+          new QLabel(tr("Left click: start · right click: goal · drag a marker to move it"));
+      hint->setWordWrap(true);
+      hint->setStyleSheet(QStringLiteral("color: palette(mid);"));
+      form->addRow(hint);
+    }
+    layout->addWidget(box);
+  }
+  layout->addStretch(1);
+  return content;
 }
+
+void TrainingPanel::listPresets() {
+  const QString current = preset_->currentData().toString();
+  preset_->clear();
+  for (const Preset& p : presets()) {
+    preset_->addItem(builtinTitle(p.name), QString::fromStdString(p.name));
+    preset_->setItemData(preset_->count() - 1, QString::fromStdString(p.description),
+                         Qt::ToolTipRole);
+  }
+  const QStringList files =
+      QDir(presetFolder()).entryList({QStringLiteral("*.json")}, QDir::Files, QDir::Name);
+  if (!files.isEmpty()) preset_->insertSeparator(preset_->count());
+  for (const QString& f : files) {
+    const QString name = QFileInfo(f).completeBaseName();
+    preset_->addItem(name, kUserPrefix + name);
+    preset_->setItemData(preset_->count() - 1, QDir(presetFolder()).filePath(f), Qt::ToolTipRole);
+  }
+  preset_->setCurrentIndex(std::max(0, preset_->findData(current)));
+}
+
+QString TrainingPanel::presetFolder() {
+  return QDir(QStandardPaths::writableLocation(QStandardPaths::AppConfigLocation))
+      .filePath(QStringLiteral("presets"));
+}
+
+void TrainingPanel::applyPreset(const QString& name) {
+  RunSettings s = settings();
+  const std::string builtin = name.trimmed().toLower().toStdString();
+  QString key;
+  if (const Preset* p = findPreset(builtin)) {
+    oceanrl::applyPreset(*p, &s);
+    key = QString::fromStdString(p->name);
+  } else {
+    const QString file = QDir(presetFolder()).filePath(name + QStringLiteral(".json"));
+    if (!QFileInfo(file).isFile()) {
+      emit presetFailed(tr("There is no preset called %1").arg(name));
+      return;
+    }
+    try {
+      s = settingsFromJson(readJsonFile(file.toStdString()), s);
+    } catch (const std::exception& e) {
+      emit presetFailed(tr("Preset %1 was not applied: %2").arg(name, QString::fromUtf8(e.what())));
+      return;
+    }
+    key = kUserPrefix + name;
+  }
+  setSettings(s);
+  if (const int i = preset_->findData(key); i >= 0) preset_->setCurrentIndex(i);
+}
+
+bool TrainingPanel::savePreset(const QString& name, QString* error) {
+  const QString n = name.trimmed();
+  static const QRegularExpression kBad(QStringLiteral("[/\\\\:*?\"<>|]"));
+  if (n.isEmpty() || n.startsWith('.') || n.contains(kBad)) {
+    *error = tr("A preset name must not be empty, start with a dot or hold / \\ : * ? \" < > |");
+    return false;
+  }
+  if (findPreset(n.toLower().toStdString())) {
+    *error = tr("%1 is a built-in preset; choose another name").arg(n);
+    return false;
+  }
+  nlohmann::json j = settingsToJson(settings(), inPresetFile);
+  j["version"] = kConfigVersion;
+  const QString folder = presetFolder();
+  QSaveFile file(QDir(folder).filePath(n + QStringLiteral(".json")));
+  const QByteArray bytes = QByteArray::fromStdString(j.dump(2) + "\n");
+  if (!QDir().mkpath(folder) || !file.open(QIODevice::WriteOnly) ||
+      file.write(bytes) != bytes.size() || !file.commit()) {
+    *error = tr("Cannot write %1: %2").arg(file.fileName(), file.errorString());
+    return false;
+  }
+  listPresets();
+  preset_->setCurrentIndex(std::max(0, preset_->findData(kUserPrefix + n)));
+  return true;
+}
+
+void TrainingPanel::saveAsPresetDialog() {
+  bool ok = false;
+  const QString name =
+      QInputDialog::getText(this, tr("Save as preset"),
+                            tr("Name of the preset (the settings but the mission are saved):"),
+                            QLineEdit::Normal, QString(), &ok);
+  if (!ok) return;
+  QString error;
+  if (!savePreset(name, &error)) QMessageBox::warning(this, tr("Preset not saved"), error);
+}
+
+QSpinBox* TrainingPanel::episodesBox() const {
+  return editor("learner.episodes")->findChild<QSpinBox*>();
+}
+QSpinBox* TrainingPanel::maxStepsBox() const {
+  return editor("environment.max_steps")->findChild<QSpinBox*>();
+}
+SeedEdit* TrainingPanel::seedBox() const { return editor("learner.seed")->findChild<SeedEdit*>(); }
+
+MissionSettings TrainingPanel::mission() const { return settings().mission; }
 
 void TrainingPanel::setMission(const MissionSettings& m) {
-  startLon_->setValue(m.start.lon);
-  startLat_->setValue(m.start.lat);
-  goalLon_->setValue(m.goal.lon);
-  goalLat_->setValue(m.goal.lat);
-  radiusFraction_->setValue(m.goalRadiusFraction * 100.0);
-  radiusMetres_->setValue(m.goalRadiusMetres);
+  RunSettings s;
+  s.mission = m;
+  for (SettingEditor* e : editors_)
+    if (e->descriptor().group == SettingGroup::Mission) e->setValue(e->descriptor().get(s));
 }
 
 RunSettings TrainingPanel::settings() const {
   RunSettings s;
-  s.mission = mission();
-  s.vehicle.vmax = vmax_->value();
-  s.vehicle.dt = dt_->value();
-  s.vehicle.turnDegrees = turn_->value();
-  s.vehicle.rk4Substeps = rk4_->value();
-  s.vehicle.headingMode = static_cast<HeadingMode>(heading_->currentData().toInt());
-  s.environment.maxSteps = maxSteps_->value();
-  s.environment.obstacleRule = static_cast<ObstacleRule>(obstacle_->currentData().toInt());
-  s.data.timeVarying = timeVarying_->isChecked();
-  s.data.pastLastTime = static_cast<PastLastTime>(pastLast_->currentData().toInt());
-  s.learner.episodes = episodes_->value();
-  s.learner.epsilon = epsilon_->value();
-  s.learner.alpha = alpha_->value();
-  s.learner.lambda = lambda_->value();
-  s.learner.gamma = gamma_->value();
-  s.learner.seed = static_cast<std::uint64_t>(seed_->value());
-  s.learner.tilings = tilings_->value();
-  s.learner.tiles = tiles_->value();
-  s.learner.tileHeading = tileHeading_->isChecked();
-  s.learner.tileTime = tileTime_->isChecked();
-  s.learner.timeTiles = timeTiles_->value();
+  for (const SettingEditor* e : editors_) e->descriptor().set(s, e->value());
   return s;
 }
 
 void TrainingPanel::setSettings(const RunSettings& s) {
-  setMission(s.mission);
-  vmax_->setValue(s.vehicle.vmax);
-  dt_->setValue(s.vehicle.dt);
-  turn_->setValue(s.vehicle.turnDegrees);
-  rk4_->setValue(s.vehicle.rk4Substeps);
-  heading_->setCurrentIndex(heading_->findData(static_cast<int>(s.vehicle.headingMode)));
-  maxSteps_->setValue(s.environment.maxSteps);
-  obstacle_->setCurrentIndex(obstacle_->findData(static_cast<int>(s.environment.obstacleRule)));
-  timeVarying_->setChecked(s.data.timeVarying);
-  pastLast_->setCurrentIndex(pastLast_->findData(static_cast<int>(s.data.pastLastTime)));
-  episodes_->setValue(s.learner.episodes);
-  epsilon_->setValue(s.learner.epsilon);
-  alpha_->setValue(s.learner.alpha);
-  lambda_->setValue(s.learner.lambda);
-  gamma_->setValue(s.learner.gamma);
-  seed_->setValue(static_cast<int>(std::min<std::uint64_t>(s.learner.seed, INT_MAX)));
-  tilings_->setValue(s.learner.tilings);
-  tiles_->setValue(s.learner.tiles);
-  tileHeading_->setChecked(s.learner.tileHeading);
-  tileTime_->setChecked(s.learner.tileTime);
-  timeTiles_->setValue(s.learner.timeTiles);
+  for (SettingEditor* e : editors_) e->setValue(e->descriptor().get(s));
 }
 
 void TrainingPanel::setRunState(RunState s) {
@@ -294,7 +318,9 @@ void TrainingPanel::setRunState(RunState s) {
   resume_->setEnabled(s == RunState::Paused);
   stop_->setEnabled(!idle);
   reset_->setEnabled(idle);
-  for (QWidget* w : settingWidgets_) w->setEnabled(idle);
+  for (QWidget* w : {settingsBox_, static_cast<QWidget*>(defaults_), static_cast<QWidget*>(preset_),
+                     static_cast<QWidget*>(savePreset_)})
+    w->setEnabled(idle);
   if (s == RunState::Paused) rate_->setText(tr("Paused"));
   if (idle) rate_->clear();  // no rate or time left once a run has ended
 }

@@ -1,24 +1,29 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <QMap>
 #include <QWidget>
+#include <string>
 
+#include "SettingEditors.h"  // SeedEdit: seedBox()
 #include "sim/Settings.h"
 
-class QCheckBox;
 class QComboBox;
-class QDoubleSpinBox;
 class QLabel;
 class QProgressBar;
 class QPushButton;
+class QScrollArea;
 class QSpinBox;
 
 namespace oceanrl::ui {
 
-// Every setting of the mission, vehicle, episode and learner, the run controls (Start, Pause,
-// Resume, Stop, Reset) and the progress display. It holds no run state of its own beyond the
-// widgets: the window reads settings() when a run starts and tells the panel the run state.
-// Threading: GUI thread only.
+// Every setting of the mission, vehicle, episode and learner, made from the settings schema
+// (one editor per descriptor, grouped, with the schema's ranges, units and help), a preset
+// selector (Paper, Best and the user's own presets), the run controls (Start, Pause, Resume,
+// Stop, Reset) and the progress display. The settings scroll; the run controls stay on top.
+// It holds no run state of its own beyond the widgets: the window reads settings() when a
+// run starts and tells the panel the run state. The data settings (file, layer, hour) are
+// the window's. Threading: GUI thread only.
 class TrainingPanel : public QWidget {
   Q_OBJECT
 
@@ -39,14 +44,28 @@ class TrainingPanel : public QWidget {
   void setProgress(int done, int total, double episodesPerSecond, double stepsPerSecond);
   void setResultText(const QString& text);
 
+  // Applies a preset by name: "paper", "best" (any case) or one the user saved. Every
+  // learner setting takes the preset's value or its default; a user preset sets what its
+  // file holds. An unknown name or an unreadable file changes nothing and is reported
+  // through presetFailed.
+  void applyPreset(const QString& name);
+  // Writes the panel's settings but the mission as preset `name` into the user's config
+  // folder (AppConfigLocation/presets/NAME.json, config.json's format) and lists it.
+  bool savePreset(const QString& name, QString* error);
+  // The folder of the user's presets.
+  static QString presetFolder();
+
   QPushButton* startButton() const { return start_; }
   QPushButton* pauseButton() const { return pause_; }
   QPushButton* resumeButton() const { return resume_; }
   QPushButton* stopButton() const { return stop_; }
   QPushButton* resetButton() const { return reset_; }
-  QSpinBox* episodesBox() const { return episodes_; }
-  QSpinBox* maxStepsBox() const { return maxSteps_; }
-  QSpinBox* seedBox() const { return seed_; }
+  QSpinBox* episodesBox() const;
+  QSpinBox* maxStepsBox() const;
+  SeedEdit* seedBox() const;
+  QComboBox* presetBox() const { return preset_; }
+  // The editor of setting `path` ("learner.alpha"); nullptr if the panel has none.
+  SettingEditor* editor(const std::string& path) const { return editors_.value(path); }
 
  signals:
   void startRequested();
@@ -54,35 +73,19 @@ class TrainingPanel : public QWidget {
   void resumeRequested();
   void stopRequested();
   void resetRequested();
-  void missionEdited();  // a mission spin box was edited by hand
+  void missionEdited();  // a mission setting was edited by hand
+  void presetFailed(const QString& message);
 
  private:
-  QDoubleSpinBox* startLon_;
-  QDoubleSpinBox* startLat_;
-  QDoubleSpinBox* goalLon_;
-  QDoubleSpinBox* goalLat_;
-  QDoubleSpinBox* radiusFraction_;
-  QDoubleSpinBox* radiusMetres_;
-  QDoubleSpinBox* vmax_;
-  QDoubleSpinBox* dt_;
-  QDoubleSpinBox* turn_;
-  QSpinBox* rk4_;
-  QComboBox* heading_;
-  QSpinBox* maxSteps_;
-  QComboBox* obstacle_;
-  QCheckBox* timeVarying_;
-  QComboBox* pastLast_;
-  QSpinBox* episodes_;
-  QDoubleSpinBox* epsilon_;
-  QDoubleSpinBox* alpha_;
-  QDoubleSpinBox* lambda_;
-  QDoubleSpinBox* gamma_;
-  QSpinBox* seed_;
-  QSpinBox* tilings_;
-  QSpinBox* tiles_;
-  QCheckBox* tileHeading_;
-  QCheckBox* tileTime_;
-  QSpinBox* timeTiles_;
+  QWidget* buildRunBox();
+  QWidget* buildPresetRow();
+  QWidget* buildSettings();
+  void listPresets();
+  void saveAsPresetDialog();
+
+  QMap<std::string, SettingEditor*> editors_;
+  QComboBox* preset_;
+  QPushButton* savePreset_;
   QPushButton* start_;
   QPushButton* pause_;
   QPushButton* resume_;
@@ -92,7 +95,8 @@ class TrainingPanel : public QWidget {
   QProgressBar* progress_;
   QLabel* rate_;
   QLabel* result_;
-  QList<QWidget*> settingWidgets_;
+  QScrollArea* scroll_;
+  QWidget* settingsBox_;
   RunState state_ = RunState::Idle;
 };
 

@@ -83,6 +83,8 @@ const Case kCases[] = {
     {"learner", "tile_margin", [](RunSettings& s) { s.learner.tileMargin = 0.5; }, "0.5"},
 };
 
+void PrintTo(const Case& c, std::ostream* os) { *os << c.section << "." << c.key; }
+
 class ConfigSetting : public ::testing::TestWithParam<Case> {};
 
 TEST_P(ConfigSetting, IsWrittenUnderItsKeyAndReadsBack) {
