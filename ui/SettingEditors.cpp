@@ -89,34 +89,21 @@ QHBoxLayout* row(QWidget* w) {
   return l;
 }
 
-class IntEditor : public SettingEditor {
+// One spin box: QSpinBox for an int, QDoubleSpinBox for a double.
+template <typename Box, typename V>
+class SpinEditor : public SettingEditor {
  public:
-  IntEditor(const SettingDescriptor& d, QWidget* parent) : SettingEditor(d, parent) {
-    box_ = intBox(d);
+  SpinEditor(const SettingDescriptor& d, QWidget* parent, Box* box)
+      : SettingEditor(d, parent), box_(box) {
     row(this)->addWidget(box_);
     guardWheel(box_);
-    connect(box_, &QSpinBox::editingFinished, this, &SettingEditor::edited);
+    connect(box_, &QAbstractSpinBox::editingFinished, this, &SettingEditor::edited);
   }
-  SettingValue value() const override { return box_->value(); }
-  void setValue(const SettingValue& v) override { box_->setValue(std::get<int>(v)); }
+  SettingValue value() const override { return V(box_->value()); }
+  void setValue(const SettingValue& v) override { box_->setValue(std::get<V>(v)); }
 
  private:
-  QSpinBox* box_;
-};
-
-class DoubleEditor : public SettingEditor {
- public:
-  DoubleEditor(const SettingDescriptor& d, QWidget* parent) : SettingEditor(d, parent) {
-    box_ = doubleBox(d, d.range);
-    row(this)->addWidget(box_);
-    guardWheel(box_);
-    connect(box_, &QDoubleSpinBox::editingFinished, this, &SettingEditor::edited);
-  }
-  SettingValue value() const override { return box_->value(); }
-  void setValue(const SettingValue& v) override { box_->setValue(std::get<double>(v)); }
-
- private:
-  QDoubleSpinBox* box_;
+  Box* box_;
 };
 
 // A check box "on" and the value: off is "not set" (no annealing).
@@ -309,11 +296,11 @@ void SettingEditor::guardWheel(QWidget* control) {
 SettingEditor* SettingEditor::create(const SettingDescriptor& d, QWidget* parent) {
   switch (d.type) {
     case T::Int:
-      return new IntEditor(d, parent);
+      return new SpinEditor<QSpinBox, int>(d, parent, intBox(d));
     case T::UInt64:
       return new SeedEditor(d, parent);
     case T::Double:
-      return new DoubleEditor(d, parent);
+      return new SpinEditor<QDoubleSpinBox, double>(d, parent, doubleBox(d, d.range));
     case T::OptionalDouble:
       return new OptionalDoubleEditor(d, parent);
     case T::Bool:

@@ -18,6 +18,8 @@
 
 #include "SettingEditors.h"
 #include "TrainingPanel.h"
+#include "io/ConfigJson.h"
+#include "sim/Presets.h"
 #include "sim/SettingsSchema.h"
 
 namespace oceanrl {
@@ -239,14 +241,11 @@ TEST(Panel, PresetSelectorAppliesBest) {
   box->setCurrentIndex(best);
   emit box->activated(best);  // what a click on the item sends
   const RunSettings s = panel.settings();
-  EXPECT_EQ(s.learner.episodes, 30000);
+  // Best's own values are checked in tests/core (Presets.*); here: the panel gives them all.
+  RunSettings expected;
+  ASSERT_TRUE(oceanrl::applyPreset("best", &expected));
+  EXPECT_EQ(settingsToJson(s)["learner"], settingsToJson(expected)["learner"]);
   EXPECT_EQ(s.learner.tiles, 40);
-  EXPECT_DOUBLE_EQ(s.learner.gamma, 0.99);
-  EXPECT_DOUBLE_EQ(s.learner.initialValue, 100.0);
-  EXPECT_DOUBLE_EQ(s.learner.epsilon, 0.1);
-  EXPECT_EQ(s.learner.epsilonFinal, std::optional<double>(0.0));
-  EXPECT_DOUBLE_EQ(s.learner.alpha, 0.4);
-  EXPECT_EQ(s.learner.alphaFinal, std::optional<double>(0.02));
   EXPECT_DOUBLE_EQ(s.mission.start.lat, 33.45);  // a preset keeps the mission
   EXPECT_TRUE(panel.editor("learner.alpha_final")
                   ->findChild<QCheckBox*>(QStringLiteral("learner.alpha_final.set"))
