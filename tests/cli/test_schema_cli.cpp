@@ -93,6 +93,8 @@ const FlagCase kFlags[] = {
     {"tile-heading", nullptr, "learner", "tile_heading", "true", 0},
     {"tile-time", nullptr, "learner", "tile_time", "true", 0},
     {"time-tiles", "5", "learner", "time_tiles", "5", 0},
+    {"tile-region", "mission", "learner", "tile_region", R"("mission")", 0},
+    {"tile-margin", "0.5", "learner", "tile_margin", "0.5", 0},
     // --time-varying excludes --time-index; --depth 0 is the surface.
     {"time-varying", nullptr, "data", "time_varying", "true", 1},
     {"depth", "0", "data", "depth_m", "0.0", 1},
