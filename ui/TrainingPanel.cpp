@@ -225,7 +225,7 @@ void TrainingPanel::applyPreset(const QString& name) {
   RunSettings s = settings();
   const std::string builtin = name.trimmed().toLower().toStdString();
   QString key;
-  if (const Preset* p = findPreset(builtin)) {
+  if (const Preset* p = presetNamed(builtin)) {
     oceanrl::applyPreset(*p, &s);
     key = QString::fromStdString(p->name);
   } else {
@@ -253,7 +253,7 @@ bool TrainingPanel::savePreset(const QString& name, QString* error) {
     *error = tr("A preset name must not be empty, start with a dot or hold / \\ : * ? \" < > |");
     return false;
   }
-  if (findPreset(n.toLower().toStdString())) {
+  if (presetNamed(n.toLower().toStdString())) {
     *error = tr("%1 is a built-in preset; choose another name").arg(n);
     return false;
   }

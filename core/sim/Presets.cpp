@@ -29,7 +29,7 @@ const std::vector<Preset>& presets() {
   return k;
 }
 
-const Preset* findPreset(const std::string& name) {
+const Preset* presetNamed(const std::string& name) {
   for (const Preset& p : presets())
     if (p.name == name) return &p;
   return nullptr;
@@ -47,7 +47,7 @@ void applyPreset(const Preset& p, RunSettings* s) {
 }
 
 bool applyPreset(const std::string& name, RunSettings* s) {
-  const Preset* p = findPreset(name);
+  const Preset* p = presetNamed(name);
   if (p) applyPreset(*p, s);
   return p != nullptr;
 }

@@ -25,7 +25,7 @@ struct Preset {
 };
 const std::vector<Preset>& presets();
 // The preset called `name`; nullptr if there is none.
-const Preset* findPreset(const std::string& name);
+const Preset* presetNamed(const std::string& name);
 // The learner settings of `s` become the defaults, then the preset's values.
 void applyPreset(const Preset& p, RunSettings* s);
 // Applies preset `name`; false if unknown.
