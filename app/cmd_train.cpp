@@ -3,12 +3,15 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <mutex>
 #include <numeric>
 #include <optional>
+#include <thread>
 
 #include "Commands.h"
 #include "CommonOptions.h"
 #include "Pictures.h"
+#include "experiments/JobArray.h"
 #include "io/ConfigJson.h"
 #include "io/PolicyFile.h"
 #include "io/RunFolder.h"
@@ -38,8 +41,149 @@ void printHelp() {
       "  --waypoint-spacing M    metres between the points of waypoints.csv (default 1000)\n"
       "  --plots                 also draw steps.png and return.png (and .svg, .pdf)\n"
       "  --json                  print summary.json on stdout (progress goes to stderr)\n"
+      "  --seeds LIST            one run per seed (\"1-10\", \"1,3,5-7\") on all cores into\n"
+      "                          DIR/seed-N, plus DIR/seeds.csv: success and gap across seeds\n"
       "%s",
       runOptionsHelp().c_str());
+}
+
+constexpr int kMaxSeeds = 1000;
+
+std::vector<std::uint64_t> parseSeeds(const std::string& text) {
+  std::vector<int> list;
+  try {
+    list = parseIndexList(text, 1000000);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--seeds: ") + e.what());
+  }
+  if (list.size() > static_cast<size_t>(kMaxSeeds))
+    throw SettingsError("--seeds lists " + std::to_string(list.size()) + " seeds; at most " +
+                        std::to_string(kMaxSeeds) + " in one command");
+  return {list.begin(), list.end()};
+}
+
+// `train --seeds`: the same run once per seed, on all cores, each into DIR/seed-N as an
+// ordinary run folder; DIR/seeds.csv and a table give success and gap across the seeds.
+// The field and the time-optimal plan are computed once and shared by every run.
+int trainSeeds(const Args& args, const RunSettings& settings, const RunExportOptions& options,
+               const std::optional<PolicyData>& initPolicy) {
+  const std::vector<std::uint64_t> seeds = parseSeeds(args.require("seeds"));
+  if (args.has("seed")) throw UsageError("give either --seed or --seeds");
+  if (args.has("plots"))
+    throw SettingsError(
+        "--plots draws the curves of one run; with --seeds drop it (each run's "
+        "curves are in DIR/seed-N/episodes.csv)");
+  OutputFolder out(args.require("out"), args.has("overwrite"));
+  const auto field = loadField(settings);
+  if (initPolicy)
+    requireSameLayout(*initPolicy, makeTileCoder(*field, settings), field->projection(),
+                      kNumActions, *args.value("init-policy"));
+  // The mission is the same for every seed: one time-optimal plan (Environment checks it).
+  const OptimalPath plan = planTimeOptimal(Environment(field, settings));
+
+  struct Row {
+    std::uint64_t seed = 0;
+    bool reached = false;
+    int steps = 0, optimalSteps = -1, episodesReaching = 0;
+    double gap = 0.0, seconds = 0.0;
+    nlohmann::json summary;
+  };
+  std::vector<Row> rows(seeds.size());
+  const bool quiet = args.has("quiet");
+  std::signal(SIGINT, onInterrupt);
+  std::signal(SIGTERM, onInterrupt);
+  std::atomic<size_t> next{0};
+  std::exception_ptr failure;
+  std::mutex mutex;  // one run folder written at a time; the first failure kept
+  auto worker = [&] {
+    for (size_t k = next++; k < seeds.size() && !gInterrupted.load(); k = next++) {
+      try {
+        RunSettings s = settings;
+        s.learner.seed = seeds[k];
+        TrainingRun run(field, s);
+        if (initPolicy) run.trainer().learner().setWeights(initPolicy->weights);
+        run.setOptimal(plan);
+        run.train({}, &gInterrupted);
+        if (gInterrupted.load()) return;
+        const std::lock_guard<std::mutex> lock(mutex);
+        OutputFolder folder(out.file("seed-" + std::to_string(seeds[k])), false);
+        run.writeRunFolder(folder, options);
+        folder.commit();
+        Row& r = rows[k];
+        r.seed = seeds[k];
+        r.reached = run.greedy().reachedGoal;
+        r.steps = run.greedy().steps;
+        r.optimalSteps = run.optimalSteps();
+        r.gap = run.optimalityGap();
+        r.seconds = run.trainingSeconds();
+        r.summary = run.summary();
+        r.episodesReaching = r.summary["episodes_reaching_goal"].get<int>();
+        if (!quiet)
+          std::fprintf(stderr, "seed %llu: trained in %.2f s, greedy policy %s\n",
+                       static_cast<unsigned long long>(r.seed), r.seconds,
+                       r.reached ? "reaches the goal" : "does not reach the goal");
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(mutex);
+        if (!failure) failure = std::current_exception();
+        gInterrupted.store(true);
+      }
+    }
+  };
+  const int threads = std::min<int>(availableCpus(), static_cast<int>(seeds.size()));
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+  if (gInterrupted.load()) {
+    std::fprintf(stderr, "oceanrl train: interrupted; nothing written to %s\n",
+                 out.target().string().c_str());
+    return 130;
+  }
+
+  std::string csv =
+      "seed,reached_goal,greedy_steps,optimal_steps,optimality_gap,episodes_reaching_goal,"
+      "training_time_s\n";
+  std::string table = "  seed  goal  greedy steps  gap\n";
+  int reached = 0;
+  double gapSum = 0.0, gapWorst = 0.0;
+  nlohmann::json summaries = nlohmann::json::array();
+  for (const Row& r : rows) {
+    if (r.gap > 0) {
+      ++reached;
+      gapSum += r.gap;
+      gapWorst = std::max(gapWorst, r.gap);
+    }
+    csv += std::to_string(r.seed) + "," + (r.reached ? "1" : "0") + "," + std::to_string(r.steps) +
+           "," + std::to_string(r.optimalSteps) + "," + (r.gap > 0 ? std::to_string(r.gap) : "") +
+           "," + std::to_string(r.episodesReaching) + "," + std::to_string(r.seconds) + "\n";
+    char line[96];
+    std::snprintf(line, sizeof line, "  %4llu  %4s  %12d  %s\n",
+                  static_cast<unsigned long long>(r.seed), r.reached ? "yes" : "no", r.steps,
+                  r.gap > 0 ? std::to_string(r.gap).substr(0, 5).c_str() : "-");
+    table += line;
+    summaries.push_back(r.summary);
+  }
+  writeTextFile(out.file("seeds.csv"), csv);
+  out.commit();
+  const int n = static_cast<int>(rows.size());
+  const bool allReach = reached == n;
+  const nlohmann::json mean = reached ? nlohmann::json(gapSum / reached) : nlohmann::json();
+  const nlohmann::json worst = allReach ? nlohmann::json(gapWorst) : nlohmann::json();
+  if (args.has("json")) {
+    const nlohmann::json j = {{"seeds", n},
+                              {"greedy_reaching_goal", reached},
+                              {"gap_mean", mean},
+                              {"gap_worst", worst},
+                              {"runs", summaries}};
+    std::printf("%s\n", j.dump(2).c_str());
+  } else {
+    std::printf("%s%d seeds: the greedy policy reaches the goal for %d; gap mean %s, worst %s\n",
+                table.c_str(), n, reached, reached ? mean.dump().c_str() : "n/a",
+                allReach ? worst.dump().c_str() : "fails");
+  }
+  if (!quiet) std::fprintf(stderr, "wrote %s\n", out.target().string().c_str());
+  return 0;
 }
 
 }  // namespace
@@ -47,7 +191,7 @@ void printHelp() {
 int runTrain(int argc, char** argv) {
   try {
     std::set<std::string> values = runValueOptions();
-    values.insert({"out", "init-policy", "waypoint-spacing"});
+    values.insert({"out", "init-policy", "waypoint-spacing", "seeds"});
     std::set<std::string> switches = runSwitches();
     switches.insert({"overwrite", "quiet", "help", "plots", "json"});
     const Args args(argc, argv, 2, values, switches);
@@ -76,6 +220,10 @@ int runTrain(int argc, char** argv) {
                           *args.value("waypoint-spacing"));
     std::optional<PolicyData> initPolicy;
     if (auto p = args.value("init-policy")) initPolicy = readPolicyFile(*p);
+    if (args.has("seeds")) {
+      settings.data.path = resolveDataPath(settings.data.path);
+      return trainSeeds(args, settings, exportOptions, initPolicy);
+    }
     OutputFolder out(args.require("out"), args.has("overwrite"));
     settings.data.path = resolveDataPath(settings.data.path);
     const auto field = loadField(settings);

@@ -1,11 +1,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Training speed: environment steps per second of the whole SARSA(lambda) loop on the
 // bundled Southern California Bight field with the paper's settings, on one core.
-// Run: ./build/bench/bench_training   (items_per_second = environment steps per second)
+// Run: ./build/bench/bench_training   (items_per_second = environment steps per second of
+// CPU time; BM_PaperSettings and BM_BestPreset give median, min and max of five runs)
 #include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <vector>
 
 #include "ocean/OceanReader.h"
 #include "rl/Trainer.h"
+#include "sim/Presets.h"
 
 namespace {
 
@@ -17,7 +22,46 @@ std::shared_ptr<const FlowField> scbField() {
   return field;
 }
 
-// A whole paper run (2000 episodes) per iteration.
+double minOf(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
+double maxOf(const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); }
+
+// A whole paper run (2000 episodes) per iteration, or a whole `--preset best` run (30000
+// episodes) with BM_BestTrainingRun. Five repetitions: median, min and max of
+// items_per_second are the training speeds `oceanrl bench` prints.
+void trainingRuns(benchmark::State& state, RunSettings s) {
+  const auto field = scbField();
+  std::int64_t steps = 0;
+  std::uint64_t seed = 1;
+  for (auto _ : state) {
+    s.learner.seed = seed++;
+    Trainer trainer(field, s);
+    trainer.run();
+    steps += trainer.totalSteps();
+  }
+  state.SetItemsProcessed(steps);
+}
+
+void BM_PaperSettings(benchmark::State& state) { trainingRuns(state, RunSettings{}); }
+void BM_BestPreset(benchmark::State& state) {
+  RunSettings s;
+  applyPreset("best", &s);
+  trainingRuns(state, s);
+}
+BENCHMARK(BM_PaperSettings)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ComputeStatistics("min", minOf)
+    ->ComputeStatistics("max", maxOf)
+    ->DisplayAggregatesOnly();
+BENCHMARK(BM_BestPreset)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->Repetitions(5)
+    ->ComputeStatistics("min", minOf)
+    ->ComputeStatistics("max", maxOf)
+    ->DisplayAggregatesOnly();
+
+// The paper's settings at other lambdas (trace length changes the learner's cost).
 void BM_PaperTrainingRun(benchmark::State& state) {
   const auto field = scbField();
   RunSettings s;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <cstdlib>
 #include <string>
@@ -133,16 +134,17 @@ class FlowField {
   Vec2 velocity(double x, double y, int t) const {
     double fx = (x - x0_) * invDx_;
     double fy = (y - y0_) * invDy_;
-    fx = fx < 0.0 ? 0.0 : (fx > nx_ - 1 ? nx_ - 1 : fx);
-    fy = fy < 0.0 ? 0.0 : (fy > ny_ - 1 ? ny_ - 1 : fy);
+    fx = fx < 0.0 ? 0.0 : (fx > lastI_ ? lastI_ : fx);
+    fy = fy < 0.0 ? 0.0 : (fy > lastJ_ ? lastJ_ : fy);
     int i = static_cast<int>(fx);
     int j = static_cast<int>(fy);
     if (i > nx_ - 2) i = nx_ - 2;
     if (j > ny_ - 2) j = ny_ - 2;
     const double tx = fx - i;
     const double ty = fy - j;
-    const float* p = uv_.data() + index(t, j, i);
-    const float* q = p + 2 * static_cast<size_t>(nx_);
+    const float* p = uv_.data() + 2 * (static_cast<std::ptrdiff_t>(t) * nodesPerTime_ +
+                                       static_cast<std::ptrdiff_t>(j) * nx_ + i);
+    const float* q = p + 2 * static_cast<std::ptrdiff_t>(nx_);
     const double w00 = (1 - tx) * (1 - ty), w10 = tx * (1 - ty);
     const double w01 = (1 - tx) * ty, w11 = tx * ty;
     return {w00 * p[0] + w10 * p[2] + w01 * q[0] + w11 * q[2],
@@ -165,6 +167,8 @@ class FlowField {
 
   int nx_ = 0, ny_ = 0, nt_ = 0;
   double x0_ = 0, y0_ = 0, dx_ = 1, dy_ = 1, invDx_ = 1, invDy_ = 1;
+  double lastI_ = 0, lastJ_ = 0;     // nx - 1, ny - 1: the last node, in grid units
+  std::ptrdiff_t nodesPerTime_ = 0;  // nx * ny
   LocalProjection projection_;
   std::vector<float> uv_;
   std::vector<std::uint8_t> water_;

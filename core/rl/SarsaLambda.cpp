@@ -15,6 +15,7 @@ SarsaLambda::SarsaLambda(int numFeatures, int numActions, int activePerState, do
                          double gamma, double lambda, double initialValue)
     : numActions_(numActions),
       active_(activePerState),
+      alpha_(alpha),
       stepPerWeight_(alpha / activePerState),
       gamma_(gamma),
       gammaLambda_(gamma * lambda),

@@ -30,7 +30,11 @@ class SarsaLambda {
   std::size_t numWeights() const { return blocks_.size() * static_cast<std::size_t>(numActions_); }
   int activePerState() const { return active_; }
   // Changes alpha from the next update on (annealing between episodes).
-  void setAlpha(double alpha) { stepPerWeight_ = alpha / active_; }
+  void setAlpha(double alpha) {
+    alpha_ = alpha;
+    stepPerWeight_ = alpha / active_;
+  }
+  double alpha() const { return alpha_; }
 
   double weight(std::size_t i) const {
     const Block& b = blocks_[i / static_cast<std::size_t>(numActions_)];
@@ -63,8 +67,7 @@ class SarsaLambda {
   // Algorithm 1, lines 7-18, for one transition (s, a, r, s', a'). `nextValue` is
   // q(s', a') computed with the weights as they are now (before this update).
   void update(const int* features, int action, double reward, double nextValue) {
-    const double delta = reward - value(features, action) + gamma_ * nextValue;
-    setTraces(features, action);
+    const double delta = reward - valueSettingTraces(features, action) + gamma_ * nextValue;
     acc_ += stepPerWeight_ * delta * scale_;
     scale_ *= gammaLambda_;
     if (scale_ < kRenormalise) renormalise();
@@ -72,8 +75,7 @@ class SarsaLambda {
 
   // Lines 7-13: the transition into a terminal state.
   void updateTerminal(const int* features, int action, double reward) {
-    const double delta = reward - value(features, action);
-    setTraces(features, action);
+    const double delta = reward - valueSettingTraces(features, action);
     acc_ += stepPerWeight_ * delta * scale_;
   }
 
@@ -102,20 +104,28 @@ class SarsaLambda {
   };
   static_assert(sizeof(Block) + kLanes * sizeof(int) == kBytesPerFeature);
 
-  void setTraces(const int* features, int action) {
+  // value(features, action), then z_i = 1 for its weights (replacing traces), in one pass:
+  // folding a weight's trace into its base gives exactly the weight value() adds up.
+  double valueSettingTraces(const int* features, int action) {
     const double zhat = 1.0 / scale_;
+    const double acc = acc_;
+    double q = 0.0;
     for (int k = 0; k < active_; ++k) {
       Block& b = blocks_[features[k]];
+      const double w = b.base[action] + (acc - b.mark[action]) * b.zhat[action];
+      q += w;
       if (b.zhat[action] == 0.0) live_.push_back(features[k] * kLanes + action);
-      b.base[action] += (acc_ - b.mark[action]) * b.zhat[action];
-      b.mark[action] = acc_;
-      b.zhat[action] = zhat;  // replacing trace: z_i = 1
+      b.base[action] = w;
+      b.mark[action] = acc;
+      b.zhat[action] = zhat;
     }
+    return q;
   }
   void renormalise();
 
   int numActions_;
   int active_;
+  double alpha_;
   double stepPerWeight_;
   double gamma_;
   double gammaLambda_;

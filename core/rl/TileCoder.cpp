@@ -34,20 +34,52 @@ TileCoder::TileCoder(int tilings, std::vector<Dimension> dims)
                                 " features; at most " + std::to_string(kMaxFeatures) +
                                 " are possible");
   tilesPerTiling_ = 1;
-  for (const Dimension& d : dims_) {
-    scale_.push_back(d.tiles / (d.hi - d.lo));
+  numDims_ = static_cast<int>(dims_.size());
+  for (int k = 0; k < numDims_; ++k) {
+    const Dimension& d = dims_[k];
+    lo_[k] = d.lo;
+    scale_[k] = d.tiles / (d.hi - d.lo);
     // Just inside the range, so hi itself falls in the last tile of the undisplaced tiling.
-    maxU_.push_back(static_cast<double>(d.tiles) * (1.0 - 1e-12));
-    period_.push_back(static_cast<double>(d.tiles));
+    maxU_[k] = static_cast<double>(d.tiles) * (1.0 - 1e-12);
+    period_[k] = static_cast<double>(d.tiles);
+    tiles_[k] = d.tiles;
+    wrap_[k] = d.wrap;
     // A non-wrapping dimension needs one extra tile for the displaced tilings.
     const int size = d.wrap ? d.tiles : d.tiles + 1;
-    stride_.push_back(tilesPerTiling_);
+    stride_[k] = tilesPerTiling_;
     tilesPerTiling_ *= size;
   }
+  plainXY_ = numDims_ == 2 && !wrap_[0] && !wrap_[1];
   offset_.assign(static_cast<size_t>(tilings_) * kMaxDims, 0.0);
   for (int t = 0; t < tilings_; ++t)
     for (int k = 0; k < kMaxDims; ++k)
       offset_[t * kMaxDims + k] = static_cast<double>((t * (2 * k + 1)) % tilings_) / tilings_;
+}
+
+void TileCoder::activeFeaturesGeneric(const double* state, int* out) const {
+  const int nd = numDims_;
+  double u[kMaxDims];  // position in tile widths
+  for (int k = 0; k < nd; ++k) {
+    if (wrap_[k]) {
+      double s = std::fmod((state[k] - lo_[k]) * scale_[k], period_[k]);
+      if (s < 0) s += period_[k];
+      u[k] = s;
+    } else {
+      u[k] = clampedU(state[k], k);
+    }
+  }
+  // floor((floor(u*n) + o) / n) == floor(u + o/n) for integer o: tiles3's integer
+  // arithmetic without an integer division per tiling and dimension.
+  for (int t = 0; t < tilings_; ++t) {
+    int index = t * tilesPerTiling_;
+    const double* off = &offset_[t * kMaxDims];
+    for (int k = 0; k < nd; ++k) {
+      int c = static_cast<int>(u[k] + off[k]);
+      if (wrap_[k] && c >= tiles_[k]) c -= tiles_[k];
+      index += c * stride_[k];
+    }
+    out[t] = index;
+  }
 }
 
 }  // namespace oceanrl

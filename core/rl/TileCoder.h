@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -42,41 +43,39 @@ class TileCoder {
   // Writes the numTilings() active feature indices for `state` (numDimensions() values).
   // Values outside [lo, hi] are clamped to the edge tiles (non-wrapping dimensions).
   void activeFeatures(const double* state, int* out) const {
-    const int nd = static_cast<int>(dims_.size());
-    double u[kMaxDims];  // position in tile widths
-    for (int k = 0; k < nd; ++k) {
-      double s = (state[k] - dims_[k].lo) * scale_[k];
-      if (dims_[k].wrap) {
-        s = std::fmod(s, period_[k]);
-        if (s < 0) s += period_[k];
-      } else {
-        s = s < 0.0 ? 0.0 : (s > maxU_[k] ? maxU_[k] : s);
-      }
-      u[k] = s;
+    if (plainXY_) {
+      // The common case, (x, y) without wrapping: activeFeaturesGeneric() for two plain
+      // dimensions, the same arithmetic.
+      const double u0 = clampedU(state[0], 0), u1 = clampedU(state[1], 1);
+      const double* off = offset_.data();
+      for (int t = 0; t < tilings_; ++t, off += kMaxDims)
+        out[t] = t * tilesPerTiling_ + static_cast<int>(u0 + off[0]) +
+                 static_cast<int>(u1 + off[1]) * stride_[1];
+      return;
     }
-    // floor((floor(u*n) + o) / n) == floor(u + o/n) for integer o: tiles3's integer
-    // arithmetic without an integer division per tiling and dimension.
-    for (int t = 0; t < tilings_; ++t) {
-      int index = t * tilesPerTiling_;
-      const double* off = &offset_[t * kMaxDims];
-      for (int k = 0; k < nd; ++k) {
-        int c = static_cast<int>(u[k] + off[k]);
-        if (dims_[k].wrap && c >= dims_[k].tiles) c -= dims_[k].tiles;
-        index += c * stride_[k];
-      }
-      out[t] = index;
-    }
+    activeFeaturesGeneric(state, out);
   }
 
   static constexpr int kMaxDims = 6;
   static constexpr std::int64_t kMaxFeatures = std::numeric_limits<int>::max();
 
  private:
+  void activeFeaturesGeneric(const double* state, int* out) const;
+  // Position in tile widths along non-wrapping dimension k, clamped to the range.
+  double clampedU(double value, int k) const {
+    const double s = (value - lo_[k]) * scale_[k];
+    return s < 0.0 ? 0.0 : (s > maxU_[k] ? maxU_[k] : s);
+  }
+
   int tilings_ = 0;
   int tilesPerTiling_ = 0;
   std::vector<Dimension> dims_;
-  std::vector<double> scale_, maxU_, period_;
-  std::vector<int> stride_;
+  // Per dimension, in fixed arrays so the per-step code reads them without indirection.
+  int numDims_ = 0;
+  bool plainXY_ = false;  // exactly two dimensions, neither wrapping
+  std::array<double, kMaxDims> lo_{}, scale_{}, maxU_{}, period_{};
+  std::array<int, kMaxDims> stride_{}, tiles_{};
+  std::array<bool, kMaxDims> wrap_{};
   std::vector<double> offset_;  // [t * kMaxDims + k] = (t * (2k + 1) mod n) / n tile widths
 };
 

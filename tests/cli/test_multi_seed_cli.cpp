@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// `train --seeds`: one ordinary run folder per seed, identical to a single-seed run, and a
+// summary across seeds.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+#include "CliRunner.h"
+
+namespace oceanrl {
+namespace {
+
+using testing::quick;
+using testing::runCli;
+using testing::TempDir;
+
+std::string readText(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(MultiSeedCli, OneRunFolderPerSeedEqualToASingleRunAndASummary) {
+  TempDir dir("multi_seed");
+  const auto r = runCli(quick("--seeds 1,3-4 --out " + dir / "seeds"));
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  for (const char* seed : {"1", "3", "4"}) {
+    const std::string run = dir / (std::string("seeds/seed-") + seed);
+    EXPECT_TRUE(std::filesystem::exists(run + "/.oceanrl-run")) << run;
+    EXPECT_TRUE(std::filesystem::exists(run + "/policy.nc")) << run;
+    EXPECT_NE(readText(run + "/config.json").find("\"seed\": " + std::string(seed)),
+              std::string::npos);
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "seeds/seed-2"));
+  // Seed 3 trained alongside others gives exactly the episodes of `train --seed 3`.
+  const auto single = runCli(quick("--seed 3 --out " + dir / "single"));
+  ASSERT_EQ(single.exitCode, 0) << single.output;
+  EXPECT_EQ(readText(dir / "seeds/seed-3/episodes.csv"), readText(dir / "single/episodes.csv"));
+
+  const std::string csv = readText(dir / "seeds/seeds.csv");
+  EXPECT_EQ(csv.rfind("seed,reached_goal,greedy_steps,optimal_steps,optimality_gap,", 0), 0u)
+      << csv;
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4) << csv;
+  EXPECT_NE(r.output.find("3 seeds: the greedy policy reaches the goal for"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("gap mean"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("worst"), std::string::npos) << r.output;
+
+  // The whole folder is oceanrl's: --overwrite replaces it.
+  const auto again = runCli(quick("--seeds 2 --overwrite --out " + dir / "seeds"));
+  EXPECT_EQ(again.exitCode, 0) << again.output;
+  EXPECT_TRUE(std::filesystem::exists(dir / "seeds/seed-2/episodes.csv"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "seeds/seed-1"));
+}
+
+TEST(MultiSeedCli, BadListsAreRefusedAndNothingIsWritten) {
+  TempDir dir("multi_seed_bad");
+  const auto reversed = runCli(quick("--seeds 5-2 --out " + dir / "a"));
+  EXPECT_EQ(reversed.exitCode, 2) << reversed.output;
+  EXPECT_NE(reversed.output.find("--seeds"), std::string::npos) << reversed.output;
+  const auto both = runCli(quick("--seeds 1-2 --seed 4 --out " + dir / "b"));
+  EXPECT_EQ(both.exitCode, 2) << both.output;
+  EXPECT_NE(both.output.find("either --seed or --seeds"), std::string::npos) << both.output;
+  const auto many = runCli(quick("--seeds 0-5000 --out " + dir / "c"));
+  EXPECT_EQ(many.exitCode, 1) << many.output;
+  EXPECT_NE(many.output.find("at most 1000"), std::string::npos) << many.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "a"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "b"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "c"));
+}
+
+TEST(MultiSeedCli, JsonGivesTheSummaryAcrossSeeds) {
+  TempDir dir("multi_seed_json");
+  const auto r = runCli(quick("--seeds 1-2 --json --out " + dir / "s"));
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("\"seeds\": 2"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("\"gap_worst\""), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace oceanrl
