@@ -105,7 +105,8 @@ TEST(TileCoder, WrappingDimensionJoinsTheEnds) {
   // Two headings 2e-6 rad apart across +-pi are neighbours: they differ in at most the one
   // tiling whose boundary sits at the seam, as any two neighbours do.
   const TileCoder c(4, {{-M_PI, M_PI, 8, true}});
-  const double a[1] = {M_PI - 1e-6}, b[1] = {-M_PI + 1e-6};
+  // A state buffer may be longer than the coder's dimensions (callers keep kMaxDims).
+  const double a[TileCoder::kMaxDims] = {M_PI - 1e-6}, b[TileCoder::kMaxDims] = {-M_PI + 1e-6};
   int fa[4], fb[4];
   c.activeFeatures(a, fa);
   c.activeFeatures(b, fb);
