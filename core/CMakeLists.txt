@@ -6,7 +6,7 @@ target_include_directories(oceanrl_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # HDF5 itself (under netCDF-4) only to silence its per-thread error printing (NcVariable.cpp).
 pkg_search_module(OCEANRL_HDF5 REQUIRED IMPORTED_TARGET hdf5 hdf5-serial)
 target_link_libraries(oceanrl_core
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
+  PUBLIC nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE PkgConfig::NETCDF_CXX4 PkgConfig::OCEANRL_HDF5 PkgConfig::LIBCRYPTO)
 # The version in the marker of the folders oceanrl writes and in policy files.
 target_compile_definitions(oceanrl_core PRIVATE OCEANRL_VERSION="${PROJECT_VERSION}")

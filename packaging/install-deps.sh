@@ -9,7 +9,7 @@ packages=(
   qt6-base-dev qt6-svg-dev libqcustomplot-dev   # desktop app, plots, SVG export
   libnetcdf-c++4-dev netcdf-bin                 # NetCDF reading and writing (ncdump for checks)
   libhdf5-dev                                   # HDF5 under netCDF-4 (its error printing is silenced)
-  libeigen3-dev nlohmann-json3-dev              # numerics, JSON run files
+  nlohmann-json3-dev                            # JSON run files
   libssl-dev                                    # SHA-256 of data files (libcrypto EVP)
   libgtest-dev libbenchmark-dev                 # tests and benchmarks
   gdal-bin python3-gdal                         # tests: GIS outputs read by GDAL/OGR
