@@ -26,7 +26,7 @@ double minOf(const std::vector<double>& v) { return *std::min_element(v.begin(),
 double maxOf(const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); }
 
 // A whole paper run (2000 episodes) per iteration, or a whole `--preset best` run (30000
-// episodes) with BM_BestTrainingRun. Five repetitions: median, min and max of
+// episodes) with BM_BestPreset. Five repetitions: median, min and max of
 // items_per_second are the training speeds `oceanrl bench` prints.
 void trainingRuns(benchmark::State& state, RunSettings s) {
   const auto field = scbField();
@@ -39,6 +39,8 @@ void trainingRuns(benchmark::State& state, RunSettings s) {
     steps += trainer.totalSteps();
   }
   state.SetItemsProcessed(steps);
+  state.counters["steps_per_run"] =
+      benchmark::Counter(static_cast<double>(steps) / state.iterations());
 }
 
 void BM_PaperSettings(benchmark::State& state) { trainingRuns(state, RunSettings{}); }
@@ -63,20 +65,9 @@ BENCHMARK(BM_BestPreset)
 
 // The paper's settings at other lambdas (trace length changes the learner's cost).
 void BM_PaperTrainingRun(benchmark::State& state) {
-  const auto field = scbField();
   RunSettings s;
   s.learner.lambda = state.range(0) / 100.0;
-  std::int64_t steps = 0;
-  std::uint64_t seed = 1;
-  for (auto _ : state) {
-    s.learner.seed = seed++;
-    Trainer trainer(field, s);
-    trainer.run();
-    steps += trainer.totalSteps();
-  }
-  state.SetItemsProcessed(steps);
-  state.counters["steps_per_run"] =
-      benchmark::Counter(static_cast<double>(steps) / state.iterations());
+  trainingRuns(state, s);
 }
 BENCHMARK(BM_PaperTrainingRun)
     ->Arg(90)

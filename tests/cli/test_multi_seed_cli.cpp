@@ -58,18 +58,19 @@ TEST(MultiSeedCli, OneRunFolderPerSeedEqualToASingleRunAndASummary) {
 
 TEST(MultiSeedCli, BadListsAreRefusedAndNothingIsWritten) {
   TempDir dir("multi_seed_bad");
-  const auto reversed = runCli(quick("--seeds 5-2 --out " + dir / "a"));
-  EXPECT_EQ(reversed.exitCode, 2) << reversed.output;
-  EXPECT_NE(reversed.output.find("--seeds"), std::string::npos) << reversed.output;
-  const auto both = runCli(quick("--seeds 1-2 --seed 4 --out " + dir / "b"));
-  EXPECT_EQ(both.exitCode, 2) << both.output;
-  EXPECT_NE(both.output.find("either --seed or --seeds"), std::string::npos) << both.output;
-  const auto many = runCli(quick("--seeds 0-5000 --out " + dir / "c"));
-  EXPECT_EQ(many.exitCode, 1) << many.output;
-  EXPECT_NE(many.output.find("at most 1000"), std::string::npos) << many.output;
-  EXPECT_FALSE(std::filesystem::exists(dir / "a"));
-  EXPECT_FALSE(std::filesystem::exists(dir / "b"));
-  EXPECT_FALSE(std::filesystem::exists(dir / "c"));
+  const struct {
+    const char* options;
+    int exitCode;
+    const char* message;
+  } cases[] = {{"--seeds 5-2", 2, "--seeds"},
+               {"--seeds 1-2 --seed 4", 2, "either --seed or --seeds"},
+               {"--seeds 0-5000", 1, "at most 1000"}};
+  for (const auto& c : cases) {
+    const auto r = runCli(quick(std::string(c.options) + " --out " + dir / "out"));
+    EXPECT_EQ(r.exitCode, c.exitCode) << c.options << "\n" << r.output;
+    EXPECT_NE(r.output.find(c.message), std::string::npos) << c.options << "\n" << r.output;
+    EXPECT_FALSE(std::filesystem::exists(dir / "out")) << c.options;
+  }
 }
 
 TEST(MultiSeedCli, JsonGivesTheSummaryAcrossSeeds) {
