@@ -2,36 +2,34 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# One test executable per folder: its sources, libraries and, with RUNS_CLI, the path of the
+# real executable (and an offscreen Qt platform for the pictures it draws).
+function(oceanrl_add_tests name folder)
+  cmake_parse_arguments(T "RUNS_CLI" "" "LIBS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${name} ${sources})
+  target_link_libraries(${name} PRIVATE ${T_LIBS})
+  target_compile_definitions(${name} PRIVATE OCEANRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  set(properties "")
+  if(T_RUNS_CLI)
+    target_compile_definitions(${name} PRIVATE OCEANRL_EXE="$<TARGET_FILE:oceanrl>")
+    add_dependencies(${name} oceanrl)
+    set(properties PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES ${properties})
+endfunction()
+
 # Core tests link only the engine: no Qt at all.
-file(GLOB OCEANRL_CORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
-add_executable(oceanrl_core_tests ${OCEANRL_CORE_TEST_SOURCES})
-target_link_libraries(oceanrl_core_tests PRIVATE oceanrl_core GTest::gtest GTest::gtest_main)
-target_compile_definitions(oceanrl_core_tests PRIVATE
-  OCEANRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(oceanrl_core_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
-
-# Command-line tests run the real executable as a user would (with its pictures: GUI builds).
-file(GLOB OCEANRL_CLI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
-if(OCEANRL_CLI_TEST_SOURCES AND OCEANRL_GUI)
-  add_executable(oceanrl_cli_tests ${OCEANRL_CLI_TEST_SOURCES})
-  target_link_libraries(oceanrl_cli_tests PRIVATE oceanrl_core GTest::gtest GTest::gtest_main)
-  target_compile_definitions(oceanrl_cli_tests PRIVATE
-    OCEANRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" OCEANRL_EXE="$<TARGET_FILE:oceanrl>")
-  add_dependencies(oceanrl_cli_tests oceanrl)
-  gtest_discover_tests(oceanrl_cli_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES
-    PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
-endif()
-
-# UI tests run offscreen.
-file(GLOB OCEANRL_UI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ui/*.cpp)
-if(OCEANRL_UI_TEST_SOURCES AND OCEANRL_GUI)
-  add_executable(oceanrl_ui_tests ${OCEANRL_UI_TEST_SOURCES})
-  target_link_libraries(oceanrl_ui_tests PRIVATE oceanrl_ui Qt6::Test GTest::gtest)
-  target_compile_definitions(oceanrl_ui_tests PRIVATE
-    OCEANRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" OCEANRL_EXE="$<TARGET_FILE:oceanrl>")
-  add_dependencies(oceanrl_ui_tests oceanrl)  # test_continue.cpp compares with the CLI
-  gtest_discover_tests(oceanrl_ui_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES
-    PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+oceanrl_add_tests(oceanrl_core_tests core LIBS oceanrl_core GTest::gtest GTest::gtest_main)
+if(OCEANRL_GUI)
+  # Command-line tests run the real executable as a user would (with its pictures).
+  oceanrl_add_tests(oceanrl_cli_tests cli RUNS_CLI
+    LIBS oceanrl_core GTest::gtest GTest::gtest_main)
+  # UI tests run offscreen; test_continue.cpp compares the app with the CLI.
+  oceanrl_add_tests(oceanrl_ui_tests ui RUNS_CLI LIBS oceanrl_ui Qt6::Test GTest::gtest)
 endif()
 
 # The cluster scripts of packaging/ run as their schedulers would run them, then merged.

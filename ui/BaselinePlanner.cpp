@@ -4,6 +4,7 @@
 #include <QThread>
 #include <exception>
 
+#include "WorkerThread.h"
 #include "sim/Environment.h"
 
 namespace oceanrl::ui {
@@ -130,14 +131,8 @@ void BaselinePlanner::requestIfChanged(std::shared_ptr<const FlowField> field,
 }
 
 void BaselinePlanner::launch(Job job) {
-  auto* thread = new QThread(this);
-  thread->setObjectName("BaselinePlanner");
   auto* worker = new PlannerWorker(job.request, std::move(job.field), job.settings);
-  worker->moveToThread(thread);
-  connect(thread, &QThread::started, worker, &PlannerWorker::run);
-  connect(worker, &PlannerWorker::finished, thread, &QThread::quit, Qt::DirectConnection);
-  connect(thread, &QThread::finished, worker, &QObject::deleteLater);
-  connect(thread, &QThread::finished, thread, &QObject::deleteLater);
+  QThread* thread = moveToWorkerThread(worker, this, "BaselinePlanner");
   connect(worker, &PlannerWorker::planned, this, [this](const OptimalBaseline& result) {
     if (result.request != lastRequest_) return;  // a newer request is on its way
     latest_ = result;

@@ -31,6 +31,7 @@
 
 #include "DataPaths.h"
 #include "TrainingPlots.h"
+#include "WorkerThread.h"
 #include "io/ConfigJson.h"
 
 namespace oceanrl::ui {
@@ -394,13 +395,7 @@ bool ExperimentsPanel::start() {
   study_ = std::make_shared<Study>(*plan_, std::move(options));
 
   auto* worker = new StudyWorker(study_);
-  auto* thread = new QThread;
-  worker->moveToThread(thread);
-  connect(thread, &QThread::started, worker, &StudyWorker::run);
-  // Direct: quit() is thread-safe, and the GUI thread may be blocked in wait() (close).
-  connect(worker, &StudyWorker::finished, thread, &QThread::quit, Qt::DirectConnection);
-  connect(thread, &QThread::finished, worker, &QObject::deleteLater);
-  connect(thread, &QThread::finished, thread, &QObject::deleteLater);
+  QThread* thread = moveToWorkerThread(worker, nullptr, "StudyWorker");
   connect(worker, &StudyWorker::progress, this, &ExperimentsPanel::onProgress);
   connect(worker, &StudyWorker::prepared, this, [this](const std::vector<int>& kept) {
     setStatus(tr("Training %1 runs (%2 finished runs kept)")

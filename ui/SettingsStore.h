@@ -16,10 +16,10 @@ class TrainingPanel;
 // format, core/io/ConfigJson.h: data file, slice and hour, mission, vehicle, learner) and the
 // window's own state (geometry, docks, recent files, map layers).
 //
-// It also keeps the full settings last shown in the panel, so settings the panel has no
-// widget for (annealing, initial value, ...) are not lost between the panel and a run:
-// fromPanel() is the panel's values over the full settings, for every value the user has
-// not changed since.
+// It also keeps the full settings last shown in the panel, so a value the panel's boxes
+// would round (a value with more decimals than its box shows) is not changed between
+// the panel and a run: fromPanel() is the panel's values over the full settings, for every
+// value the user has not changed since.
 //
 // Threading: GUI thread only.
 class SettingsStore {
@@ -44,8 +44,8 @@ class SettingsStore {
 
   // Shows `full` in the panel and remembers it.
   void applyToPanel(TrainingPanel* panel, const RunSettings& full);
-  // The panel's vehicle, episode and learner values; where the panel cannot show a value
-  // of the settings last applied and the user left it alone, that value.
+  // The panel's vehicle, episode and learner values; where the panel shows a value of the
+  // settings last applied only rounded and the user left it alone, that value.
   RunSettings fromPanel(const TrainingPanel& panel) const;
 
  private:

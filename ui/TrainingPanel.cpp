@@ -134,7 +134,8 @@ QWidget* TrainingPanel::buildPresetRow() {
   l->setContentsMargins(0, 0, 0, 0);
   preset_ = new QComboBox;
   preset_->setObjectName(QStringLiteral("preset"));
-  SettingEditor::guardWheel(preset_);  // a wheel over it never applies a preset
+  preset_->setPlaceholderText(tr("Custom"));  // settings that are no preset
+  SettingEditor::guardWheel(preset_);         // a wheel over it never applies a preset
   preset_->setToolTip(
       tr("Applies a preset's learner settings; every learner setting it does not name goes "
          "back to its default. Your own presets also hold the vehicle and episode settings."));
@@ -183,6 +184,8 @@ QWidget* TrainingPanel::buildSettings() {
       }
       if (group == SettingGroup::Mission)
         connect(e, &SettingEditor::edited, this, &TrainingPanel::missionEdited);
+      else
+        connect(e, &SettingEditor::edited, this, &TrainingPanel::showMatchingPreset);
     }
     if (group == SettingGroup::Mission) {
       auto* hint =
@@ -213,7 +216,8 @@ void TrainingPanel::listPresets() {
     preset_->addItem(name, kUserPrefix + name);
     preset_->setItemData(preset_->count() - 1, QDir(presetFolder()).filePath(f), Qt::ToolTipRole);
   }
-  preset_->setCurrentIndex(std::max(0, preset_->findData(current)));
+  preset_->setCurrentIndex(preset_->findData(current));
+  showMatchingPreset();
 }
 
 QString TrainingPanel::presetFolder() {
@@ -308,6 +312,39 @@ RunSettings TrainingPanel::settings() const {
 
 void TrainingPanel::setSettings(const RunSettings& s) {
   for (SettingEditor* e : editors_) e->setValue(e->descriptor().get(s));
+  showMatchingPreset();
+}
+
+void TrainingPanel::showMatchingPreset() {
+  const RunSettings s = settings();
+  const nlohmann::json now = settingsToJson(s);
+  // The preset the settings are, if any: the one shown, else a built-in one.
+  auto matches = [&](const QString& key) {
+    RunSettings t = s;
+    if (key.startsWith(kUserPrefix)) {
+      const QString file =
+          QDir(presetFolder()).filePath(key.mid(int(sizeof kUserPrefix) - 1) + ".json");
+      try {
+        t = settingsFromJson(readJsonFile(file.toStdString()), s);
+      } catch (const std::exception&) {
+        return false;
+      }
+    } else if (const Preset* p = presetNamed(key.toStdString())) {
+      oceanrl::applyPreset(*p, &t);
+    } else {
+      return false;
+    }
+    return settingsToJson(t) == now;
+  };
+  const QString shown = preset_->currentData().toString();
+  if (!shown.isEmpty() && matches(shown)) return;
+  for (const Preset& p : presets()) {
+    if (matches(QString::fromStdString(p.name))) {
+      preset_->setCurrentIndex(preset_->findData(QString::fromStdString(p.name)));
+      return;
+    }
+  }
+  preset_->setCurrentIndex(-1);  // shows "Custom"
 }
 
 void TrainingPanel::setRunState(RunState s) {

@@ -81,6 +81,9 @@ class TrainingPanel : public QWidget {
   QWidget* buildPresetRow();
   QWidget* buildSettings();
   void listPresets();
+  // Selects the preset the current settings are (the one shown, else a built-in one), or
+  // none ("Custom").
+  void showMatchingPreset();
   void saveAsPresetDialog();
 
   QMap<std::string, SettingEditor*> editors_;

@@ -376,7 +376,7 @@ void prepareSweepFolder(const fs::path& dirGiven, const SweepPlan& plan) {
     if (readText(file) != text)
       throw SettingsError(dir.string() +
                           " holds another study (its sweep.json differs); "
-                          "choose another --out");
+                          "choose another output folder");
   };
   if (fs::exists(dir, ec)) {
     if (!fs::is_directory(dir, ec))
@@ -386,7 +386,7 @@ void prepareSweepFolder(const fs::path& dirGiven, const SweepPlan& plan) {
     if (!fs::is_empty(dir, ec) && !fs::exists(file, ec) && !fs::exists(dir / kFolderMarker, ec))
       throw SettingsError(dir.string() +
                           " already holds files and is not an oceanrl study folder; choose "
-                          "another --out");
+                          "another output folder");
   }
   if (fs::exists(file, ec)) requireSameStudy();
   // The marker first: a folder this creates is recognised as a study even if the disk fills

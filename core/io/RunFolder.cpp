@@ -17,10 +17,6 @@
 #include <optional>
 #include <set>
 
-#ifndef OCEANRL_VERSION
-#define OCEANRL_VERSION "0.1.0"
-#endif
-
 #include "Errors.h"
 #include "io/MissionExport.h"
 

@@ -199,39 +199,37 @@ void relax(const Context& ctx, std::vector<Vec2>& p, Vec2 goal, double radius, d
         if (k == m || !std::isfinite(first)) return first;
         return first + segmentCost(ctx, q, p[k + 1], ta + first);
       };
-      double fNow = legs(p[k]);
+      // Try one move of the point each way (candidate(+1), candidate(-1)); keep the first
+      // that lowers the two legs' time.
+      auto tryBothWays = [&](auto candidate) {
+        const double fNow = legs(p[k]);
+        for (double sign : {1.0, -1.0}) {
+          const Vec2 q = candidate(sign);
+          if (legs(q) < fNow) {
+            p[k] = q;
+            return true;
+          }
+        }
+        return false;
+      };
       bool improved = false;
       if (k < m) {
         const Vec2 b = p[k + 1];
-        double nx = -(b.y - a.y), ny = b.x - a.x;
-        const double len = std::hypot(nx, ny);
-        nx /= std::max(len, 1e-300);
-        ny /= std::max(len, 1e-300);
-        for (double sign : {1.0, -1.0}) {
-          if (len == 0.0) break;
-          const Vec2 q{p[k].x + sign * step[k] * nx, p[k].y + sign * step[k] * ny};
-          const double f = legs(q);
-          if (f < fNow) {
-            p[k] = q;
-            fNow = f;
-            improved = true;
-            break;
-          }
+        const double dx = -(b.y - a.y), dy = b.x - a.x;
+        const double len = std::hypot(dx, dy);
+        if (len > 0.0) {
+          const double nx = dx / len, ny = dy / len;
+          improved = tryBothWays([&](double sign) {
+            return Vec2{p[k].x + sign * step[k] * nx, p[k].y + sign * step[k] * ny};
+          });
         }
       } else {
         const double angle = std::atan2(p[k].y - goal.y, p[k].x - goal.x);
         const double dAngle = step[k] / radius;
-        for (double sign : {1.0, -1.0}) {
-          const Vec2 q{goal.x + radius * std::cos(angle + sign * dAngle),
-                       goal.y + radius * std::sin(angle + sign * dAngle)};
-          const double f = legs(q);
-          if (f < fNow) {
-            p[k] = q;
-            fNow = f;
-            improved = true;
-            break;
-          }
-        }
+        improved = tryBothWays([&](double sign) {
+          return Vec2{goal.x + radius * std::cos(angle + sign * dAngle),
+                      goal.y + radius * std::sin(angle + sign * dAngle)};
+        });
       }
       step[k] *= improved ? 1.5 : 0.5;
       moved = moved || improved;

@@ -35,6 +35,15 @@ fs::path tempDir(const std::string& name) {
   return d;
 }
 
+// `arguments` exit 1 with `message` in the output and create no `out`.
+void expectRefusedWithoutOutput(const std::string& arguments, const std::string& message,
+                                const fs::path& out) {
+  const Result r = run(arguments);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 const char* kQuick = " --episodes 40 --max-steps 300 --quiet";
 
 TEST(ExperimentsCli, TrainWritesPolicyAndEvaluateReplaysTheSamePath) {
@@ -63,22 +72,18 @@ TEST(ExperimentsCli, TrainWritesPolicyAndEvaluateReplaysTheSamePath) {
   const Result more = run("train --init-policy " + (d / "run" / "policy.nc").string() + " --out " +
                           (d / "more").string() + kQuick);
   EXPECT_EQ(more.code, 0) << more.output;
-  const Result shape = run("train --init-policy " + (d / "run" / "policy.nc").string() +
-                           " --tiles 10 --out " + (d / "bad").string() + kQuick);
-  EXPECT_EQ(shape.code, 1);
-  EXPECT_NE(shape.output.find("does not match this run's"), std::string::npos) << shape.output;
-  EXPECT_FALSE(fs::exists(d / "bad"));
+  expectRefusedWithoutOutput("train --init-policy " + (d / "run" / "policy.nc").string() +
+                                 " --tiles 10 --out " + (d / "bad").string() + kQuick,
+                             "does not match this run's", d / "bad");
   fs::remove_all(d);
 }
 
 TEST(ExperimentsCli, DamagedPolicyIsRefusedWithoutOutput) {
   const fs::path d = tempDir("damaged");
   std::ofstream(d / "broken.nc") << "garbage";
-  const Result r =
-      run("evaluate --policy " + (d / "broken.nc").string() + " --out " + (d / "out").string());
-  EXPECT_EQ(r.code, 1);
-  EXPECT_NE(r.output.find("broken.nc: not a NetCDF file"), std::string::npos) << r.output;
-  EXPECT_FALSE(fs::exists(d / "out"));
+  expectRefusedWithoutOutput(
+      "evaluate --policy " + (d / "broken.nc").string() + " --out " + (d / "out").string(),
+      "broken.nc: not a NetCDF file", d / "out");
   fs::remove_all(d);
 }
 

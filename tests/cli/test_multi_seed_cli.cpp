@@ -4,8 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <fstream>
-#include <sstream>
 
 #include "CliRunner.h"
 
@@ -13,15 +11,9 @@ namespace oceanrl {
 namespace {
 
 using testing::quick;
+using testing::readFile;
 using testing::runCli;
 using testing::TempDir;
-
-std::string readText(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 TEST(MultiSeedCli, OneRunFolderPerSeedEqualToASingleRunAndASummary) {
   TempDir dir("multi_seed");
@@ -31,16 +23,16 @@ TEST(MultiSeedCli, OneRunFolderPerSeedEqualToASingleRunAndASummary) {
     const std::string run = dir / (std::string("seeds/seed-") + seed);
     EXPECT_TRUE(std::filesystem::exists(run + "/.oceanrl-run")) << run;
     EXPECT_TRUE(std::filesystem::exists(run + "/policy.nc")) << run;
-    EXPECT_NE(readText(run + "/config.json").find("\"seed\": " + std::string(seed)),
+    EXPECT_NE(readFile(run + "/config.json").find("\"seed\": " + std::string(seed)),
               std::string::npos);
   }
   EXPECT_FALSE(std::filesystem::exists(dir / "seeds/seed-2"));
   // Seed 3 trained alongside others gives exactly the episodes of `train --seed 3`.
   const auto single = runCli(quick("--seed 3 --out " + dir / "single"));
   ASSERT_EQ(single.exitCode, 0) << single.output;
-  EXPECT_EQ(readText(dir / "seeds/seed-3/episodes.csv"), readText(dir / "single/episodes.csv"));
+  EXPECT_EQ(readFile(dir / "seeds/seed-3/episodes.csv"), readFile(dir / "single/episodes.csv"));
 
-  const std::string csv = readText(dir / "seeds/seeds.csv");
+  const std::string csv = readFile(dir / "seeds/seeds.csv");
   EXPECT_EQ(csv.rfind("seed,reached_goal,greedy_steps,optimal_steps,optimality_gap,", 0), 0u)
       << csv;
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4) << csv;

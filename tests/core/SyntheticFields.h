@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "ocean/FlowField.h"
+#include "sim/Settings.h"
 
 namespace oceanrl::testing {
 
@@ -55,6 +56,14 @@ inline std::shared_ptr<FlowField> linearInTime(Vec2 c0, Vec2 rate, int nt, doubl
   return makeField(n, n, extent / (n - 1), nt, [&](double, double, int t) {
     return Vec2{c0.x + rate.x * 3600.0 * t, c0.y + rate.y * 3600.0 * t};
   });
+}
+
+// Default settings with the mission's start and goal given in the field's metres.
+inline RunSettings missionOnField(const FlowField& f, Vec2 start, Vec2 goal) {
+  RunSettings s;
+  s.mission.start = f.projection().toLonLat(start);
+  s.mission.goal = f.projection().toLonLat(goal);
+  return s;
 }
 
 }  // namespace oceanrl::testing

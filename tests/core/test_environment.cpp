@@ -1,6 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <gtest/gtest.h>
 
+#include <initializer_list>
+#include <memory>
+#include <string>
+
 #include "SyntheticFields.h"
 #include "sim/Environment.h"
 
@@ -8,12 +12,19 @@ namespace oceanrl {
 namespace {
 
 using testing::makeField;
+using testing::missionOnField;
 
-RunSettings missionOnField(const FlowField& f, Vec2 start, Vec2 goal) {
-  RunSettings s;
-  s.mission.start = f.projection().toLonLat(start);
-  s.mission.goal = f.projection().toLonLat(goal);
-  return s;
+// Building an environment for `s` on `f` throws a SettingsError whose message names every
+// one of `words`.
+void expectRefused(const std::shared_ptr<FlowField>& f, const RunSettings& s,
+                   std::initializer_list<const char*> words) {
+  try {
+    Environment env(f, s);
+    FAIL() << "expected SettingsError";
+  } catch (const SettingsError& e) {
+    for (const char* w : words)
+      EXPECT_NE(std::string(e.what()).find(w), std::string::npos) << e.what();
+  }
 }
 
 constexpr int kDrift = 6;
@@ -140,26 +151,12 @@ TEST(Physics, TimeVaryingCurrentIsLinearBetweenModelHours) {
 TEST(Mission, StartOnLandIsRefusedWithAClearMessage) {
   auto f = makeField(41, 41, 500.0, 1, testing::stillWater,
                      [](double x, double) { return std::abs(x) <= 1000.0; });
-  RunSettings s = missionOnField(*f, {0, 0}, {5000, 0});
-  try {
-    Environment env(f, s);
-    FAIL() << "expected SettingsError";
-  } catch (const SettingsError& e) {
-    EXPECT_NE(std::string(e.what()).find("start"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("land"), std::string::npos) << e.what();
-  }
+  expectRefused(f, missionOnField(*f, {0, 0}, {5000, 0}), {"start", "land"});
 }
 
 TEST(Mission, GoalOutsideTheRegionIsRefusedWithAClearMessage) {
   auto f = makeField(11, 11, 100.0, 1, testing::stillWater);
-  RunSettings s = missionOnField(*f, {0, 0}, {5000, 0});
-  try {
-    Environment env(f, s);
-    FAIL() << "expected SettingsError";
-  } catch (const SettingsError& e) {
-    EXPECT_NE(std::string(e.what()).find("goal"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("outside the region"), std::string::npos) << e.what();
-  }
+  expectRefused(f, missionOnField(*f, {0, 0}, {5000, 0}), {"goal", "outside the region"});
 }
 
 TEST(Mission, DefaultGoalRadiusIsTenPercentOfTheDistance) {

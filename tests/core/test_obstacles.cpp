@@ -20,14 +20,8 @@ namespace oceanrl {
 namespace {
 
 using testing::makeField;
+using testing::missionOnField;
 using testing::oneCellWall;
-
-RunSettings missionOnField(const FlowField& f, Vec2 start, Vec2 goal) {
-  RunSettings s;
-  s.mission.start = f.projection().toLonLat(start);
-  s.mission.goal = f.projection().toLonLat(goal);
-  return s;
-}
 
 // Land nodes of `f` whose cells a straight segment touches, by fine sampling (an
 // independent check of the exact traversal).

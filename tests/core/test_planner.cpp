@@ -123,6 +123,22 @@ double shearExactTime(Vec2 start, Vec2 goal, double radius, double shear, double
 
 double relativeError(double got, double exact) { return std::fabs(got - exact) / exact; }
 
+// At resolutions 100, 200 and 400 the mission is reachable and the refined travel time is
+// within 0.01 of `exact` (relative); `more` checks each plan further.
+void expectRefinedTimeConverges(const FlowField& f, const MissionXY& m, double exact,
+                                const char* what,
+                                const std::function<void(const OptimalPath&)>& more = {}) {
+  for (int res : {100, 200, 400}) {
+    const OptimalPath p = planTimeOptimal(f, m, 1.0, atResolution(res));
+    ASSERT_TRUE(p.reachable) << what << ", resolution " << res;
+    const double err = relativeError(p.travelTime, exact);
+    std::printf("%s, resolution %d: %.6f%% (grid only %.4f%%)\n", what, res, 100 * err,
+                100 * relativeError(p.gridTravelTime, exact));
+    EXPECT_LT(err, 0.01) << what << ", resolution " << res;
+    if (more) more(p);
+  }
+}
+
 constexpr double kExtent = 40000.0;  // 40 km square test region
 
 TEST(PlannerStillWater, StraightLineTimeWithinOnePercent) {
@@ -130,17 +146,11 @@ TEST(PlannerStillWater, StraightLineTimeWithinOnePercent) {
   // An awkward direction for the stencil (between its 18.4 and 33.7 degree rays).
   const MissionXY m = makeMission({-14000, -9000}, {13000, 6000}, 800);
   const double exact = (m.distance - m.goalRadius) / 1.0;
-  for (int res : {100, 200, 400}) {
-    const OptimalPath p = planTimeOptimal(f, m, 1.0, atResolution(res));
-    ASSERT_TRUE(p.reachable);
-    const double err = relativeError(p.travelTime, exact);
-    std::printf("still water, resolution %d: %.6f%% (grid only %.4f%%)\n", res, 100 * err,
-                100 * relativeError(p.gridTravelTime, exact));
-    EXPECT_LT(err, 0.01);
+  expectRefinedTimeConverges(f, m, exact, "still water", [&](const OptimalPath& p) {
     EXPECT_GE(p.travelTime, exact * (1 - 1e-9));  // no path beats the straight line
     EXPECT_NEAR(std::hypot(p.path.back().x - m.goal.x, p.path.back().y - m.goal.y), m.goalRadius,
                 1e-6 * m.goalRadius);
-  }
+  });
 }
 
 TEST(PlannerStillWater, GoalCircleSmallerThanACellAndSmallerStencils) {
@@ -160,15 +170,8 @@ TEST(PlannerUniformCurrent, MatchesZermeloDisc) {
   const Vec2 c{0.45, -0.3};
   const FlowField f = makeField(21, kExtent, [&](double, double) { return c; });
   const MissionXY m = makeMission({-12000, 10000}, {11000, -4000}, 600);
-  const double exact = uniformCurrentTime(m.start, m.goal, m.goalRadius, c, 1.0);
-  for (int res : {100, 200, 400}) {
-    const OptimalPath p = planTimeOptimal(f, m, 1.0, atResolution(res));
-    ASSERT_TRUE(p.reachable);
-    const double err = relativeError(p.travelTime, exact);
-    std::printf("uniform current, resolution %d: %.6f%% (grid only %.4f%%)\n", res, 100 * err,
-                100 * relativeError(p.gridTravelTime, exact));
-    EXPECT_LT(err, 0.01);
-  }
+  expectRefinedTimeConverges(f, m, uniformCurrentTime(m.start, m.goal, m.goalRadius, c, 1.0),
+                             "uniform current");
 }
 
 TEST(PlannerUniformCurrent, StrongerThanVehicle) {

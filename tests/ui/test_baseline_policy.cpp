@@ -17,6 +17,7 @@
 #include "TrainingPanel.h"
 #include "TrainingPlots.h"
 #include "UiTestSupport.h"
+#include "WindowTest.h"
 #include "io/PolicyFile.h"
 #include "plan/OptimalPlanner.h"
 #include "sim/Environment.h"
@@ -24,26 +25,16 @@
 namespace oceanrl::ui {
 namespace {
 
-class AppBaselineTest : public ::testing::Test {
+class AppBaselineTest : public test::BundledWindowTest {
  protected:
   void SetUp() override {
-    window = std::make_unique<MainWindow>();
-    window->setQuietErrors(true);
-    window->resize(1400, 900);
-    ASSERT_TRUE(window->openFile(QString::fromStdString(test::bundledPath())))
-        << window->lastError().toStdString();
-    window->show();
-    ASSERT_TRUE(QTest::qWaitForWindowExposed(window.get()));
+    BundledWindowTest::SetUp();
+    if (HasFatalFailure()) return;
     ASSERT_TRUE(waitForBaseline());
   }
-  void TearDown() override { window.reset(); }
 
-  bool waitForBaseline() {
-    return test::waitFor([&] { return !window->baselinePending() && window->baseline(); });
-  }
   bool train(int episodes, int maxSteps = 400) {
-    window->panel()->episodesBox()->setValue(episodes);
-    window->panel()->maxStepsBox()->setValue(maxSteps);
+    setSmallRun(episodes, maxSteps);
     QSignalSpy done(window.get(), &MainWindow::trainingFinished);
     if (!window->startTraining()) return false;
     return (done.count() == 1 || done.wait(30000)) && waitForBaseline();
@@ -54,8 +45,6 @@ class AppBaselineTest : public ::testing::Test {
     s.data.timeIndex = window->timeSlider()->value();
     return s;
   }
-
-  std::unique_ptr<MainWindow> window;
 };
 
 TEST_F(AppBaselineTest, OptimalPathOfTheBundledMissionIsDrawnOnTheMapAndTheStepsPlot) {

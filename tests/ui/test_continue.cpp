@@ -63,6 +63,7 @@ TEST_F(ContinueTest, FirstStartIsTheBestPreset) {
   const RunSettings s = window->currentRunSettings();
   EXPECT_EQ(settingsToJson(s)["learner"], settingsToJson(best)["learner"]);
   EXPECT_EQ(window->panel()->settings().learner.tiles, 40);
+  EXPECT_EQ(window->panel()->presetBox()->currentData().toString(), QStringLiteral("best"));
   ASSERT_TRUE(s.learner.epsilonFinal && s.learner.alphaFinal);  // beyond what the panel shows
   EXPECT_EQ(*s.learner.alphaFinal, 0.02);
   EXPECT_EQ(s.learner.initialValue, 100.0);

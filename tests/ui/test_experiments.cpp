@@ -9,6 +9,7 @@
 
 #include <QComboBox>
 #include <QDateTime>
+#include <QDir>
 #include <QDockWidget>
 #include <QFile>
 #include <QHeaderView>
@@ -330,6 +331,29 @@ TEST(ExperimentsPanel, TheTableShowsEveryColumnInAWindowOf1024x700) {
       << "header " << table->horizontalHeader()->length() << " px, view "
       << table->viewport()->width() << " px";
   EXPECT_GE(table->horizontalHeader()->sectionSize(ExperimentsPanel::kPoint), 80);
+}
+
+TEST(ExperimentsPanel, AFolderOfTheUsersFilesIsRefusedInTheAppsWords) {
+  QTemporaryDir dir;
+  ExperimentsPanel panel;
+  panel.setQuietErrors(true);
+  ASSERT_TRUE(panel.loadStudy(writeStudy(dir, 20, 150))) << panel.lastError().toStdString();
+  const QString out = dir.filePath("mine");
+  ASSERT_TRUE(QDir().mkpath(out));
+  QFile notes(out + "/notes.txt");
+  ASSERT_TRUE(notes.open(QIODevice::WriteOnly));
+  notes.write("my notes\n");
+  notes.close();
+  panel.setOutputFolder(out);
+  QSignalSpy finished(&panel, &ExperimentsPanel::finished);
+  if (panel.start()) ASSERT_TRUE(finished.count() == 1 || finished.wait(60000));
+  EXPECT_EQ(panel.state(), ExperimentsPanel::State::Failed);
+  const QString error = panel.lastError();
+  EXPECT_TRUE(error.contains(QStringLiteral("choose another output folder")))
+      << error.toStdString();
+  EXPECT_FALSE(error.contains(QStringLiteral("--"))) << error.toStdString();  // no CLI flags
+  EXPECT_TRUE(QFile::exists(out + "/notes.txt"));
+  EXPECT_EQ(QDir(out).entryList(QDir::NoDotAndDotDot | QDir::AllEntries).size(), 1);
 }
 
 }  // namespace

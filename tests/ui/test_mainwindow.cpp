@@ -22,27 +22,20 @@
 #include "TrainingPanel.h"
 #include "TrainingPlots.h"
 #include "UiTestSupport.h"
+#include "WindowTest.h"
 
 namespace oceanrl::ui {
 namespace {
 
-class MainWindowTest : public ::testing::Test {
+class MainWindowTest : public test::BundledWindowTest {
  protected:
   void SetUp() override {
-    window = std::make_unique<MainWindow>();
-    window->setQuietErrors(true);
-    window->resize(1400, 900);
-    ASSERT_TRUE(window->openFile(QString::fromStdString(test::bundledPath())))
-        << window->lastError().toStdString();
-    window->show();
-    ASSERT_TRUE(QTest::qWaitForWindowExposed(window.get()));
+    BundledWindowTest::SetUp();
     QTest::qWait(20);
   }
-  void TearDown() override { window.reset(); }
 
   void setSmallRun(int episodes, int maxSteps = 200) {
-    window->panel()->episodesBox()->setValue(episodes);
-    window->panel()->maxStepsBox()->setValue(maxSteps);
+    BundledWindowTest::setSmallRun(episodes, maxSteps);
   }
   int episodesShown() const { return window->plots()->pointCount(); }
 
@@ -51,8 +44,6 @@ class MainWindowTest : public ::testing::Test {
     window->map()->replot();
     return window->map()->lonLatToPixel(p).toPoint();
   }
-
-  std::unique_ptr<MainWindow> window;
 };
 
 TEST_F(MainWindowTest, OpensTheBundledFieldSurfaceOnly) {

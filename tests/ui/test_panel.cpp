@@ -255,6 +255,29 @@ TEST(Panel, PresetSelectorAppliesBest) {
   EXPECT_FALSE(panel.settings().learner.alphaFinal.has_value());
 }
 
+TEST(Panel, PresetSelectorNamesThePresetTheSettingsAre) {
+  QDir(TrainingPanel::presetFolder()).removeRecursively();
+  TrainingPanel panel;
+  QComboBox* box = panel.presetBox();
+  EXPECT_EQ(box->currentData().toString(), QStringLiteral("paper"));  // the defaults
+  RunSettings best;
+  ASSERT_TRUE(oceanrl::applyPreset("best", &best));
+  best.vehicle.vmax = 1.5;  // presets name learner settings only
+  panel.setSettings(best);
+  EXPECT_EQ(box->currentData().toString(), QStringLiteral("best"));
+  // A learner value of no preset, typed into its box: "Custom".
+  SettingEditor* alpha = panel.editor("learner.alpha");
+  auto* alphaBox = alpha->findChild<QDoubleSpinBox*>();
+  ASSERT_TRUE(alphaBox);
+  alphaBox->setValue(0.33);
+  emit alpha->edited();
+  EXPECT_EQ(box->currentIndex(), -1);
+  EXPECT_EQ(box->placeholderText(), QStringLiteral("Custom"));
+  alphaBox->setValue(best.learner.alpha);
+  emit alpha->edited();
+  EXPECT_EQ(box->currentData().toString(), QStringLiteral("best"));
+}
+
 TEST(Panel, SavedPresetIsListedAndAppliesBack) {
   QDir(TrainingPanel::presetFolder()).removeRecursively();
   TrainingPanel panel;
