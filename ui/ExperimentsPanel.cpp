@@ -86,6 +86,7 @@ ExperimentsPanel::ExperimentsPanel(QWidget* parent) : QWidget(parent) {
   split->addWidget(results);
   split->setStretchFactor(0, 0);
   split->setStretchFactor(1, 1);
+  split->setSizes({340, 660});  // the controls near their narrowest: room for the results
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
   layout->addWidget(split);

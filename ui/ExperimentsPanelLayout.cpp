@@ -4,6 +4,7 @@
 #include <QComboBox>
 #include <QFileInfo>
 #include <QFormLayout>
+#include <QGridLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -103,14 +104,16 @@ QWidget* ExperimentsPanel::buildControls() {
   folderRow->addWidget(folder_, 1);
   folderRow->addWidget(browse_);
   form->addRow(tr("Output folder"), folderRow);
-  auto* overrides = new QHBoxLayout;
-  overrides->addWidget(new QLabel(tr("Episodes")));
-  overrides->addWidget(episodes_);
-  overrides->addWidget(new QLabel(tr("Seeds")));
-  overrides->addWidget(seeds_);
-  overrides->addWidget(new QLabel(tr("Threads")));
-  overrides->addWidget(threads_);
-  overrides->addStretch();
+  // Two rows of overrides, so a narrow panel does not clip the boxes.
+  auto* overrides = new QGridLayout;
+  overrides->addWidget(new QLabel(tr("Episodes")), 0, 0);
+  overrides->addWidget(episodes_, 0, 1, 1, 3);
+  overrides->addWidget(new QLabel(tr("Seeds")), 1, 0);
+  overrides->addWidget(seeds_, 1, 1);
+  overrides->addWidget(new QLabel(tr("Threads")), 1, 2);
+  overrides->addWidget(threads_, 1, 3);
+  overrides->setColumnStretch(1, 2);
+  overrides->setColumnStretch(3, 1);
   form->addRow(tr("Overrides"), overrides);
   form->addRow(QString(), overwrite_);
   auto* buttons = new QHBoxLayout;
@@ -124,7 +127,7 @@ QWidget* ExperimentsPanel::buildControls() {
   column->setContentsMargins(0, 0, 0, 0);
   column->addLayout(form);
   column->addStretch(1);  // the controls stay at the top
-  left->setMinimumWidth(320);
+  left->setMinimumWidth(330);
   left->setMaximumWidth(380);
   return left;
 }

@@ -11,7 +11,6 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
-#include <QScrollArea>
 #include <QStatusBar>
 #include <QToolBar>
 #include <algorithm>
@@ -129,11 +128,8 @@ void MainWindow::buildActions() {
 
 void MainWindow::buildLayout() {
   setCentralWidget(map_);
-  auto* scroll = new QScrollArea;
-  scroll->setWidget(panel_);
-  scroll->setWidgetResizable(true);
-  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  scroll->setMinimumWidth(panel_->sizeHint().width() + 24);
+  // The panel scrolls its settings itself, so its run controls stay in view; the bottom
+  // docks keep the window's whole width (a study's table needs it).
   auto dock = [this](const QString& title, const char* name, QWidget* w, Qt::DockWidgetArea a) {
     auto* d = new QDockWidget(title, this);
     d->setObjectName(name);
@@ -142,7 +138,7 @@ void MainWindow::buildLayout() {
     viewMenu_->addAction(d->toggleViewAction());  // closable, and back from View
     return d;
   };
-  dock(tr("Mission and training"), "trainingDock", scroll, Qt::LeftDockWidgetArea);
+  dock(tr("Mission and training"), "trainingDock", panel_, Qt::LeftDockWidgetArea);
   QDockWidget* bottom = dock(tr("Learning curves"), "plotsDock", plots_, Qt::BottomDockWidgetArea);
   tabifyDockWidget(
       bottom, dock(tr("Experiments"), "experimentsDock", experiments_, Qt::BottomDockWidgetArea));

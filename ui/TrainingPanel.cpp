@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "TrainingPanel.h"
 
+#include <QApplication>
 #include <QComboBox>
 #include <QDir>
 #include <QFileInfo>
@@ -350,6 +351,12 @@ void TrainingPanel::showMatchingPreset() {
 void TrainingPanel::setRunState(RunState s) {
   state_ = s;
   const bool idle = s == RunState::Idle;
+  // The button the next press goes to keeps the focus, so disabling the pressed one does not
+  // hand it down the focus chain (into the settings, scrolling them away).
+  QPushButton* next = idle ? start_ : s == RunState::Running ? pause_ : resume_;
+  const bool hadFocus = isAncestorOf(QApplication::focusWidget());
+  next->setEnabled(true);
+  if (hadFocus) next->setFocus(Qt::OtherFocusReason);
   start_->setEnabled(idle);
   pause_->setEnabled(s == RunState::Running);
   resume_->setEnabled(s == RunState::Paused);

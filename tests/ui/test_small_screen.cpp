@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The window on a 1024x700 screen: the run controls stay in view before and after a run,
+// the settings scroll inside the panel, and the map keeps room to work in.
+#include <gtest/gtest.h>
+
+#include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
+#include <QSignalSpy>
+
+#include "MainWindow.h"
+#include "MapView.h"
+#include "TrainingPanel.h"
+#include "WindowTest.h"
+
+namespace oceanrl::ui {
+namespace {
+
+class SmallScreenTest : public test::BundledWindowTest {
+ protected:
+  void SetUp() override {
+    BundledWindowTest::SetUp();
+    if (HasFatalFailure()) return;
+    window->resize(1024, 700);
+    QTest::qWait(50);
+  }
+  // Shown whole: not clipped by a scroll area or the window's edge.
+  bool shownWhole(const QWidget* w) const {
+    const QRect inWindow(w->mapTo(window.get(), QPoint(0, 0)), w->size());
+    return w->isVisible() && w->visibleRegion().boundingRect().size() == w->size() &&
+           window->rect().contains(inWindow);
+  }
+  QScrollArea* settingsScroll() const { return window->panel()->findChild<QScrollArea*>(); }
+};
+
+TEST_F(SmallScreenTest, RunControlsAndMapFitAndStayInViewAfterARun) {
+  EXPECT_LE(window->width(), 1024);
+  EXPECT_LE(window->height(), 700);
+  TrainingPanel* panel = window->panel();
+  ASSERT_TRUE(settingsScroll());
+  const QWidget* controls[] = {panel->startButton(), panel->pauseButton(), panel->stopButton(),
+                               panel->presetBox()};
+  for (const QWidget* w : controls) EXPECT_TRUE(shownWhole(w)) << w->objectName().toStdString();
+  EXPECT_GE(settingsScroll()->viewport()->height(), 80);  // a few settings at once
+  EXPECT_GE(window->map()->width(), 400);
+  EXPECT_GE(window->map()->height(), 250);
+
+  setSmallRun(20, 200);
+  panel->startButton()->setFocus();
+  QSignalSpy done(window.get(), &MainWindow::trainingFinished);
+  QTest::mouseClick(panel->startButton(), Qt::LeftButton);
+  ASSERT_TRUE(done.count() == 1 || done.wait(60000));
+  EXPECT_TRUE(shownWhole(panel->startButton()));
+  EXPECT_TRUE(panel->startButton()->hasFocus());                 // ready for the next run
+  EXPECT_EQ(settingsScroll()->verticalScrollBar()->value(), 0);  // the settings did not move
+}
+
+}  // namespace
+}  // namespace oceanrl::ui
