@@ -367,6 +367,20 @@ StudyTables Study::finish(bool partial, bool figure) {
   return t;
 }
 
+// True when `dir` holds nothing but the temporaries another process starting the same study
+// writes its marker and sweep.json through (parallel job-array tasks start together).
+static bool emptyButForStudyTemporaries(const fs::path& dir) {
+  const std::string marker = std::string(".") + kFolderMarker + ".tmp-";
+  std::error_code ec;
+  fs::directory_iterator it(dir, ec);
+  if (ec) return false;
+  for (const auto& e : it) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind(marker, 0) != 0 && name.rfind(".sweep.json.tmp-", 0) != 0) return false;
+  }
+  return true;
+}
+
 void prepareSweepFolder(const fs::path& dirGiven, const SweepPlan& plan) {
   const fs::path dir = normaliseFolderPath(dirGiven);
   std::error_code ec;
@@ -383,7 +397,8 @@ void prepareSweepFolder(const fs::path& dirGiven, const SweepPlan& plan) {
       throw SettingsError("output " + dir.string() + " exists and is not a folder");
     // A study goes only into a new or empty folder or one of its own studies: never among
     // a user's files.
-    if (!fs::is_empty(dir, ec) && !fs::exists(file, ec) && !fs::exists(dir / kFolderMarker, ec))
+    if (!emptyButForStudyTemporaries(dir) && !fs::exists(file, ec) &&
+        !fs::exists(dir / kFolderMarker, ec))
       throw SettingsError(dir.string() +
                           " already holds files and is not an oceanrl study folder; choose "
                           "another output folder");
