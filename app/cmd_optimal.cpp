@@ -44,18 +44,6 @@ void printHelp() {
       d.vehicle.vmax, d.vehicle.dt, p.resolution);
 }
 
-void writeOptimalCsv(const std::filesystem::path& file, const std::vector<PlanPoint>& path) {
-  std::string s = "index,time_s,lon,lat,x_m,y_m,heading_deg\n";
-  char line[200];
-  for (size_t k = 0; k < path.size(); ++k) {
-    const PlanPoint& p = path[k];
-    std::snprintf(line, sizeof line, "%zu,%.1f,%.6f,%.6f,%.2f,%.2f,%.2f\n", k, p.time, p.lon, p.lat,
-                  p.x, p.y, compassBearingDeg(p.heading));
-    s += line;
-  }
-  writeTextFile(file, s);
-}
-
 }  // namespace
 
 int runOptimal(int argc, char** argv) {
@@ -100,25 +88,10 @@ int runOptimal(int argc, char** argv) {
     }
 
     const int steps = optimalSteps(plan.travelTime, settings.vehicle.dt);
-    writeOptimalCsv(out.file("optimal_path.csv"), plan.path);
-
-    std::vector<PathPoint> line;
-    for (size_t k = 0; k < plan.path.size(); ++k) {
-      PathPoint q;
-      q.step = static_cast<int>(k);
-      q.elapsed = plan.path[k].time;
-      q.x = plan.path[k].x;
-      q.y = plan.path[k].y;
-      q.position = {plan.path[k].lon, plan.path[k].lat};
-      q.heading = plan.path[k].heading;
-      line.push_back(q);
-    }
-    const nlohmann::json lineProps = {{"kind", "time-optimal"},
-                                      {"optimal_travel_time_s", plan.travelTime},
-                                      {"optimal_steps", steps},
-                                      {"dt_s", settings.vehicle.dt},
-                                      {"vmax_mps", settings.vehicle.vmax}};
-    writePathGeoJson(out.file("optimal_path.geojson"), line, settings.mission, lineProps, "");
+    writePlanCsv(out.file("optimal_path.csv"), plan.path);
+    const std::vector<PathPoint> line = pathOfPlan(plan.path, settings.vehicle.vmax);
+    writePathGeoJson(out.file("optimal_path.geojson"), line, settings.mission,
+                     optimalPathProperties(plan.travelTime, settings), "");
 
     const MissionXY& m = env.mission();
     const nlohmann::json summary = {

@@ -20,6 +20,7 @@
 #include "DataToolBar.h"
 #include "ExperimentsPanel.h"
 #include "MapView.h"
+#include "MissionActions.h"
 #include "RunView.h"
 #include "TrainingPanel.h"
 #include "TrainingPlots.h"
@@ -51,6 +52,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   plots_ = new TrainingPlots;
   experiments_ = new ExperimentsPanel;
   view_ = new RunView(training_, planner_, panel_, plots_, map_, this);
+  missions_ = new MissionActions(this);
   refreshTimer_.setSingleShot(true);
   connect(&refreshTimer_, &QTimer::timeout, this, &MainWindow::refresh);
   buildActions();
@@ -89,6 +91,7 @@ void MainWindow::buildActions() {
       file, this, [this] { return baseline() && baseline()->steps > 0 ? baseline()->steps : -1; });
   file->addSeparator();
   policies_->addActions(file, this);
+  missions_->addActions(file);
   connect(policies_, &PolicyActions::loadChosen, this, &MainWindow::loadPolicy);
   connect(policies_, &PolicyActions::saveChosen, this, [this](const QString& p) {
     QString error;
@@ -146,6 +149,8 @@ void MainWindow::buildLayout() {
   QDockWidget* bottom = dock(tr("Learning curves"), "plotsDock", plots_, Qt::BottomDockWidgetArea);
   tabifyDockWidget(
       bottom, dock(tr("Experiments"), "experimentsDock", experiments_, Qt::BottomDockWidgetArea));
+  tabifyDockWidget(
+      bottom, dock(tr("Mission"), "missionDock", missions_->panel(), Qt::BottomDockWidgetArea));
   bottom->raise();
   resizeDocks({bottom}, {290}, Qt::Vertical);
   connect(experiments_, &ExperimentsPanel::statusChanged, this, [this](const QString& t) {
@@ -258,6 +263,7 @@ void MainWindow::updateResultText() {
   const MissionSettings& m = mission();
   const bool connected = !field() || field()->connectedThroughWater(m.start, m.goal);
   resultText_ = view_->showResults(connected);
+  missions_->refresh();
 }
 
 bool MainWindow::setMissionPoint(bool start, LonLat p) {
@@ -375,6 +381,7 @@ bool MainWindow::loadPolicy(const QString& path) {
   store_.applyToPanel(panel_, loaded->settings);
   applyMission(loaded->settings.mission);
   training_->setGreedy(loaded->replay, session_->timeIndex());
+  emit policyLoaded();
   map_->setGreedyPath(loaded->replay.path);
   updateResultText();
   showStatus(loaded->status);

@@ -26,6 +26,7 @@ namespace oceanrl::ui {
 
 class ExperimentsPanel;
 class MapView;
+class MissionActions;
 class TrainingPanel;
 class TrainingPlots;
 
@@ -113,6 +114,7 @@ class MainWindow : public QMainWindow {
   QMenu* viewMenu() const { return viewMenu_; }
 
   MapView* map() const { return map_; }
+  MissionActions* missions() const { return missions_; }
   TrainingPanel* panel() const { return panel_; }
   TrainingPlots* plots() const { return plots_; }
   QLabel* hoverLabel() const { return hoverLabel_; }
@@ -136,6 +138,7 @@ class MainWindow : public QMainWindow {
   void trainingFinished(bool completed);
   void fileLoaded(const QString& path);
   void baselineReady();  // a time-optimal plan for the mission shown has arrived
+  void policyLoaded();   // loadPolicy() shows a policy's greedy path
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -165,6 +168,7 @@ class MainWindow : public QMainWindow {
   FieldSession* session_;
   TrainingController* training_;
   PolicyActions* policies_;
+  MissionActions* missions_;
   BaselinePlanner* planner_;
   RunView* view_;
   SettingsStore store_;

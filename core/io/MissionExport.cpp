@@ -1,10 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "io/MissionExport.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <system_error>
 
+#include "io/AtomicFile.h"
 #include "io/RunFolder.h"
 #include "ocean/CfTime.h"
 
@@ -235,6 +239,26 @@ double missionStartTime(const FlowField& field, const RunSettings& s) {
   return field.times()[index];
 }
 
+namespace {
+
+// waypoints.csv and mission.plan (with `prefix`) of a path.
+void writeWaypointFiles(const fs::path& folder, const std::string& prefix,
+                        const std::vector<PathPoint>& path, const FlowField& field,
+                        const RunSettings& settings, const RunExportOptions& options) {
+  const double depth = settings.data.surface ? 0.0 : settings.data.depthMetres;
+  const std::vector<Waypoint> waypoints = waypointsAlongPath(path, options.waypointSpacingMetres);
+  writeWaypointsCsv(folder / (prefix + "waypoints.csv"), waypoints,
+                    missionStartTime(field, settings));
+  VehiclePlanOptions plan;
+  plan.cruiseSpeedMps = settings.vehicle.vmax;
+  plan.acceptanceRadiusMetres = options.waypointSpacingMetres / 2;
+  plan.goalRadiusMetres = resolveMission(field, settings.mission).goalRadius;
+  plan.depthMetres = depth;
+  writeMissionPlan(folder / (prefix + "mission.plan"), waypoints, plan);
+}
+
+}  // namespace
+
 void writePathExports(const fs::path& folder, const RolloutResult& rollout, const FlowField& field,
                       const RunSettings& settings, const RunExportOptions& options) {
   const double start = missionStartTime(field, settings);
@@ -250,15 +274,109 @@ void writePathExports(const fs::path& folder, const RolloutResult& rollout, cons
   writePathKml(folder / "greedy_path.kml", rollout.path, settings.mission, start, name);
   const double depth = settings.data.surface ? 0.0 : settings.data.depthMetres;
   writePathGpx(folder / "greedy_path.gpx", rollout.path, settings.mission, start, depth, name);
-  const std::vector<Waypoint> waypoints =
-      waypointsAlongPath(rollout.path, options.waypointSpacingMetres);
-  writeWaypointsCsv(folder / "waypoints.csv", waypoints, start);
-  VehiclePlanOptions plan;
-  plan.cruiseSpeedMps = settings.vehicle.vmax;
-  plan.acceptanceRadiusMetres = options.waypointSpacingMetres / 2;
-  plan.goalRadiusMetres = resolveMission(field, settings.mission).goalRadius;
-  plan.depthMetres = depth;
-  writeMissionPlan(folder / "mission.plan", waypoints, plan);
+  writeWaypointFiles(folder, "", rollout.path, field, settings, options);
+}
+
+std::vector<PathPoint> pathOfPlan(const std::vector<PlanPoint>& plan, double vmax) {
+  std::vector<PathPoint> line;
+  for (size_t k = 0; k < plan.size(); ++k) {
+    PathPoint q;
+    q.step = static_cast<int>(k);
+    q.elapsed = plan[k].time;
+    q.x = plan[k].x;
+    q.y = plan[k].y;
+    q.position = {plan[k].lon, plan[k].lat};
+    q.heading = plan[k].heading;
+    q.speedThroughWater = vmax;
+    line.push_back(q);
+  }
+  return line;
+}
+
+nlohmann::json optimalPathProperties(double travelTime, const RunSettings& settings) {
+  return {{"kind", "time-optimal"},
+          {"optimal_travel_time_s", travelTime},
+          {"optimal_steps", optimalSteps(travelTime, settings.vehicle.dt)},
+          {"dt_s", settings.vehicle.dt},
+          {"vmax_mps", settings.vehicle.vmax}};
+}
+
+void writePlanCsv(const fs::path& file, const std::vector<PlanPoint>& plan) {
+  std::string s = "index,time_s,lon,lat,x_m,y_m,heading_deg\n";
+  char line[200];
+  for (size_t k = 0; k < plan.size(); ++k) {
+    const PlanPoint& p = plan[k];
+    std::snprintf(line, sizeof line, "%zu,%.1f,%.6f,%.6f,%.2f,%.2f,%.2f\n", k, p.time, p.lon, p.lat,
+                  p.x, p.y, compassBearingDeg(p.heading));
+    s += line;
+  }
+  writeTextFile(file, s);
+}
+
+void writeOptimalPathExports(const fs::path& folder, const std::vector<PlanPoint>& plan,
+                             double travelTime, const FlowField& field, const RunSettings& settings,
+                             const RunExportOptions& options) {
+  const double start = missionStartTime(field, settings);
+  const int steps = optimalSteps(travelTime, settings.vehicle.dt);
+  writePlanCsv(folder / "optimal_path.csv", plan);
+  const std::vector<PathPoint> line = pathOfPlan(plan, settings.vehicle.vmax);
+  writePathGeoJson(folder / "optimal_path.geojson", line, settings.mission,
+                   optimalPathProperties(travelTime, settings), "");
+  const std::string name =
+      "oceanrl time-optimal path: " + std::to_string(steps) + " steps of the vehicle";
+  writePathKml(folder / "optimal_path.kml", line, settings.mission, start, name);
+  const double depth = settings.data.surface ? 0.0 : settings.data.depthMetres;
+  writePathGpx(folder / "optimal_path.gpx", line, settings.mission, start, depth, name);
+  // A plan point's heading is steered on the leg from it; a path point's into it.
+  std::vector<PathPoint> steered = line;
+  for (size_t k = 1; k < steered.size(); ++k) steered[k].heading = line[k - 1].heading;
+  writeWaypointFiles(folder, "optimal_", steered, field, settings, options);
+}
+
+std::vector<std::string> pathExportFiles(bool greedy, bool optimal) {
+  std::vector<std::string> names;
+  if (greedy)
+    names = {"greedy_path.csv", "greedy_path.geojson", "greedy_path.kml",
+             "greedy_path.gpx", "waypoints.csv",       "mission.plan"};
+  if (optimal)
+    for (const char* n : {"optimal_path.csv", "optimal_path.geojson", "optimal_path.kml",
+                          "optimal_path.gpx", "optimal_waypoints.csv", "optimal_mission.plan"})
+      names.push_back(n);
+  return names;
+}
+
+std::vector<std::string> writeFilesInto(const fs::path& folder,
+                                        const std::function<void(const fs::path&)>& write) {
+  const fs::path staging = folder / (".oceanrl-export-" + std::to_string(::getpid()));
+  std::error_code ec;
+  fs::remove_all(staging, ec);
+  if (!fs::create_directory(staging, ec))
+    throw SettingsError("cannot write into " + displayPath(folder) + ": " +
+                        (ec ? ec.message() : writeFailureReason(folder)));
+  std::vector<std::string> names;
+  try {
+    const DisplayAlias alias(staging, folder);
+    write(staging);
+    for (const auto& entry : fs::directory_iterator(staging))
+      if (entry.path().filename().string().front() != '.')
+        names.push_back(entry.path().filename().string());
+    std::sort(names.begin(), names.end());
+    for (const std::string& n : names) {
+      fs::rename(staging / n, folder / n, ec);
+      if (ec) throw SettingsError("cannot write " + displayPath(folder / n) + ": " + ec.message());
+    }
+  } catch (...) {
+    fs::remove_all(staging, ec);
+    throw;
+  }
+  fs::remove_all(staging, ec);
+  return names;
+}
+
+MissionLeg missionLeg(const FlowField& field, const MissionSettings& mission) {
+  const Vec2 a = field.projection().toXY(mission.start);
+  const Vec2 b = field.projection().toXY(mission.goal);
+  return {std::hypot(b.x - a.x, b.y - a.y), compassBearingDeg(std::atan2(b.y - a.y, b.x - a.x))};
 }
 
 }  // namespace oceanrl

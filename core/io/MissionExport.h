@@ -2,10 +2,12 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "plan/OptimalPlanner.h"
 #include "rl/Episode.h"
 #include "sim/Environment.h"
 
@@ -88,5 +90,45 @@ double missionStartTime(const FlowField& field, const RunSettings& settings);
 void writePathExports(const std::filesystem::path& folder, const RolloutResult& rollout,
                       const FlowField& field, const RunSettings& settings,
                       const RunExportOptions& options);
+
+// The time-optimal planner's path as path points for the writers above: step = index,
+// elapsed = the plan's time, speed = vmax and heading = the plan's (steered on the leg from
+// each point, as `oceanrl optimal` writes it).
+std::vector<PathPoint> pathOfPlan(const std::vector<PlanPoint>& plan, double vmax);
+
+// The properties of the time-optimal path's GeoJSON line: kind, optimal_travel_time_s,
+// optimal_steps, dt_s, vmax_mps.
+nlohmann::json optimalPathProperties(double travelTime, const RunSettings& settings);
+
+// index,time_s,lon,lat,x_m,y_m,heading_deg: optimal_path.csv of `oceanrl optimal`.
+void writePlanCsv(const std::filesystem::path& file, const std::vector<PlanPoint>& plan);
+
+// The time-optimal path of `settings`' mission as the greedy path's formats: optimal_path.csv,
+// optimal_path.geojson (as `oceanrl optimal` writes them), optimal_path.kml, optimal_path.gpx,
+// optimal_waypoints.csv and optimal_mission.plan (QGroundControl, of those waypoints).
+void writeOptimalPathExports(const std::filesystem::path& folder,
+                             const std::vector<PlanPoint>& plan, double travelTime,
+                             const FlowField& field, const RunSettings& settings,
+                             const RunExportOptions& options);
+
+// The names writePathExports (greedy) and writeOptimalPathExports (optimal) write.
+std::vector<std::string> pathExportFiles(bool greedy, bool optimal);
+
+// Writes files into an existing folder all together: `write` writes them into a hidden
+// staging folder inside `folder` (messages name them as in `folder`), then each is renamed
+// into `folder`, replacing a file of the same name. A failure of `write` (a read-only
+// folder, a full disk) removes the staging folder and leaves `folder` as it was. Returns the
+// names of the files moved in; throws SettingsError naming the file or the folder.
+std::vector<std::string> writeFilesInto(
+    const std::filesystem::path& folder,
+    const std::function<void(const std::filesystem::path& staging)>& write);
+
+// Start to goal in the field's local plane: straight-line distance (as resolveMission) and
+// the initial compass bearing (0 north, 90 east). Also for points on land.
+struct MissionLeg {
+  double distanceMetres = 0.0;
+  double bearingDeg = 0.0;
+};
+MissionLeg missionLeg(const FlowField& field, const MissionSettings& mission);
 
 }  // namespace oceanrl
