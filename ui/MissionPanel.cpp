@@ -4,6 +4,7 @@
 #include <QDateTime>
 #include <QHeaderView>
 #include <QLabel>
+#include <QResizeEvent>
 #include <QTableWidget>
 #include <QTimeZone>
 #include <QVBoxLayout>
@@ -54,12 +55,24 @@ MissionPanel::MissionPanel(QWidget* parent)
       tr("One row per waypoint of waypoints.csv (every 1 km along the greedy "
          "path): arrival time after the start and as a UTC clock time from "
          "the model time the mission starts at"));
-  auto* layout = new QVBoxLayout(this);
-  layout->addWidget(readout_);
-  layout->addWidget(optimal_);
-  layout->addWidget(greedy_);
-  layout->addWidget(table_, 1);
+  // Beside the table in a wide dock (below the map), above it in a narrow one.
+  auto* info = new QWidget;
+  auto* column = new QVBoxLayout(info);
+  column->setContentsMargins(0, 0, 0, 0);
+  for (QLabel* l : {readout_, optimal_, greedy_}) column->addWidget(l);
+  info->setMinimumWidth(fontMetrics().averageCharWidth() * 44);
+  info->setMaximumWidth(fontMetrics().averageCharWidth() * 60);
+  info->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Maximum);
+  layout_ = new QBoxLayout(QBoxLayout::TopToBottom, this);
+  layout_->addWidget(info, 0, Qt::AlignTop);
+  layout_->addWidget(table_, 1);
   clearGreedy(tr("No path yet"));
+}
+
+void MissionPanel::resizeEvent(QResizeEvent* event) {
+  layout_->setDirection(event->size().width() >= 760 ? QBoxLayout::LeftToRight
+                                                     : QBoxLayout::TopToBottom);
+  QWidget::resizeEvent(event);
 }
 
 void MissionPanel::showMission(const MissionSettings& m, const MissionLeg* leg) {

@@ -6,6 +6,7 @@
 
 #include "io/MissionExport.h"
 
+class QBoxLayout;
 class QLabel;
 class QTableWidget;
 
@@ -44,7 +45,11 @@ class MissionPanel : public QWidget {
   // A Unix time as a UTC clock time, "2022-01-01 05:25".
   static QString utcClock(double unixSeconds);
 
+ protected:
+  void resizeEvent(QResizeEvent* event) override;
+
  private:
+  QBoxLayout* layout_;
   QLabel* readout_;
   QLabel* optimal_;
   QLabel* greedy_;

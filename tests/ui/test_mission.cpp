@@ -13,6 +13,7 @@
 #include <QDir>
 #include <QDockWidget>
 #include <QFile>
+#include <QHeaderView>
 #include <QLabel>
 #include <QMenu>
 #include <QMessageBox>
@@ -301,6 +302,29 @@ TEST_F(MissionTest, ExportIntoAReadOnlyFolderShowsAnErrorAndWritesNothing) {
   EXPECT_TRUE(error.contains("Read-only") || error.contains("ermission")) << error.toStdString();
   EXPECT_EQ(left, QStringList({"waypoints.csv"}));  // no staging folder, nothing half written
   EXPECT_EQ(content, "old\n");
+}
+
+TEST_F(MissionTest, EtaColumnsAreNotClippedAt1024x700) {
+  window->resize(1024, 700);
+  window->show();
+  auto* dock = window->findChild<QDockWidget*>("missionDock");
+  ASSERT_TRUE(dock);
+  dock->show();
+  dock->raise();
+  train();
+  QTest::qWait(50);
+  const QTableWidget* table = missions->panel()->etaTable();
+  ASSERT_GT(table->rowCount(), 0);
+  ASSERT_TRUE(table->isVisible());
+  // Every column is as wide as its header and its widest cell, and all of them fit.
+  for (int c = 0; c < table->columnCount(); ++c) {
+    int widest = 0;
+    for (int r = 0; r < table->rowCount(); ++r)
+      widest = std::max(widest, table->fontMetrics().horizontalAdvance(table->item(r, c)->text()));
+    EXPECT_GT(table->columnWidth(c), widest) << c;
+    EXPECT_GE(table->columnWidth(c), table->horizontalHeader()->sectionSizeHint(c)) << c;
+  }
+  EXPECT_LE(table->horizontalHeader()->length(), table->viewport()->width());
 }
 
 }  // namespace
