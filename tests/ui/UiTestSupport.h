@@ -3,6 +3,7 @@
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
+#include <QSettings>
 #include <QTest>
 #include <functional>
 #include <memory>
@@ -31,6 +32,18 @@ inline bool waitFor(const std::function<bool()>& done, int timeoutMs = 20000) {
     QTest::qWait(5);
   }
   return true;
+}
+
+// A window (MainWindow) as on a first start: no saved settings, errors to the status bar
+// only, 1400x900, settings loaded (the bundled field on the best preset).
+template <class Window>
+std::unique_ptr<Window> firstStartWindow() {
+  QSettings().clear();
+  auto window = std::make_unique<Window>();
+  window->setQuietErrors(true);
+  window->resize(1400, 900);
+  window->loadSettings();
+  return window;
 }
 
 }  // namespace oceanrl::ui::test

@@ -98,11 +98,7 @@ class BoxAnswers : public QObject {
 class MissionTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    QSettings().clear();
-    window = std::make_unique<MainWindow>();
-    window->setQuietErrors(true);
-    window->resize(1400, 900);
-    window->loadSettings();
+    window = test::firstStartWindow<MainWindow>();
     ASSERT_TRUE(window->field()) << window->lastError().toStdString();
     missions = window->missions();
   }
