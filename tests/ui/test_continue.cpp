@@ -230,7 +230,7 @@ TEST_F(ContinueTest, DocksCloseAndComeBackFromTheViewMenu) {
   window->show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(window.get()));
   const auto docks = window->findChildren<QDockWidget*>();
-  ASSERT_EQ(docks.size(), 3);
+  ASSERT_EQ(docks.size(), 4);
   for (QDockWidget* d : docks) {
     EXPECT_TRUE(d->features() & QDockWidget::DockWidgetClosable) << d->objectName().toStdString();
     ASSERT_TRUE(window->viewMenu()->actions().contains(d->toggleViewAction()));
