@@ -4,6 +4,9 @@
 #include <QComboBox>
 #include <QLabel>
 #include <QSlider>
+#include <QSpinBox>
+#include <QTimer>
+#include <QToolButton>
 
 #include "FieldSession.h"
 
@@ -25,12 +28,78 @@ DataToolBar::DataToolBar(QWidget* parent) : QToolBar(tr("Data"), parent) {
   time_ = new QSlider(Qt::Horizontal);
   time_->setMinimumWidth(260);
   time_->setToolTip(tr("Model hour shown and used as the start hour of training"));
+  play_ = new QToolButton;
+  play_->setCheckable(true);
+  play_->setToolTip(tr("Play the model hours (stops when you pick an hour)"));
+  addWidget(play_);
   addWidget(time_);
   timeLabel_ = new QLabel;
   timeLabel_->setMinimumWidth(230);
   addWidget(timeLabel_);
   connect(time_, &QSlider::valueChanged, this, &DataToolBar::timeChosen);
+  playTimer_ = new QTimer(this);
+  playTimer_->setInterval(500);
+  connect(playTimer_, &QTimer::timeout, this, &DataToolBar::stepHour);
+  connect(play_, &QToolButton::toggled, this, [this](bool on) {
+    play_->setText(on ? tr("\u23F8 Pause") : tr("\u25B6 Play"));
+    if (on == playTimer_->isActive()) return;
+    on ? playTimer_->start() : playTimer_->stop();
+    emit playingChanged(on);
+  });
+  play_->setText(tr("\u25B6 Play"));
+  // The user's touch of the hour selector stops the play control.
+  connect(time_, &QSlider::sliderPressed, this, [this] { setPlaying(false); });
+  connect(time_, &QSlider::actionTriggered, this, [this] { setPlaying(false); });
+  replay_ = new QToolButton;
+  replay_->setText(tr("Replay"));
+  replay_->setToolTip(
+      tr("Drive the greedy path again; in a time-varying run the hour follows the vehicle's "
+         "clock"));
+  replay_->setEnabled(false);
+  addWidget(replay_);
+  connect(replay_, &QToolButton::clicked, this, &DataToolBar::replayRequested);
   addSeparator();
+  addWidget(new QLabel(tr(" Pace ")));
+  pace_ = new QComboBox;
+  pace_->addItems({tr("Full speed"), tr("Watch")});
+  pace_->setToolTip(tr("Watch: episodes drawn one by one, the vehicle moving along its path"));
+  addWidget(pace_);
+  watchRate_ = new QSpinBox;
+  watchRate_->setRange(1, 30);
+  watchRate_->setValue(3);
+  watchRate_->setSuffix(tr(" episodes/s"));
+  watchRate_->setEnabled(false);
+  addWidget(watchRate_);
+  auto paceChanged = [this] {
+    watchRate_->setEnabled(pace_->currentIndex() == 1);
+    emit paceChosen(pace());
+  };
+  connect(pace_, qOverload<int>(&QComboBox::currentIndexChanged), this, paceChanged);
+  connect(watchRate_, qOverload<int>(&QSpinBox::valueChanged), this, paceChanged);
+  addSeparator();
+}
+
+bool DataToolBar::isPlaying() const { return playTimer_->isActive(); }
+
+void DataToolBar::setPlaying(bool on) { play_->setChecked(on && time_->isEnabled()); }
+
+void DataToolBar::setPlayIntervalMs(int ms) { playTimer_->setInterval(ms); }
+
+void DataToolBar::stepHour() {
+  time_->setValue(time_->value() >= time_->maximum() ? time_->minimum() : time_->value() + 1);
+}
+
+int DataToolBar::pace() const { return pace_->currentIndex() == 1 ? watchRate_->value() : 0; }
+
+void DataToolBar::setPace(int episodesPerSecond) {
+  if (episodesPerSecond > 0) watchRate_->setValue(episodesPerSecond);
+  pace_->setCurrentIndex(episodesPerSecond > 0 ? 1 : 0);
+}
+
+void DataToolBar::showHour(const FieldSession& session, int t) {
+  const QSignalBlocker block(time_);
+  time_->setValue(t);
+  timeLabel_->setText(session.timeText(t));
 }
 
 void DataToolBar::showSession(const FieldSession& session) {
@@ -55,10 +124,15 @@ void DataToolBar::showSession(const FieldSession& session) {
     time_->setValue(session.timeIndex());
   }
   time_->setEnabled(nt > 1);
+  play_->setEnabled(nt > 1);
+  if (nt <= 1) setPlaying(false);
   showTime(session);
 }
 
-void DataToolBar::setTimeIndex(int index) { time_->setValue(index); }
+void DataToolBar::setTimeIndex(int index) {
+  setPlaying(false);
+  time_->setValue(index);
+}
 
 void DataToolBar::showTime(const FieldSession& session) {
   timeLabel_->setText(session.timeText(session.timeIndex()));

@@ -197,4 +197,18 @@ QString FieldSession::timeText(int t) const {
       .arg(field_->nt());
 }
 
+int FieldSession::hourAt(int startHour, double elapsed, bool loop) const {
+  if (!field_ || field_->times().empty()) return 0;
+  const std::vector<double>& times = field_->times();
+  const int last = static_cast<int>(times.size()) - 1;
+  double t = times[std::clamp(startHour, 0, last)] + elapsed;
+  const double span = times.back() - times.front();
+  if (loop && span > 0.0) t = times.front() + std::fmod(t - times.front(), span);
+  const auto after = std::lower_bound(times.begin(), times.end(), t);
+  if (after == times.begin()) return 0;
+  if (after == times.end()) return last;
+  const int k = static_cast<int>(after - times.begin());
+  return t - times[k - 1] < times[k] - t ? k - 1 : k;
+}
+
 }  // namespace oceanrl::ui

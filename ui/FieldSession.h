@@ -65,6 +65,10 @@ class FieldSession : public QObject {
   // "ROMS native · surface · 120×90 nodes · 25 h", the time label of hour t.
   QString sliceText() const;
   QString timeText(int t) const;
+  // The model hour nearest the clock of a vehicle that set off at hour `startHour` and has
+  // travelled `elapsed` seconds (start time + step x dt); past the last hour the last one,
+  // or round from the first again when `loop` (data.pastLastTime = loop).
+  int hourAt(int startHour, double elapsed, bool loop) const;
 
  private:
   std::unique_ptr<OceanReader> reader_;

@@ -54,6 +54,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   refreshTimer_.setSingleShot(true);
   connect(&refreshTimer_, &QTimer::timeout, this, &MainWindow::refresh);
   buildActions();
+  view_->attachDataBar(data_, session_);  // pace, play and Replay
   buildLayout();
   wireTraining();
   connect(map_, &MapView::startPicked, this, [this](LonLat p) { setStart(p); });

@@ -7,10 +7,13 @@
 #include <QPushButton>
 #include <tuple>
 
+#include "DataToolBar.h"
+#include "FieldSession.h"
 #include "MapView.h"
 #include "PlotExport.h"
 #include "TrainingPanel.h"
 #include "TrainingPlots.h"
+#include "map/AgentMarker.h"
 
 namespace oceanrl::ui {
 
@@ -21,7 +24,8 @@ RunView::RunView(TrainingController* training, BaselinePlanner* planner, Trainin
       planner_(planner),
       panel_(panel),
       plots_(plots),
-      map_(map) {
+      map_(map),
+      agent_(new AgentMarker(map)) {
   connect(planner_, &BaselinePlanner::planned, this, [this](const OptimalBaseline& b) {
     map_->setOptimalPath(b.path);
     plots_->setOptimalSteps(b.steps);
@@ -37,11 +41,16 @@ RunView::RunView(TrainingController* training, BaselinePlanner* planner, Trainin
       for (QPushButton* b : {panel_->stopButton(), panel_->pauseButton(), panel_->resumeButton()})
         b->setEnabled(false);
     map_->setMarkersEditable(s == State::Idle);
+    if (bar_) bar_->replayButton()->setEnabled(s == State::Idle && training_->greedy());
+    if (replaying_) return;
+    if (s == State::Paused) agent_->pause();  // Pause stops the vehicle where it is
+    if (s == State::Running) agent_->resume();
+    if (s == State::Idle) agent_->stop();
   });
   connect(training_, &TrainingController::snapshot, this, [this](const TrainingSnapshot& s) {
     plots_->append(s.newEpisodes);
     map_->addEndPoints(s.newEpisodes);
-    if (!s.latestPath.empty()) map_->setCurrentPath(s.latestPath);
+    showWatchedPath(s);
     const State state = training_->state();  // "time left" only while the run is running
     if (state != State::Stopping)
       panel_->setProgress(s.episodesDone, s.episodesTotal, s.episodesPerSecond, s.stepsPerSecond);
@@ -57,6 +66,9 @@ RunView::RunView(TrainingController* training, BaselinePlanner* planner, Trainin
     emit greedyShown();
     emit changed();
   });
+  connect(training_, &TrainingController::finished, this, [this](bool completed) {
+    if (!completed) plots_->endAtLastEpisode();  // not the episodes a stop left unrun
+  });
   connect(training_, &TrainingController::failed, this,
           [this](const QString& m) { emit message(tr("Training failed: %1").arg(m), true); });
   connect(training_, &TrainingController::paused, this,
@@ -66,6 +78,84 @@ RunView::RunView(TrainingController* training, BaselinePlanner* planner, Trainin
             emit message(error.isEmpty() ? tr("Saved the policy to %1").arg(path) : error,
                          !error.isEmpty());
           });
+}
+
+void RunView::showWatchedPath(const TrainingSnapshot& s) {
+  if (s.latestPath.empty()) return;
+  const int rate = training_->watchRate();
+  using State = TrainingController::State;
+  const State state = training_->state();
+  if (rate <= 0 || replaying_ || state == State::Stopping || state == State::Idle) {
+    if (!replaying_) agent_->stop();
+    map_->setCurrentPath(s.latestPath);
+    return;
+  }
+  // The episode is drawn behind the vehicle as it drives it, in most of the 1/rate the
+  // worker waits before the next one; an episode that arrives after a pause waits at its
+  // start.
+  map_->setCurrentPath({s.latestPath.front()});
+  agent_->play(s.latestPath, 850 / rate, s.latestPathEpisode);
+  if (state == State::Paused) agent_->pause();
+}
+
+void RunView::attachDataBar(DataToolBar* bar, const FieldSession* session) {
+  bar_ = bar;
+  session_ = session;
+  training_->setWatchRate(bar->pace());
+  connect(bar, &DataToolBar::paceChosen, this, [this](int rate) {
+    training_->setWatchRate(rate);
+    if (rate <= 0 && !replaying_ && agent_->visible()) {  // full speed: the whole path at once
+      map_->setCurrentPath(agent_->path());
+      agent_->stop();
+    }
+  });
+  connect(bar, &DataToolBar::replayRequested, this, [this] { replayGreedy(); });
+  connect(bar, &DataToolBar::playingChanged, this, [this](bool on) {
+    if (on && replaying_) agent_->stop();
+  });
+  connect(bar, &DataToolBar::timeChosen, this, [this] {
+    if (replaying_) agent_->stop();
+  });
+  connect(agent_, &AgentMarker::moved, this, [this](int index) {
+    if (replaying_) {
+      if (training_->greedyTimeVarying() && session_ && index < int(agent_->path().size())) {
+        const RunSettings& rs = training_->request().settings;
+        const int hour =
+            session_->hourAt(training_->greedyTimeIndex(), agent_->path()[index].elapsed,
+                             rs.data.pastLastTime == PastLastTime::Loop);
+        if (hour != map_->timeIndex()) {
+          map_->setTimeIndex(hour);
+          bar_->showHour(*session_, hour);
+        }
+      }
+    } else {
+      const std::vector<PathPoint>& p = agent_->path();
+      map_->setCurrentPath({p.begin(), p.begin() + std::min<size_t>(index + 1, p.size())});
+    }
+    emit changed();
+  });
+  connect(agent_, &AgentMarker::finished, this, [this] {
+    if (replaying_) endReplay();
+  });
+}
+
+bool RunView::replayGreedy(int msPerStep) {
+  const auto& greedy = training_->greedy();
+  if (!greedy || greedy->path.size() < 2 || training_->isRunning()) return false;
+  if (bar_) bar_->setPlaying(false);
+  agent_->stop();
+  replaying_ = true;
+  agent_->play(greedy->path, msPerStep * int(greedy->path.size() - 1));
+  return true;
+}
+
+void RunView::endReplay() {
+  replaying_ = false;
+  if (!session_ || !bar_) return;
+  // Back to the hour the user chose (the one every result is labelled with).
+  if (map_->timeIndex() != session_->timeIndex()) map_->setTimeIndex(session_->timeIndex());
+  bar_->showHour(*session_, session_->timeIndex());
+  emit changed();
 }
 
 const RunView::Layers& RunView::addLayerActions(QMenu* menu) {
@@ -105,6 +195,7 @@ QString RunView::showResults(bool connected) {
   const QString text = resultSummary(training_->greedy(), training_->greedyTimeIndex(),
                                      planner_->latest(), planner_->pending(), connected);
   panel_->setResultText(text);
+  if (bar_) bar_->replayButton()->setEnabled(training_->greedy() && !training_->isRunning());
   return text;
 }
 
@@ -128,6 +219,7 @@ void RunView::prepare(const TrainingRequest& request) {
 }
 
 void RunView::clear() {
+  agent_->stop();
   plots_->clear();
   map_->clearTrainingResults();
   panel_->setProgress(0, panel_->settings().learner.episodes, 0, 0);

@@ -14,6 +14,9 @@ class QWidget;
 
 namespace oceanrl::ui {
 
+class AgentMarker;
+class DataToolBar;
+class FieldSession;
 class MapView;
 class TrainingPanel;
 class TrainingPlots;
@@ -22,7 +25,10 @@ class TrainingPlots;
 // (no "time left" unless running), the learning curves, and the map's episode ends, latest
 // path, overlays and greedy path; the BaselinePlanner's time-optimal path on the map and the
 // steps plot; the result lines of the panel; the map's layer toggles (View menu) and the
-// exports of the views (File > Export …).
+// exports of the views (File > Export …). In the Watch pace the vehicle (AgentMarker) drives
+// each episode's path as it arrives, the path drawn behind it; Replay drives the greedy path
+// again, and in a time-varying run the map and the toolbar show the hour of the vehicle's
+// clock meanwhile (the session's hour, and with it every result's hour, stays).
 // Threading: GUI thread only.
 class RunView : public QObject {
   Q_OBJECT
@@ -53,6 +59,14 @@ class RunView : public QObject {
   // Forgets the run's results in the views.
   void clear();
 
+  // The toolbar's pace, play and Replay controls, and the session whose hours they show.
+  void attachDataBar(DataToolBar* bar, const FieldSession* session);
+  // Drives the greedy path shown again, `msPerStep` per decision step (the hour follows the
+  // vehicle's clock in a time-varying run); false when there is none.
+  bool replayGreedy(int msPerStep = 60);
+  bool replaying() const { return replaying_; }
+  AgentMarker* agent() const { return agent_; }
+
   // The File menu's exports (map, steps plot, return plot as PNG/SVG/PDF; the curve as CSV).
   // `bestSteps` gives the optimal step count for the CSV's gap column (-1: unknown).
   void addExportActions(QMenu* menu, QWidget* dialogParent, std::function<int()> bestSteps);
@@ -74,6 +88,12 @@ class RunView : public QObject {
   TrainingPlots* plots_;
   MapView* map_;
   Layers layers_;
+  void showWatchedPath(const TrainingSnapshot& s);
+  void endReplay();
+  AgentMarker* agent_;
+  DataToolBar* bar_ = nullptr;
+  const FieldSession* session_ = nullptr;
+  bool replaying_ = false;
 };
 
 }  // namespace oceanrl::ui

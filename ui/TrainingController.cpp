@@ -3,6 +3,7 @@
 
 #include <QCoreApplication>
 #include <QThread>
+#include <algorithm>
 #include <exception>
 
 #include "io/PolicyFile.h"
@@ -31,6 +32,7 @@ bool TrainingController::start(TrainingRequest request) {
   auto* worker = new TrainingWorker(request_.field, request_.settings, request_.initialWeights);
   worker->setEpisodeOffset(request_.episodeOffset);
   worker->setOverlaysWanted(overlaysWanted_);
+  worker->setWatchRate(watchRate_);
   control_ = worker->control();
   worker->moveToThread(thread);
   connect(thread, &QThread::started, worker, &TrainingWorker::run);
@@ -46,6 +48,7 @@ bool TrainingController::start(TrainingRequest request) {
   connect(worker, &TrainingWorker::overlay, this, &TrainingController::overlay);
   connect(worker, &TrainingWorker::greedyPath, this, [this](const RolloutResult& r) {
     setGreedy(r, request_.settings.data.timeIndex);
+    greedyTimeVarying_ = request_.settings.data.timeVarying;
     emit greedyReady();
   });
   connect(worker, &TrainingWorker::failed, this, &TrainingController::failed);
@@ -101,6 +104,11 @@ void TrainingController::shutdown() {
 void TrainingController::setOverlaysWanted(bool on) {
   overlaysWanted_ = on;
   if (control_) control_->overlaysWanted.store(on);
+}
+
+void TrainingController::setWatchRate(int episodesPerSecond) {
+  watchRate_ = std::clamp(episodesPerSecond, 0, TrainingWorker::kMaxWatchRate);
+  if (control_) control_->watchRate.store(watchRate_);
 }
 
 void TrainingController::clearResults() {

@@ -49,6 +49,10 @@ class TrainingController : public QObject {
   State state() const { return state_; }
   bool isRunning() const { return state_ != State::Idle; }
   void setOverlaysWanted(bool on);
+  // Watch pace: episodes per second, each one's path shown (TrainingWorker::setWatchRate);
+  // 0 = full speed. Kept for the next runs; switches the run on at once.
+  void setWatchRate(int episodesPerSecond);
+  int watchRate() const { return watchRate_; }
 
   // Writes the learned policy: the last run's Trainer here, or the running one's on the
   // worker thread (policySaved() reports it). False with *error when there is nothing to save
@@ -70,7 +74,11 @@ class TrainingController : public QObject {
   void setGreedy(const RolloutResult& r, int timeIndex) {
     greedy_ = r;
     greedyTimeIndex_ = timeIndex;
+    greedyTimeVarying_ = false;
   }
+  // Whether the greedy rollout met the currents of the hours its clock passed through
+  // (the run's data.timeVarying).
+  bool greedyTimeVarying() const { return greedyTimeVarying_; }
   // Forgets history and greedy rollout (not the Trainer); refused while running.
   void clearResults();
   int snapshotsReceived() const { return snapshots_; }
@@ -99,6 +107,8 @@ class TrainingController : public QObject {
   std::shared_ptr<const Trainer> trainer_;
   int snapshots_ = 0;
   bool overlaysWanted_ = false;
+  int watchRate_ = 0;
+  bool greedyTimeVarying_ = false;
 };
 
 }  // namespace oceanrl::ui

@@ -172,6 +172,12 @@ void TrainingPlots::setExpectedEpisodes(int n) {
   return_.setExpectedEpisodes(n);
 }
 
+void TrainingPlots::endAtLastEpisode() {
+  steps_.endAtLastEpisode();
+  return_.endAtLastEpisode();
+  replot();
+}
+
 void TrainingPlots::append(const std::vector<EpisodeStats>& episodes) {
   for (const EpisodeStats& e : episodes) {
     steps_.append(e.episode, e.steps);

@@ -41,6 +41,8 @@ class LearningCurve {
   // trend over long runs), and at most ~2000 drawn points of it (the per-episode line keeps
   // every point). Call before appending.
   void setExpectedEpisodes(int n);
+  // The x axis ends at the last episode drawn, no longer at the episodes expected (a stop).
+  void endAtLastEpisode() { expected_ = 0; }
   void updateRanges();  // fit the axes to the data (unless the user zoomed)
   // A dashed horizontal reference line at `value` named `label` in the legend (kept by
   // clear()); the fitted y range includes it. clearReference() removes it.
@@ -81,6 +83,8 @@ class TrainingPlots : public QWidget {
 
   void clear();
   void setExpectedEpisodes(int n);
+  // After a stop: the x axes end at the last episode run (LearningCurve::endAtLastEpisode).
+  void endAtLastEpisode();
   void append(const std::vector<EpisodeStats>& episodes);
   // Fits the ranges now and redraws at most every kMinRedrawMs: a call sooner after the last
   // redraw is drawn once when the interval is over (the curves move little in 100 ms, and

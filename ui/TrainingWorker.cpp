@@ -58,6 +58,20 @@ void TrainingWorker::savePolicyIfAsked() {
   emit policySaved(path, error);
 }
 
+void TrainingWorker::waitForPace(Clock::time_point from) {
+  TrainingControl& control = *control_;
+  for (;;) {
+    const int rate = std::min(control.watchRate.load(), kMaxWatchRate);
+    if (rate <= 0 || control.stop.load() || control.paused.load()) return;
+    const Clock::time_point until = from + std::chrono::microseconds(1000000 / rate);
+    const Clock::time_point now = Clock::now();
+    if (now >= until) return;
+    std::this_thread::sleep_for(
+        std::min<Clock::duration>(until - now, std::chrono::milliseconds(5)));
+    savePolicyIfAsked();
+  }
+}
+
 PolicyOverlay TrainingWorker::sampleOverlay(const Trainer& trainer, int maxCells,
                                             int arrowsAcross) {
   const Environment& env = trainer.environment();
@@ -173,7 +187,9 @@ void TrainingWorker::run() {
       continue;
     }
     if (control.saveWanted.load(std::memory_order_relaxed)) savePolicyIfAsked();
-    const bool record = recordNext && pathsWanted_.load(std::memory_order_relaxed);
+    const bool watch = control.watchRate.load(std::memory_order_relaxed) > 0;
+    const bool record = watch || (recordNext && pathsWanted_.load(std::memory_order_relaxed));
+    const Clock::time_point episodeStart = watch ? Clock::now() : Clock::time_point();
     const EpisodeStats stats = trainer->runEpisode(record ? &path : nullptr);
     if (record) {
       pathEpisode = stats.episode;
@@ -182,7 +198,11 @@ void TrainingWorker::run() {
     }
     buffer.push_back(stats);
     const Clock::time_point now = Clock::now();
-    if (secondsBetween(lastEmit, now) * 1000.0 >= intervalMs_.load(std::memory_order_relaxed)) {
+    if (watch) {  // every episode alone with its path, then the rest of its 1/rate
+      emitSnapshot(now, true);
+      waitForPace(episodeStart);
+    } else if (secondsBetween(lastEmit, now) * 1000.0 >=
+               intervalMs_.load(std::memory_order_relaxed)) {
       if (!pathFresh && pathsWanted_.load(std::memory_order_relaxed)) {
         recordNext = true;  // send the freshest path: record one more episode, then emit
       } else {

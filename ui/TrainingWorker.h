@@ -5,6 +5,7 @@
 #include <QObject>
 #include <QString>
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <mutex>
@@ -54,6 +55,9 @@ struct TrainingControl {
   std::atomic<bool> overlaysWanted{false};
   std::atomic<int> inFlight{0};  // snapshots sent and not yet acknowledged
   std::atomic<bool> saveWanted{false};
+  // Watch pace: episodes per second, each one's path sent alone, the worker sleeping
+  // between episodes; 0 = full speed.
+  std::atomic<int> watchRate{0};
   std::mutex saveMutex;
   QString savePath;  // guarded by saveMutex
   void requestPolicySave(const QString& path) {
@@ -84,6 +88,7 @@ struct TrainingControl {
 // it again), then sends finished().
 class TrainingWorker : public QObject {
   Q_OBJECT
+  using Clock = std::chrono::steady_clock;
 
  public:
   // `initialWeights` (empty = a fresh learner) seed the Trainer's learner, as
@@ -102,6 +107,9 @@ class TrainingWorker : public QObject {
   // Added to the 1-based episode numbers of the snapshots: a run that continues training
   // from a policy of N episodes numbers its episodes N + 1, N + 2, ...
   void setEpisodeOffset(int offset) { episodeOffset_ = offset; }
+  // Watch pace (episodes per second, at most kMaxWatchRate) or full speed (0), any time.
+  void setWatchRate(int episodesPerSecond) { control_->watchRate.store(episodesPerSecond); }
+  static constexpr int kMaxWatchRate = 30;
 
   void requestPause() { control_->paused.store(true); }
   void requestResume() { control_->paused.store(false); }
@@ -143,6 +151,8 @@ class TrainingWorker : public QObject {
   std::vector<double> initialWeights_;
   std::unique_ptr<Trainer> trainer_;
   void savePolicyIfAsked();
+  // In Watch pace: sleeps until 1/rate after `from`, or until a stop, pause or full speed.
+  void waitForPace(Clock::time_point from);
   std::shared_ptr<TrainingControl> control_ = std::make_shared<TrainingControl>();
   int episodeOffset_ = 0;
   std::atomic<int> intervalMs_{33};
