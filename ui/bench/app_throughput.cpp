@@ -2,13 +2,20 @@
 // Training speed inside the app against headless training on the same settings, the rate of
 // snapshots and redraws, and the longest stall of the GUI event loop while training.
 //
-//   oceanrl_app_throughput [--episodes N] [--max-steps N] [--rounds N]
+//   oceanrl_app_throughput [--episodes N] [--max-steps N] [--rounds N] [--app-only 1]
+//                          [--probe-ms N]
+//
+// --app-only 1 leaves out the headless and worker-alone runs (to profile the app alone).
+// The GUI thread's CPU includes the stall probe's own ticks (every --probe-ms, default 5; 0 =
+// no probe and no gap figure); the same probe on the idle window is measured first and
+// printed beside it.
 //
 // Runs offscreen unless QT_QPA_PLATFORM is set. Prints one line per figure.
 #include <time.h>
 
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QEventLoop>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QTest>
@@ -18,6 +25,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <string>
 
 #include "MainWindow.h"
@@ -34,8 +42,23 @@ static double threadCpuSeconds() {
   return ts.tv_sec + ts.tv_nsec * 1e-9;
 }
 
+// Runs the event loop as the app does (blocking in poll while nothing happens) until `done`
+// or `ms` have passed. (processEvents(WaitForMoreEvents, ms) never blocks: it spins.)
+static void runLoopFor(int ms, const std::function<bool()>& done = {}) {
+  QEventLoop loop;
+  QTimer check;
+  QObject::connect(&check, &QTimer::timeout, &loop, [&] {
+    if (done && done()) loop.quit();
+  });
+  check.start(20);
+  QTimer::singleShot(ms, &loop, &QEventLoop::quit);
+  if (!done || !done()) loop.exec();
+}
+
 int main(int argc, char** argv) {
   int episodes = 20000, maxSteps = 3000, rounds = 3;
+  bool appOnly = false;
+  int probeMs = 5;
   for (int k = 1; k + 1 < argc; k += 2) {
     if (!std::strcmp(argv[k], "--episodes"))
       episodes = std::atoi(argv[k + 1]);
@@ -43,8 +66,15 @@ int main(int argc, char** argv) {
       maxSteps = std::atoi(argv[k + 1]);
     else if (!std::strcmp(argv[k], "--rounds"))
       rounds = std::max(1, std::atoi(argv[k + 1]));
+    else if (!std::strcmp(argv[k], "--probe-ms"))
+      probeMs = std::max(0, std::atoi(argv[k + 1]));
+    else if (!std::strcmp(argv[k], "--app-only"))
+      appOnly = std::atoi(argv[k + 1]) != 0;
     else {
-      std::fprintf(stderr, "usage: %s [--episodes N] [--max-steps N] [--rounds N]\n", argv[0]);
+      std::fprintf(
+          stderr,
+          "usage: %s [--episodes N] [--max-steps N] [--rounds N] [--app-only 1] [--probe-ms N]\n",
+          argv[0]);
       return 2;
     }
   }
@@ -69,6 +99,26 @@ int main(int argc, char** argv) {
   RunSettings s = window.panel()->settings();
   s.mission = window.mission();
 
+  // What the stall probe alone costs the GUI thread, on the idle window.
+  auto probeTicks = [probeMs](QTimer* probe, std::function<void()> onTick) {
+    if (probeMs <= 0) return;
+    probe->setInterval(probeMs);
+    probe->setTimerType(Qt::PreciseTimer);
+    QObject::connect(probe, &QTimer::timeout, onTick);
+    probe->start();
+  };
+  double idleLoad = 0;
+  {
+    runLoopFor(1500);  // first let the window settle (first layout, the baseline plan)
+    QElapsedTimer idle;
+    QTimer probe;
+    probeTicks(&probe, [] {});
+    idle.start();
+    const double cpu0 = threadCpuSeconds();
+    runLoopFor(2000);
+    idleLoad = (threadCpuSeconds() - cpu0) / (idle.elapsed() / 1000.0);
+  }
+
   // Rounds alternate headless and app runs; the best of each is reported, which filters out
   // other processes competing for the cores.
   double bestHeadless = 0, bestApp = 0, steps = 0, headlessSteps = 0;
@@ -77,16 +127,18 @@ int main(int argc, char** argv) {
   qint64 maxGap = 0;
   bool same = true;
   for (int round = 0; round < rounds; ++round) {
-    {  // Headless: the same Trainer loop the command line runs, on this thread.
+    double roundHeadless = 0;
+    if (!appOnly) {  // Headless: the same Trainer loop the command line runs, on this thread.
       Trainer trainer(window.field(), s);
       const auto t0 = std::chrono::steady_clock::now();
       trainer.run();
       const double secs =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       headlessSteps = static_cast<double>(trainer.totalSteps());
-      bestHeadless = std::max(bestHeadless, headlessSteps / secs);
+      roundHeadless = headlessSteps / secs;
+      bestHeadless = std::max(bestHeadless, roundHeadless);
     }
-    {  // The worker thread alone, snapshots consumed but nothing drawn.
+    if (!appOnly) {  // The worker thread alone, snapshots consumed but nothing drawn.
       QThread thread;
       ui::TrainingWorker worker(window.field(), s);
       worker.moveToThread(&thread);
@@ -100,7 +152,7 @@ int main(int argc, char** argv) {
       QElapsedTimer w;
       w.start();
       thread.start();
-      while (!finished) QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents, 50);
+      runLoopFor(600000, [&] { return finished; });
       bestWorker = std::max(bestWorker, headlessSteps / (w.elapsed() / 1000.0));
       thread.quit();
       thread.wait();
@@ -119,22 +171,18 @@ int main(int argc, char** argv) {
     tick.start();
     qint64 last = 0, gap = 0;
     QTimer probe;
-    probe.setInterval(5);
-    probe.setTimerType(Qt::PreciseTimer);
-    QObject::connect(&probe, &QTimer::timeout, [&] {
+    probeTicks(&probe, [&] {
       const qint64 now = tick.nsecsElapsed();
       gap = std::max(gap, now - last);
       last = now;
     });
-    probe.start();
-    while (done.count() == 0 && wall.elapsed() < 600000)
-      QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents, 50);
+    runLoopFor(600000, [&] { return done.count() > 0; });
     const double secs = wall.elapsed() / 1000.0;
     const double guiCpu = threadCpuSeconds() - cpu0;
     probe.stop();
     steps = 0;
     for (const EpisodeStats& e : window.history()) steps += e.steps;
-    same = same && steps == headlessSteps;
+    same = same && (appOnly || steps == headlessSteps);
     if (steps / secs > bestApp) {
       bestApp = steps / secs;
       snapshotRate = (window.snapshotsReceived() - snapshots0) / secs;
@@ -142,8 +190,11 @@ int main(int argc, char** argv) {
       guiLoad = guiCpu / secs;
     }
     maxGap = std::max(maxGap, gap);
-    std::printf("round %d: headless %.0f steps/s, app %.0f steps/s, max gap %.1f ms\n", round + 1,
-                bestHeadless, steps / secs, gap / 1e6);
+    std::printf(
+        "round %d: headless %.0f steps/s, app %.0f steps/s (%.1f %% of this round's headless), "
+        "GUI thread %.1f %% of a core, %.1f redraws/s, max gap %.1f ms\n",
+        round + 1, roundHeadless, steps / secs, 100.0 * steps / secs / roundHeadless,
+        100.0 * guiCpu / secs, (window.refreshes() - refreshes0) / secs, gap / 1e6);
   }
   std::printf("settings:            %d episodes, step limit %d, bundled SCB field, %d rounds\n",
               episodes, maxSteps, rounds);
@@ -155,7 +206,10 @@ int main(int argc, char** argv) {
   std::printf("same results:        %s\n", same ? "yes" : "NO");
   std::printf("snapshots per s:     %.1f\n", snapshotRate);
   std::printf("redraws per s:       %.1f\n", redrawRate);
-  std::printf("GUI thread CPU:      %.0f %% of one core while training\n", 100.0 * guiLoad);
+  std::printf(
+      "GUI thread CPU:      %.0f %% of one core while training (%.1f %% of it the probe's, "
+      "idle)\n",
+      100.0 * guiLoad, 100.0 * idleLoad);
   std::printf("max event-loop gap:  %.1f ms (longest wait between 5 ms timer ticks, all rounds)\n",
               maxGap / 1e6);
   const double appSteps = steps;
