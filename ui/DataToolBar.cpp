@@ -5,6 +5,7 @@
 #include <QLabel>
 #include <QSlider>
 #include <QSpinBox>
+#include <QStyle>
 #include <QTimer>
 #include <QToolButton>
 
@@ -41,12 +42,13 @@ DataToolBar::DataToolBar(QWidget* parent) : QToolBar(tr("Data"), parent) {
   playTimer_->setInterval(500);
   connect(playTimer_, &QTimer::timeout, this, &DataToolBar::stepHour);
   connect(play_, &QToolButton::toggled, this, [this](bool on) {
-    play_->setText(on ? tr("\u23F8 Pause") : tr("\u25B6 Play"));
+    showPlayButton(on);
     if (on == playTimer_->isActive()) return;
     on ? playTimer_->start() : playTimer_->stop();
     emit playingChanged(on);
   });
-  play_->setText(tr("\u25B6 Play"));
+  play_->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+  showPlayButton(false);
   // The user's touch of the hour selector stops the play control.
   connect(time_, &QSlider::sliderPressed, this, [this] { setPlaying(false); });
   connect(time_, &QSlider::actionTriggered, this, [this] { setPlaying(false); });
@@ -56,27 +58,34 @@ DataToolBar::DataToolBar(QWidget* parent) : QToolBar(tr("Data"), parent) {
       tr("Drive the greedy path again; in a time-varying run the hour follows the vehicle's "
          "clock"));
   replay_->setEnabled(false);
-  addWidget(replay_);
   connect(replay_, &QToolButton::clicked, this, &DataToolBar::replayRequested);
-  addSeparator();
-  addWidget(new QLabel(tr(" Pace ")));
+  paceBar_ = new QToolBar(tr("Training pace"), parent);
+  paceBar_->setObjectName("paceToolBar");
+  paceBar_->setMovable(false);
+  paceBar_->addWidget(new QLabel(tr(" Pace ")));
   pace_ = new QComboBox;
   pace_->addItems({tr("Full speed"), tr("Watch")});
   pace_->setToolTip(tr("Watch: episodes drawn one by one, the vehicle moving along its path"));
-  addWidget(pace_);
+  paceBar_->addWidget(pace_);
   watchRate_ = new QSpinBox;
   watchRate_->setRange(1, 30);
   watchRate_->setValue(3);
   watchRate_->setSuffix(tr(" episodes/s"));
   watchRate_->setEnabled(false);
-  addWidget(watchRate_);
+  paceBar_->addWidget(watchRate_);
+  paceBar_->addSeparator();
+  paceBar_->addWidget(replay_);
   auto paceChanged = [this] {
     watchRate_->setEnabled(pace_->currentIndex() == 1);
     emit paceChosen(pace());
   };
   connect(pace_, qOverload<int>(&QComboBox::currentIndexChanged), this, paceChanged);
   connect(watchRate_, qOverload<int>(&QSpinBox::valueChanged), this, paceChanged);
-  addSeparator();
+}
+
+void DataToolBar::showPlayButton(bool playing) {
+  play_->setText(playing ? tr("Pause") : tr("Play"));
+  play_->setIcon(style()->standardIcon(playing ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
 }
 
 bool DataToolBar::isPlaying() const { return playTimer_->isActive(); }

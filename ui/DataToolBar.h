@@ -48,6 +48,8 @@ class DataToolBar : public QToolBar {
   int pace() const;
   void setPace(int episodesPerSecond);
   QComboBox* paceBox() const { return pace_; }
+  // The toolbar of the pace and Replay (the window places it).
+  QToolBar* paceBar() const { return paceBar_; }
   QSpinBox* watchRateBox() const { return watchRate_; }
 
  signals:
@@ -59,12 +61,14 @@ class DataToolBar : public QToolBar {
 
  private:
   void stepHour();
+  void showPlayButton(bool playing);
   QComboBox* depth_;
   QSlider* time_;
   QLabel* timeLabel_;
   QToolButton* play_;
   QTimer* playTimer_;
   QToolButton* replay_;
+  QToolBar* paceBar_;
   QComboBox* pace_;
   QSpinBox* watchRate_;
 };

@@ -116,6 +116,8 @@ void MainWindow::buildActions() {
 
   data_ = new DataToolBar(this);
   addToolBar(data_);
+  addToolBarBreak();
+  addToolBar(data_->paceBar());
   data_->insertAction(data_->actions().value(0), open);
   connect(data_, &DataToolBar::depthChosen, this, &MainWindow::setDepth);
   connect(data_, &DataToolBar::timeChosen, this, [this](int v) {
