@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 
 #include <QCheckBox>
-#include <QSettings>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QSpinBox>
@@ -21,39 +20,27 @@
 #include "TrainingPanel.h"
 #include "TrainingPlots.h"
 #include "UiTestSupport.h"
+#include "WindowTest.h"
 #include "map/AgentMarker.h"
 
 namespace oceanrl::ui {
 namespace {
 
-class WatchTest : public ::testing::Test {
+class WatchTest : public test::BundledWindowTest {
  protected:
   void SetUp() override {
-    QSettings().clear();
-    window = std::make_unique<MainWindow>();
-    window->setQuietErrors(true);
-    window->resize(1400, 900);
-    window->loadSettings();
-    ASSERT_TRUE(window->field()) << window->lastError().toStdString();
+    BundledWindowTest::SetUp();
     bar = window->findChild<DataToolBar*>();
     view = window->findChild<RunView*>();
     ASSERT_TRUE(bar && view);
     agent = view->agent();
-  }
-  void TearDown() override {
-    window.reset();
-    QSettings().clear();
-  }
-  void setRun(int episodes, int maxSteps) {
-    window->panel()->episodesBox()->setValue(episodes);
-    window->panel()->maxStepsBox()->setValue(maxSteps);
   }
   bool runToEnd(int timeoutMs = 300000) {
     QSignalSpy done(window.get(), &MainWindow::trainingFinished);
     if (!window->startTraining()) return false;
     return done.count() == 1 || done.wait(timeoutMs);
   }
-  std::unique_ptr<MainWindow> window;
+
   DataToolBar* bar = nullptr;
   RunView* view = nullptr;
   AgentMarker* agent = nullptr;
@@ -61,7 +48,7 @@ class WatchTest : public ::testing::Test {
 
 TEST_F(WatchTest, WatchPaceShowsEveryEpisodesPathInOrderAndIsSlowerThanFullSpeed) {
   const int episodes = 8, rate = 20;
-  setRun(episodes, 100);
+  setSmallRun(episodes, 100);
   bar->setPace(rate);
   std::vector<TrainingSnapshot> snapshots;
   QObject::connect(window->training(), &TrainingController::snapshot, window.get(),
@@ -104,7 +91,7 @@ TEST_F(WatchTest, WatchPaceShowsEveryEpisodesPathInOrderAndIsSlowerThanFullSpeed
 
 TEST_F(WatchTest, SwitchingToFullSpeedMidRunFinishesTheRun) {
   const int episodes = 300;
-  setRun(episodes, 100);
+  setSmallRun(episodes, 100);
   bar->setPace(1);  // 300 s at this pace
   QSignalSpy done(window.get(), &MainWindow::trainingFinished);
   ASSERT_TRUE(window->startTraining());
@@ -119,7 +106,7 @@ TEST_F(WatchTest, SwitchingToFullSpeedMidRunFinishesTheRun) {
 }
 
 TEST_F(WatchTest, SwitchingToWatchMidRunSendsEachEpisodeWithItsPath) {
-  setRun(10000000, 50);
+  setSmallRun(10000000, 50);
   ASSERT_TRUE(window->startTraining());
   ASSERT_TRUE(test::waitFor([&] { return window->history().size() >= 100; }));
   std::vector<TrainingSnapshot> snapshots;
@@ -140,7 +127,7 @@ TEST_F(WatchTest, SwitchingToWatchMidRunSendsEachEpisodeWithItsPath) {
 }
 
 TEST_F(WatchTest, PauseInWatchStopsTheMarker) {
-  setRun(1000, 300);
+  setSmallRun(1000, 300);
   bar->setPace(2);
   QSignalSpy paused(window->training(), &TrainingController::paused);
   ASSERT_TRUE(window->startTraining());
@@ -207,13 +194,13 @@ TEST_F(WatchTest, TimeVaryingReplayShowsTheHourOfTheVehiclesClock) {
   auto* timeVarying = window->panel()->editor("data.time_varying")->findChild<QCheckBox*>();
   ASSERT_TRUE(timeVarying);
   timeVarying->setChecked(true);
-  setRun(30, 300);
+  setSmallRun(30, 300);
   ASSERT_TRUE(window->currentRunSettings().data.timeVarying);
   ASSERT_TRUE(runToEnd());
   ASSERT_TRUE(window->lastGreedy());
   const std::vector<PathPoint>& path = window->lastGreedy()->path;
   ASSERT_GT(path.back().elapsed, 2 * 3600.0);  // the clock passes at least two hours
-  ASSERT_TRUE(test::waitFor([&] { return !window->baselinePending() && window->baseline(); }));
+  ASSERT_TRUE(waitForBaseline());
   const QString result = window->resultText();
   ASSERT_TRUE(bar->replayButton()->isEnabled());
 
@@ -238,7 +225,7 @@ TEST_F(WatchTest, TimeVaryingReplayShowsTheHourOfTheVehiclesClock) {
 }
 
 TEST_F(WatchTest, ReplayOfAFixedHourRunKeepsTheHour) {
-  setRun(20, 200);
+  setSmallRun(20, 200);
   window->setTimeIndex(2);
   ASSERT_TRUE(runToEnd());
   std::set<int> hours;
@@ -250,7 +237,7 @@ TEST_F(WatchTest, ReplayOfAFixedHourRunKeepsTheHour) {
 }
 
 TEST_F(WatchTest, StopEndsTheStepsPlotAtTheLastEpisode) {
-  setRun(10000000, 50);
+  setSmallRun(10000000, 50);
   QSignalSpy done(window.get(), &MainWindow::trainingFinished);
   ASSERT_TRUE(window->startTraining());
   ASSERT_TRUE(test::waitFor([&] { return window->history().size() >= 50; }));
