@@ -55,6 +55,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   refreshTimer_.setSingleShot(true);
   connect(&refreshTimer_, &QTimer::timeout, this, &MainWindow::refresh);
   buildActions();
+  view_->attachDataBar(data_, session_);  // pace, play and Replay
   buildLayout();
   wireTraining();
   connect(map_, &MapView::startPicked, this, [this](LonLat p) { setStart(p); });
@@ -117,6 +118,8 @@ void MainWindow::buildActions() {
 
   data_ = new DataToolBar(this);
   addToolBar(data_);
+  addToolBarBreak();
+  addToolBar(data_->paceBar());
   data_->insertAction(data_->actions().value(0), open);
   connect(data_, &DataToolBar::depthChosen, this, &MainWindow::setDepth);
   connect(data_, &DataToolBar::timeChosen, this, [this](int v) {
