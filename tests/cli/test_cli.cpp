@@ -161,7 +161,7 @@ TEST(CliTrain, PresetsSetTheLearnerAndUnknownOnesAreNamed) {
   auto r = runCli(quick("--preset best --episodes 20 --out " + tmp / "best"));
   ASSERT_EQ(r.exitCode, 0) << r.output;
   const auto c = nlohmann::json::parse(readFile(tmp / "best/config.json"));
-  EXPECT_EQ(c["learner"]["tiles"], 40);
+  EXPECT_EQ(c["learner"]["tiles"], 70);
   EXPECT_EQ(c["learner"]["episodes"], 20);  // flags override the preset
   EXPECT_DOUBLE_EQ(c["learner"]["gamma"].get<double>(), 0.99);
   r = runCli(quick("--preset fastest --out " + tmp / "x"));

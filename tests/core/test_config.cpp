@@ -261,7 +261,7 @@ TEST(Presets, BestGivesItsLearnerSettingsAndDefaultsTheRest) {
   ASSERT_TRUE(applyPreset("best", &s));
   EXPECT_EQ(s.learner.episodes, 30000);
   EXPECT_EQ(s.learner.tilings, 8);
-  EXPECT_EQ(s.learner.tiles, 40);
+  EXPECT_EQ(s.learner.tiles, 70);
   EXPECT_DOUBLE_EQ(s.learner.gamma, 0.99);
   EXPECT_DOUBLE_EQ(s.learner.lambda, 0.9);
   EXPECT_DOUBLE_EQ(s.learner.initialValue, 100.0);

@@ -144,9 +144,9 @@ TEST(SettingsValidation, LearnerBeyondTheMemoryLimitIsRefusedWithItsSize) {
   s.learner.tileTime = true;
   s.learner.timeTiles = 256;
   EXPECT_TRUE(mentions(s.validate(), "(heading) x 256 (time) with 64 tilings needs"));
-  // The best preset's 8 x 40x40 is well inside it.
+  // The best preset's 8 x 70x70 is well inside it.
   RunSettings best;
-  best.learner.tiles = 40;
+  best.learner.tiles = 70;
   EXPECT_TRUE(best.validate().empty());
 }
 

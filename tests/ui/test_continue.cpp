@@ -62,7 +62,7 @@ TEST_F(ContinueTest, FirstStartIsTheBestPreset) {
   applyPreset("best", &best);
   const RunSettings s = window->currentRunSettings();
   EXPECT_EQ(settingsToJson(s)["learner"], settingsToJson(best)["learner"]);
-  EXPECT_EQ(window->panel()->settings().learner.tiles, 40);
+  EXPECT_EQ(window->panel()->settings().learner.tiles, 70);
   EXPECT_EQ(window->panel()->presetBox()->currentData().toString(), QStringLiteral("best"));
   ASSERT_TRUE(s.learner.epsilonFinal && s.learner.alphaFinal);  // beyond what the panel shows
   EXPECT_EQ(*s.learner.alphaFinal, 0.02);
@@ -114,7 +114,7 @@ TEST_F(ContinueTest, LoadedPolicyShowsItsSettingsAndStartTrainsOnWithThem) {
   ASSERT_FALSE(window->currentRunSettings().learner.alphaFinal);
   ASSERT_TRUE(window->loadPolicy(file)) << window->lastError().toStdString();
   EXPECT_EQ(window->panel()->settings().learner.seed, 3u);
-  EXPECT_EQ(window->panel()->settings().learner.tiles, 40);
+  EXPECT_EQ(window->panel()->settings().learner.tiles, 70);
   const RunSettings policySettings = window->loadedPolicy()->settings;
   ASSERT_TRUE(policySettings.learner.epsilonFinal);
   EXPECT_EQ(settingsToJson(window->currentRunSettings())["learner"],

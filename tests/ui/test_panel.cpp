@@ -245,7 +245,7 @@ TEST(Panel, PresetSelectorAppliesBest) {
   RunSettings expected;
   ASSERT_TRUE(oceanrl::applyPreset("best", &expected));
   EXPECT_EQ(settingsToJson(s)["learner"], settingsToJson(expected)["learner"]);
-  EXPECT_EQ(s.learner.tiles, 40);
+  EXPECT_EQ(s.learner.tiles, 70);
   EXPECT_DOUBLE_EQ(s.mission.start.lat, 33.45);  // a preset keeps the mission
   EXPECT_TRUE(panel.editor("learner.alpha_final")
                   ->findChild<QCheckBox*>(QStringLiteral("learner.alpha_final.set"))
