@@ -29,6 +29,10 @@ Trainer::Trainer(std::shared_ptr<const FlowField> field, const RunSettings& sett
       epsilon_(settings.learner.epsilon),
       maxSteps_(settings.environment.maxSteps) {
   env_.setTrackHeading(policy_.tiled().heading);
+  if (settings.learner.randomStartHour && settings.data.timeVarying && field->nt() > 1) {
+    randomHours_ = field->nt();
+    startHour_ = std::clamp(settings.data.timeIndex - field->firstTimeIndex(), 0, field->nt() - 1);
+  }
 }
 
 void Trainer::applySchedule() {
@@ -45,6 +49,7 @@ EpisodeStats Trainer::runEpisode(std::vector<PathPoint>* path) {
   double q[kNumActions];
   SarsaLambda& learner = policy_.learner();
   applySchedule();
+  if (randomHours_) env_.setStartHour(rng_.below(randomHours_));
   env_.reset();
   learner.resetTraces();
   if (path) {
@@ -92,6 +97,10 @@ void Trainer::run(const std::function<void(const EpisodeStats&)>& onEpisode,
   }
 }
 
-RolloutResult Trainer::greedyRollout() const { return policy_.rollout(env_, maxSteps_); }
+RolloutResult Trainer::greedyRollout() const {
+  Environment env = env_;
+  if (randomHours_) env.setStartHour(startHour_);
+  return policy_.rollout(env, maxSteps_);
+}
 
 }  // namespace oceanrl

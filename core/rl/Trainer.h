@@ -83,6 +83,8 @@ class Trainer {
   Rng rng_;
   double epsilon_;
   int maxSteps_;
+  int randomHours_ = 0;  // learner.randomStartHour: episodes start at hour 0..randomHours_-1
+  int startHour_ = 0;    // the field's index of data.timeIndex, where the greedy path starts
   int episodes_ = 0;
   std::int64_t totalSteps_ = 0;
 };

@@ -56,6 +56,10 @@ class Environment {
   Environment(std::shared_ptr<const FlowField> field, const RunSettings& settings);
 
   void reset();
+  // Time-varying currents: episodes start at the field's model time `hour` (0 = its first).
+  void setStartHour(int hour) {
+    if (timeVarying_) startOffset_ = field_->times()[hour] - field_->times().front();
+  }
   const AgentState& state() const { return state_; }
   void setState(const AgentState& s) { state_ = s; }
   const MissionXY& mission() const { return mission_; }

@@ -32,9 +32,10 @@ SliceRequest sliceRequestForRun(const RunSettings& s, const DatasetInfo& info) {
     request.timeIndex = start;
     return request;
   }
-  // Looping past the last time, and time as a tile-coding dimension, depend on the span of
-  // the whole file: those runs read every time.
-  if (s.data.pastLastTime == PastLastTime::Loop || s.learner.tileTime) {
+  // Looping past the last time, time as a tile-coding dimension and random start hours
+  // depend on the span of the whole file: those runs read every time.
+  if (s.data.pastLastTime == PastLastTime::Loop || s.learner.tileTime ||
+      s.learner.randomStartHour) {
     request.timeRange = {0, nt - 1};
     return request;
   }

@@ -67,6 +67,10 @@ struct LearnerSettings {
   bool tileHeading = false;  // add heading as a dimension (always on in incremental mode)
   bool tileTime = false;     // add elapsed time as a dimension (time-varying runs)
   int timeTiles = 8;
+  // Time-varying currents: every training episode starts at a model hour drawn at random
+  // (uniform over the field's hours), so the policy learns every start hour; the greedy path
+  // still starts at data.timeIndex.
+  bool randomStartHour = false;
   // Where the (x, y) tiles lie: over the field's whole region (the paper), or over the
   // mission's (the box around start, goal and the time-optimal path, widened on every side
   // by tileMargin times the start-goal distance, clipped to the field), so a tile's width

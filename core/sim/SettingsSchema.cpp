@@ -234,6 +234,7 @@ const std::vector<SettingDescriptor>& settingsSchema() {
       field<&LS::tileHeading>("tile_heading", "--tile-heading", "tile heading", "Tile the heading too", "add heading as a tile-coding dimension"),
       field<&LS::tileTime>("tile_time", "--tile-time", "tile time", "Tile elapsed time", "add elapsed time as a tile-coding dimension"),
       field<&LS::timeTiles>("time_tiles", "--time-tiles K", "time tiles", "Time tiles", "tiles along elapsed time, when it is tiled").in(1, L::kMaxTimeTiles),
+      field<&LS::randomStartHour>("random_start_hour", "--random-start-hour", "random start hour", "Random start hours", "with time-varying currents, start every training episode at a random model hour (the greedy path starts at the time index)"),
       field<&LS::tileRegion>("tile_region", "--tile-region R", "tile region", "Tiles cover", "field: tiles over the whole field (the paper); mission: over start, goal and the optimal path, widened by the tile margin").names({"field", "mission"}, {"the whole field", "the mission's region"}),
       field<&LS::tileMargin>("tile_margin", "--tile-margin F", "tile margin", "Tile margin", "how far the mission's tile region reaches past start, goal and the optimal path").in(0, 100).note("times the start-goal distance").ui(2, 0.05),
   };

@@ -77,6 +77,8 @@ const Case kCases[] = {
     {"learner", "tiles", [](RunSettings& s) { s.learner.tiles = 40; }, "40"},
     {"learner", "tile_heading", [](RunSettings& s) { s.learner.tileHeading = true; }, "true"},
     {"learner", "tile_time", [](RunSettings& s) { s.learner.tileTime = true; }, "true"},
+    {"learner", "random_start_hour", [](RunSettings& s) { s.learner.randomStartHour = true; },
+     "true"},
     {"learner", "time_tiles", [](RunSettings& s) { s.learner.timeTiles = 16; }, "16"},
     {"learner", "tile_region", [](RunSettings& s) { s.learner.tileRegion = TileRegion::Mission; },
      R"("mission")"},
