@@ -8,7 +8,7 @@
 # optimal steps and the optimality gap, and a summary line.
 #   usage: scripts/dynamic_suite.sh [OUT_DIR] [--table-only | TRAIN OPTIONS ...]
 #          (default OUT_DIR results/dynamic_suite; default options --seed 1
-#          --random-start-hour; any option given replaces those two; --table-only prints the
+#          --random-start-hour --time-tiles 2; any option given replaces those two; --table-only prints the
 #          table of a suite already run into OUT_DIR; OCEANRL=path picks the executable)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -17,7 +17,7 @@ if [[ $# -gt 0 && $1 != --* ]]; then out=$1; shift; fi
 run=1
 exe=${OCEANRL:-build/app/oceanrl}
 if [[ ${1:-} == --table-only ]]; then run=0; shift; fi
-(($# > 0)) || set -- --seed 1 --random-start-hour
+(($# > 0)) || set -- --seed 1 --random-start-hour --time-tiles 2
 if ((run)); then
   mkdir -p "$out"
   start=$(date +%s)
