@@ -92,6 +92,7 @@ const FlagCase kFlags[] = {
     {"tiles", "6", "learner", "tiles", "6", 0},
     {"tile-heading", nullptr, "learner", "tile_heading", "true", 0},
     {"tile-time", nullptr, "learner", "tile_time", "true", 0},
+    {"random-start-hour", nullptr, "learner", "random_start_hour", "true", 0},
     {"time-tiles", "5", "learner", "time_tiles", "5", 0},
     {"tile-region", "mission", "learner", "tile_region", R"("mission")", 0},
     {"tile-margin", "0.5", "learner", "tile_margin", "0.5", 0},
