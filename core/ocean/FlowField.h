@@ -97,7 +97,11 @@ class FlowField {
   // cell corner takes the cell on the y side. The one obstacle test of the program: the
   // environment's steps and the planner's edges both use it. Allocation-free.
   bool segmentIsClear(double ax, double ay, double bx, double by) const {
-    if (!inside(ax, ay) || !inside(bx, by)) return false;  // the region is convex
+    // The region is convex. One branch for both ends (the tests are combined without
+    // short-circuit jumps: the hot loop runs this once per step).
+    const bool endsInside = (ax >= xMin()) & (ax <= xMax()) & (ay >= yMin()) & (ay <= yMax()) &
+                            (bx >= xMin()) & (bx <= xMax()) & (by >= yMin()) & (by <= yMax());
+    if (!endsInside) return false;
     // Cell coordinates: cell i spans [i, i + 1) here, as isWater() rounds.
     const double fax = (ax - x0_) * invDx_ + 0.5, fay = (ay - y0_) * invDy_ + 0.5;
     const double fbx = (bx - x0_) * invDx_ + 0.5, fby = (by - y0_) * invDy_ + 0.5;
@@ -108,9 +112,12 @@ class FlowField {
     if (ib > nx_ - 1) ib = nx_ - 1;
     if (jb > ny_ - 1) jb = ny_ - 1;
     const std::uint8_t* water = water_.data();
-    if (!water[static_cast<size_t>(j) * nx_ + i]) return false;
-    if (i == ib && j == jb) return true;
-    if (!water[static_cast<size_t>(jb) * nx_ + ib]) return false;
+    const bool endsWet = (water[static_cast<size_t>(j) * nx_ + i] != 0) &
+                         (water[static_cast<size_t>(jb) * nx_ + ib] != 0);
+    // Within one cell or into a side neighbour (most steps): the two end cells decide.
+    const int moves = std::abs(ib - i) + std::abs(jb - j);
+    if (moves <= 1) return endsWet;
+    if (!endsWet) return false;
     const double ddx = fbx - fax, ddy = fby - fay;
     const int stepI = ddx > 0 ? 1 : -1, stepJ = ddy > 0 ? 1 : -1;
     constexpr double kFar = 1e300;
@@ -120,7 +127,7 @@ class FlowField {
     double tMaxY = ddy != 0 ? (stepJ > 0 ? j + 1 - fay : fay - j) * tDeltaY : kFar;
     // Exactly |ib - i| + |jb - j| cell moves end in the end cell; rounding can only choose
     // the order of moves, never overshoot.
-    for (int n = std::abs(ib - i) + std::abs(jb - j); n > 1; --n) {
+    for (int n = moves; n > 1; --n) {
       if (j == jb || (i != ib && tMaxX < tMaxY)) {
         i += stepI;
         tMaxX += tDeltaX;
@@ -135,7 +142,13 @@ class FlowField {
 
   // Bilinear east/north current at (x, y) for model time index t; outside the region the
   // nearest edge value is used (callers treat outside as an obstacle anyway).
-  Vec2 velocity(double x, double y, int t) const {
+  Vec2 velocity(double x, double y, int t) const { return velocityIn(timeSlice(t), x, y); }
+  // The nodes of model time index t, for velocityIn(): a loop at one hour takes it once.
+  const float* timeSlice(int t) const {
+    return uv_.data() + 2 * static_cast<std::ptrdiff_t>(t) * nodesPerTime_;
+  }
+  // velocity(x, y, t) with slice = timeSlice(t): the same arithmetic.
+  Vec2 velocityIn(const float* slice, double x, double y) const {
     double fx = (x - x0_) * invDx_;
     double fy = (y - y0_) * invDy_;
     fx = fx < 0.0 ? 0.0 : (fx > lastI_ ? lastI_ : fx);
@@ -146,8 +159,7 @@ class FlowField {
     if (j > ny_ - 2) j = ny_ - 2;
     const double tx = fx - i;
     const double ty = fy - j;
-    const float* p = uv_.data() + 2 * (static_cast<std::ptrdiff_t>(t) * nodesPerTime_ +
-                                       static_cast<std::ptrdiff_t>(j) * nx_ + i);
+    const float* p = slice + 2 * (static_cast<std::ptrdiff_t>(j) * nx_ + i);
     const float* q = p + 2 * static_cast<std::ptrdiff_t>(nx_);
     const double w00 = (1 - tx) * (1 - ty), w10 = tx * (1 - ty);
     const double w01 = (1 - tx) * ty, w11 = tx * ty;

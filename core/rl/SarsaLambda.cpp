@@ -25,14 +25,15 @@ SarsaLambda::SarsaLambda(int numFeatures, int numActions, int activePerState, do
     throw std::invalid_argument("SarsaLambda needs 1 to " + std::to_string(kMaxFeatures) +
                                 " features, 1 to 8 actions and active features");
   blocks_.resize(static_cast<size_t>(numFeatures));
-  live_.reserve(blocks_.size() * kLanes);
+  live_.assign(blocks_.size() * kLanes + 1, 0);
   for (Block& b : blocks_)
     for (int a = 0; a < numActions_; ++a) b.base[a] = initialValue / activePerState;
 }
 
 void SarsaLambda::renormalise() {
   size_t kept = 0;
-  for (const int i : live_) {
+  for (size_t k = 0; k < liveCount_; ++k) {
+    const int i = live_[k];
     Block& b = blocks_[i / kLanes];
     const int a = i % kLanes;
     b.base[a] += (acc_ - b.mark[a]) * b.zhat[a];
@@ -44,20 +45,21 @@ void SarsaLambda::renormalise() {
       live_[kept++] = i;
     }
   }
-  live_.resize(kept);
+  liveCount_ = kept;
   acc_ = 0.0;
   scale_ = 1.0;
 }
 
 void SarsaLambda::resetTraces() {
-  for (const int i : live_) {
+  for (size_t k = 0; k < liveCount_; ++k) {
+    const int i = live_[k];
     Block& b = blocks_[i / kLanes];
     const int a = i % kLanes;
     b.base[a] += (acc_ - b.mark[a]) * b.zhat[a];
     b.mark[a] = 0.0;
     b.zhat[a] = 0.0;
   }
-  live_.clear();
+  liveCount_ = 0;
   acc_ = 0.0;
   scale_ = 1.0;
 }

@@ -114,7 +114,9 @@ class SarsaLambda {
       Block& b = blocks_[features[k]];
       const double w = b.base[action] + (acc - b.mark[action]) * b.zhat[action];
       q += w;
-      if (b.zhat[action] == 0.0) live_.push_back(features[k] * kLanes + action);
+      // Appended without a branch: the slot is always written, and kept when it is new.
+      live_[liveCount_] = features[k] * kLanes + action;
+      liveCount_ += b.zhat[action] == 0.0;
       b.base[action] = w;
       b.mark[action] = acc;
       b.zhat[action] = zhat;
@@ -132,7 +134,10 @@ class SarsaLambda {
   double scale_ = 1.0;
   double acc_ = 0.0;
   std::vector<Block> blocks_;
-  std::vector<int> live_;  // block * kLanes + action of every traced weight; capacity reserved
+  // block * kLanes + action of every traced weight, in live_[0, liveCount_); sized for every
+  // weight plus one spare slot, so an append never reallocates or checks.
+  std::vector<int> live_;
+  std::size_t liveCount_ = 0;
 };
 
 }  // namespace oceanrl

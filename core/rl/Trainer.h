@@ -63,6 +63,20 @@ class Trainer {
  private:
   int chooseAction(const double* q) {
     if (rng_.uniform() < epsilon_) return rng_.below(kNumActions);
+    // Without ties the first largest value wins: found without a branch, since which action
+    // leads is unpredictable and a mispredicted jump costs more than the search.
+    double top = q[0];
+    int first = 0;
+    bool tie = false;
+    for (int a = 1; a < kNumActions; ++a) {
+      tie |= q[a] == top;
+      const bool above = q[a] > top;
+      first = above ? a : first;
+      top = above ? q[a] : top;
+    }
+    if (!tie) return first;
+    // A value equal to the lead so far: draw among the tied as they come (the draws are part
+    // of the seeded sequence).
     int best = 0, ties = 1;
     for (int a = 1; a < kNumActions; ++a) {
       if (q[a] > q[best]) {

@@ -80,7 +80,43 @@ Environment::Environment(std::shared_ptr<const FlowField> field, const RunSettin
   const auto& times = field_->times();
   startOffset_ = timeVarying_ ? times[hour] - times.front() : 0.0;
   span_ = times.back() - times.front();
+  substeps_ = vehicle_.rk4Substeps;
+  substep_ = vehicle_.dt / vehicle_.rk4Substeps;
+  halfSubstep_ = 0.5 * substep_;
+  slice_ = field_->timeSlice(timeIndex_);
   reset();
+}
+
+bool Environment::moveIncremental(int action, double* px, double* py, double* pphi) const {
+  const double v = speed_[action];
+  const double h = substep_;
+  double x = *px, y = *py, t = state_.elapsed, phi = *pphi;
+  const double omega = turn_[action] / vehicle_.dt;
+  bool blocked = false;
+  for (int s = 0; s < substeps_ && !blocked; ++s) {
+    const double c0 = std::cos(phi), s0 = std::sin(phi);
+    const double cm = std::cos(phi + 0.5 * h * omega), sm = std::sin(phi + 0.5 * h * omega);
+    const double c1 = std::cos(phi + h * omega), s1 = std::sin(phi + h * omega);
+    const Vec2 k1 = current(x, y, t);
+    const Vec2 k2 =
+        current(x + 0.5 * h * (v * c0 + k1.x), y + 0.5 * h * (v * s0 + k1.y), t + 0.5 * h);
+    const Vec2 k3 =
+        current(x + 0.5 * h * (v * cm + k2.x), y + 0.5 * h * (v * sm + k2.y), t + 0.5 * h);
+    const Vec2 k4 = current(x + h * (v * cm + k3.x), y + h * (v * sm + k3.y), t + h);
+    const double nx =
+        x + h * (v * (c0 + 4.0 * cm + c1) + k1.x + 2.0 * k2.x + 2.0 * k3.x + k4.x) / 6.0;
+    const double ny =
+        y + h * (v * (s0 + 4.0 * sm + s1) + k1.y + 2.0 * k2.y + 2.0 * k3.y + k4.y) / 6.0;
+    blocked = !field_->segmentIsClear(x, y, nx, ny);
+    x = nx;
+    y = ny;
+    t += h;
+    phi += h * omega;
+  }
+  *px = x;
+  *py = y;
+  *pphi = std::remainder(phi, 2.0 * kPi);
+  return blocked;
 }
 
 void Environment::reset() {

@@ -76,62 +76,16 @@ class Environment {
   }
 
   StepOutcome step(int action) {
-    const double v = speed_[action];
-    const double h = vehicle_.dt / vehicle_.rk4Substeps;
-    double x = state_.x, y = state_.y, t = state_.elapsed;
-    double phi = state_.heading;
-    bool blocked = false;
-    if (goalRelative_) {
-      // Commanded heading = goal bearing (Eq. 2) + dphi, held for the step; rotation by
-      // precomputed cos/sin keeps trigonometry out of the loop.
-      const double ex = mission_.goal.x - x, ey = mission_.goal.y - y;
-      const double inv = 1.0 / std::max(std::sqrt(ex * ex + ey * ey), 1e-9);
-      const double bx = ex * inv, by = ey * inv;
-      const double hx = bx * cosTurn_[action] - by * sinTurn_[action];
-      const double hy = bx * sinTurn_[action] + by * cosTurn_[action];
-      const double tx = v * hx, ty = v * hy;
-      for (int s = 0; s < vehicle_.rk4Substeps && !blocked; ++s) {
-        const Vec2 k1 = current(x, y, t);
-        const Vec2 k2 = current(x + 0.5 * h * (tx + k1.x), y + 0.5 * h * (ty + k1.y), t + 0.5 * h);
-        const Vec2 k3 = current(x + 0.5 * h * (tx + k2.x), y + 0.5 * h * (ty + k2.y), t + 0.5 * h);
-        const Vec2 k4 = current(x + h * (tx + k3.x), y + h * (ty + k3.y), t + h);
-        const double nx = x + h * (tx + (k1.x + 2.0 * k2.x + 2.0 * k3.x + k4.x) / 6.0);
-        const double ny = y + h * (ty + (k1.y + 2.0 * k2.y + 2.0 * k3.y + k4.y) / 6.0);
-        blocked = !field_->segmentIsClear(x, y, nx, ny);
-        x = nx;
-        y = ny;
-        t += h;
-      }
-      dirX_ = hx;
-      dirY_ = hy;
+    double x = state_.x, y = state_.y, phi = state_.heading;
+    bool blocked;
+    if (goalRelative_) [[likely]] {
+      blocked = timeVarying_ ? moveGoalRelative<true>(action, &x, &y)
+                             : moveGoalRelative<false>(action, &x, &y);
       // The angle is needed only when heading is a tile-coding dimension; heading() below
       // gives it on demand otherwise.
-      if (trackHeading_) phi = std::atan2(hy, hx);
+      if (trackHeading_) phi = std::atan2(dirY_, dirX_);
     } else {
-      // Incremental heading: the turn dphi is spread over the step (omega = dphi / dt) and
-      // integrated with the position.
-      const double omega = turn_[action] / vehicle_.dt;
-      for (int s = 0; s < vehicle_.rk4Substeps && !blocked; ++s) {
-        const double c0 = std::cos(phi), s0 = std::sin(phi);
-        const double cm = std::cos(phi + 0.5 * h * omega), sm = std::sin(phi + 0.5 * h * omega);
-        const double c1 = std::cos(phi + h * omega), s1 = std::sin(phi + h * omega);
-        const Vec2 k1 = current(x, y, t);
-        const Vec2 k2 =
-            current(x + 0.5 * h * (v * c0 + k1.x), y + 0.5 * h * (v * s0 + k1.y), t + 0.5 * h);
-        const Vec2 k3 =
-            current(x + 0.5 * h * (v * cm + k2.x), y + 0.5 * h * (v * sm + k2.y), t + 0.5 * h);
-        const Vec2 k4 = current(x + h * (v * cm + k3.x), y + h * (v * sm + k3.y), t + h);
-        const double nx =
-            x + h * (v * (c0 + 4.0 * cm + c1) + k1.x + 2.0 * k2.x + 2.0 * k3.x + k4.x) / 6.0;
-        const double ny =
-            y + h * (v * (s0 + 4.0 * sm + s1) + k1.y + 2.0 * k2.y + 2.0 * k3.y + k4.y) / 6.0;
-        blocked = !field_->segmentIsClear(x, y, nx, ny);
-        x = nx;
-        y = ny;
-        t += h;
-        phi += h * omega;
-      }
-      phi = std::remainder(phi, 2.0 * kPi);
+      blocked = moveIncremental(action, &x, &y, &phi);
     }
 
     // The path drawn and compared with the optimum joins the step ends: with sub-steps its
@@ -172,12 +126,60 @@ class Environment {
   static constexpr double kStepReward = -0.1;
 
  private:
+  // Current in the hot loop: the fixed hour's nodes are looked up once (slice_).
+  template <bool kTimeVarying>
+  Vec2 currentAt(double x, double y, double elapsed) const {
+    if constexpr (kTimeVarying) return current(x, y, elapsed);
+    return field_->velocityIn(slice_, x, y);
+  }
+
+  // Goal-relative heading: the commanded heading is the goal bearing (Eq. 2) + dphi, held
+  // for the step; rotation by precomputed cos/sin keeps trigonometry out of the loop.
+  // Integrates from (*x, *y) and says whether a sub-step's chord left the water.
+  template <bool kTimeVarying>
+  bool moveGoalRelative(int action, double* px, double* py) {
+    const double v = speed_[action];
+    const double h = substep_, hh = halfSubstep_;
+    double x = *px, y = *py, t = state_.elapsed;
+    const double ex = mission_.goal.x - x, ey = mission_.goal.y - y;
+    const double inv = 1.0 / std::max(std::sqrt(ex * ex + ey * ey), 1e-9);
+    const double bx = ex * inv, by = ey * inv;
+    const double hx = bx * cosTurn_[action] - by * sinTurn_[action];
+    const double hy = bx * sinTurn_[action] + by * cosTurn_[action];
+    const double tx = v * hx, ty = v * hy;
+    bool blocked = false;
+    for (int s = 0; s < substeps_ && !blocked; ++s) {
+      const Vec2 k1 = currentAt<kTimeVarying>(x, y, t);
+      const Vec2 k2 = currentAt<kTimeVarying>(x + hh * (tx + k1.x), y + hh * (ty + k1.y), t + hh);
+      const Vec2 k3 = currentAt<kTimeVarying>(x + hh * (tx + k2.x), y + hh * (ty + k2.y), t + hh);
+      const Vec2 k4 = currentAt<kTimeVarying>(x + h * (tx + k3.x), y + h * (ty + k3.y), t + h);
+      const double nx = x + h * (tx + (k1.x + 2.0 * k2.x + 2.0 * k3.x + k4.x) / 6.0);
+      const double ny = y + h * (ty + (k1.y + 2.0 * k2.y + 2.0 * k3.y + k4.y) / 6.0);
+      blocked = !field_->segmentIsClear(x, y, nx, ny);
+      x = nx;
+      y = ny;
+      t += h;
+    }
+    dirX_ = hx;
+    dirY_ = hy;
+    *px = x;
+    *py = y;
+    return blocked;
+  }
+
+  // Incremental heading: the turn dphi is spread over the step (omega = dphi / dt) and
+  // integrated with the position (Environment.cpp).
+  bool moveIncremental(int action, double* px, double* py, double* pphi) const;
+
   std::shared_ptr<const FlowField> field_;
   VehicleSettings vehicle_;
   MissionXY mission_;
   AgentState state_;
   double goalRadius2_ = 0.0;
   std::array<double, kNumActions> speed_{}, turn_{}, cosTurn_{}, sinTurn_{};
+  int substeps_ = 1;
+  double substep_ = 0.0, halfSubstep_ = 0.0;  // h = dt / substeps and 0.5 * h, seconds
+  const float* slice_ = nullptr;              // the fixed hour's nodes (field_->timeSlice)
   bool goalRelative_ = true;
   bool trackHeading_ = false;
   double dirX_ = 1.0, dirY_ = 0.0;
