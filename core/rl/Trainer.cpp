@@ -38,7 +38,16 @@ void Trainer::applySchedule() {
   if (l.alphaFinal) policy_.learner().setAlpha(l.alpha + (*l.alphaFinal - l.alpha) * progress);
 }
 
-EpisodeStats Trainer::runEpisode(std::vector<PathPoint>* path) {
+// The training loop is compiled for wider vectors too and the widest the processor has is
+// chosen when the program starts (an ifunc). The code adds and multiplies in the same order
+// (no fused multiply-add), so every version gives the same numbers bit for bit.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__linux__)
+#define OCEANRL_VECTOR_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define OCEANRL_VECTOR_CLONES
+#endif
+
+OCEANRL_VECTOR_CLONES EpisodeStats Trainer::runEpisode(std::vector<PathPoint>* path) {
   int bufferA[kMaxTilings], bufferB[kMaxTilings];
   int* f = bufferA;   // features of s
   int* f2 = bufferB;  // features of s'
