@@ -41,6 +41,7 @@ void printHelp() {
       "  --waypoint-spacing M    metres between the points of waypoints.csv (default 1000)\n"
       "  --plots                 also draw steps.png and return.png (and .svg, .pdf)\n"
       "  --json                  print summary.json on stdout (progress goes to stderr)\n"
+      "  --timings               print the wall time of each phase (load, train, plan, write)\n"
       "  --seeds LIST            one run per seed (\"1-10\", \"1,3,5-7\") on all cores into\n"
       "                          DIR/seed-N, plus DIR/seeds.csv: success and gap across seeds\n"
       "%s",
@@ -193,7 +194,7 @@ int runTrain(int argc, char** argv) {
     std::set<std::string> values = runValueOptions();
     values.insert({"out", "init-policy", "waypoint-spacing", "seeds"});
     std::set<std::string> switches = runSwitches();
-    switches.insert({"overwrite", "quiet", "help", "plots", "json"});
+    switches.insert({"overwrite", "quiet", "help", "plots", "json", "timings"});
     const Args args(argc, argv, 2, values, switches);
     if (args.has("help")) {
       printHelp();
@@ -224,9 +225,14 @@ int runTrain(int argc, char** argv) {
       settings.data.path = resolveDataPath(settings.data.path);
       return trainSeeds(args, settings, exportOptions, initPolicy);
     }
+    const auto tStart = std::chrono::steady_clock::now();
+    auto secondsSince = [](std::chrono::steady_clock::time_point t) {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+    };
     OutputFolder out(args.require("out"), args.has("overwrite"));
     settings.data.path = resolveDataPath(settings.data.path);
     const auto field = loadField(settings);
+    const double loadSeconds = secondsSince(tStart);
 
     TrainingRun run(field, settings);
     if (initPolicy) {
@@ -236,6 +242,7 @@ int runTrain(int argc, char** argv) {
       run.trainer().learner().setWeights(initPolicy->weights);
     }
     const bool quiet = args.has("quiet");
+    const double setupSeconds = secondsSince(tStart) - loadSeconds;
     std::signal(SIGINT, onInterrupt);
     std::signal(SIGTERM, onInterrupt);
     auto lastPrint = std::chrono::steady_clock::now();
@@ -259,6 +266,7 @@ int runTrain(int argc, char** argv) {
                    out.target().string().c_str());
       return 130;
     }
+    const auto tWrite = std::chrono::steady_clock::now();
     run.writeRunFolder(out, exportOptions);
     if (args.has("plots")) {
       std::string error;
@@ -266,6 +274,14 @@ int runTrain(int argc, char** argv) {
         throw SettingsError("cannot draw the learning curves: " + error);
     }
     out.commit();
+    if (args.has("timings"))
+      std::fprintf(stderr,
+                   "timings: load %.3f s, set up %.3f s, train %.3f s, greedy rollout %.3f s, "
+                   "optimal plan %.3f s beside the training (%.3f s waited after it), write "
+                   "%.3f s; total %.3f s\n",
+                   loadSeconds, setupSeconds, run.trainingSeconds(), run.rolloutSeconds(),
+                   run.planSeconds(), run.planWaitSeconds(), secondsSince(tWrite),
+                   secondsSince(tStart));
     if (args.has("json")) std::printf("%s\n", run.summary().dump(2).c_str());
     if (!quiet) {
       const RolloutResult& g = run.greedy();

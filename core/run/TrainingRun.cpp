@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <future>
 
 #include "io/ConfigJson.h"
 #include "io/PolicyFile.h"
@@ -22,6 +23,18 @@ TrainingRun::TrainingRun(std::shared_ptr<const FlowField> field, const RunSettin
 void TrainingRun::train(const std::function<void(const TrainingRun&)>& progress,
                         const std::atomic<bool>* cancel) {
   const auto t0 = std::chrono::steady_clock::now();
+  // The time-optimal plan depends on the field and the mission only: it is computed on
+  // another core while the learner trains (on a copy of the environment, which training
+  // moves), and waited for at the end.
+  std::future<OptimalPath> planned;
+  if (!haveOptimal_)
+    planned = std::async(std::launch::async, [env = trainer_.environment(), this] {
+      const auto start = std::chrono::steady_clock::now();
+      OptimalPath plan = planTimeOptimal(env);
+      planSeconds_ =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      return plan;
+    });
   const int total = trainer_.settings().learner.episodes;
   while (trainer_.episodesDone() < total) {
     if (cancel && cancel->load(std::memory_order_relaxed)) break;
@@ -33,8 +46,14 @@ void TrainingRun::train(const std::function<void(const TrainingRun&)>& progress,
   }
   seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (cancel && cancel->load()) return;
+  const auto t1 = std::chrono::steady_clock::now();
   greedy_ = trainer_.greedyRollout();
-  if (!haveOptimal_) setOptimal(planTimeOptimal(trainer_.environment()));
+  const auto t2 = std::chrono::steady_clock::now();
+  rolloutSeconds_ = std::chrono::duration<double>(t2 - t1).count();
+  if (planned.valid()) {
+    setOptimal(planned.get());
+    planWaitSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t2).count();
+  }
 }
 
 int TrainingRun::optimalSteps() const {

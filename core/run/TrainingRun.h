@@ -45,6 +45,12 @@ class TrainingRun {
   // Greedy steps / optimal steps; 0 when either did not reach the goal.
   double optimalityGap() const;
   double trainingSeconds() const { return seconds_; }
+  // Wall seconds of the greedy rollout at the end of train(), of the time-optimal plan
+  // (computed beside the training; 0 for a plan given by setOptimal) and of the wait for it
+  // after the training.
+  double rolloutSeconds() const { return rolloutSeconds_; }
+  double planSeconds() const { return planSeconds_; }
+  double planWaitSeconds() const { return planWaitSeconds_; }
   double stepsPerSecond() const;
   double meanStepsLast(int n) const;
   double successRateLast(int n) const;
@@ -62,6 +68,7 @@ class TrainingRun {
   OptimalPath optimal_;
   bool haveOptimal_ = false;
   double seconds_ = 0.0;
+  double rolloutSeconds_ = 0.0, planSeconds_ = 0.0, planWaitSeconds_ = 0.0;
 };
 
 // Facts about the field for config/summary files: source, variables, layer, times.
