@@ -16,6 +16,8 @@
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSettings>
 #include <QSpinBox>
 #include <QSplitter>
@@ -82,7 +84,18 @@ ExperimentsPanel::ExperimentsPanel(QWidget* parent) : QWidget(parent) {
   results->setStretchFactor(0, 3);
   results->setStretchFactor(1, 2);
   auto* split = new QSplitter(Qt::Horizontal);
-  split->addWidget(buildControls());
+  // The controls scroll when the dock is short (a 700-pixel screen), instead of setting the
+  // window's least height.
+  auto* controls = new QScrollArea;
+  QWidget* column = buildControls();
+  const int bar = controls->verticalScrollBar()->sizeHint().width();
+  controls->setMinimumWidth(column->minimumWidth() + bar);
+  controls->setMaximumWidth(column->maximumWidth() + bar);
+  controls->setWidget(column);
+  controls->setWidgetResizable(true);
+  controls->setFrameShape(QFrame::NoFrame);
+  controls->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  split->addWidget(controls);
   split->addWidget(results);
   split->setStretchFactor(0, 0);
   split->setStretchFactor(1, 1);

@@ -382,6 +382,7 @@ bool MainWindow::loadPolicy(const QString& path) {
   training_->setGreedy(loaded->replay, session_->timeIndex());
   emit policyLoaded();
   map_->setGreedyPath(loaded->replay.path);
+  map_->setPolicyOverlay(loaded->overlay);
   updateResultText();
   showStatus(loaded->status);
   scheduleRefresh();

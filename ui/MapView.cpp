@@ -448,6 +448,7 @@ void MapView::setPolicyOverlay(const PolicyOverlay& o) {
   if (std::isfinite(lo)) valueMap_->setDataRange(QCPRange(lo, hi > lo ? hi : lo + 1e-9));
   policyArrows_->setArrows(o.arrows);
   hasOverlay_ = true;
+  overlayEpisode_ = o.episode;
   markStaticChanged();
   if (policyArrows_->visible()) updateLegend();
   if (valueMapVisible_) setValueMapVisible(true);

@@ -65,6 +65,8 @@ class MapView : public QCustomPlot {
   void addEndPoints(const std::vector<EpisodeStats>& episodes);
   void clearTrainingResults();
   void setPolicyOverlay(const PolicyOverlay& overlay);
+  // Episodes learned by the policy the overlays show; -1 while none is shown.
+  int policyOverlayEpisode() const { return hasOverlay_ ? overlayEpisode_ : -1; }
 
   void setCurrentArrowsVisible(bool on);
   void setPolicyArrowsVisible(bool on);
@@ -158,6 +160,7 @@ class MapView : public QCustomPlot {
   bool optimalPathVisible_ = true;
   bool userNavigated_ = false;
   bool hasOverlay_ = false;
+  int overlayEpisode_ = 0;
   bool inAspect_ = false;
   Drag drag_ = Drag::None;
   QPoint pressPos_;

@@ -10,6 +10,7 @@
 #include <exception>
 
 #include "FieldSession.h"
+#include "TrainingWorker.h"
 #include "sim/Environment.h"
 
 namespace oceanrl::ui {
@@ -85,6 +86,9 @@ std::optional<PolicyActions::Loaded> PolicyActions::load(const QString& path, QS
             tr("the policy's %1 does not fit this field: %2").arg(what, why).toStdString());
     }
     out.replay = greedyRolloutOfPolicy(*policy, field, out.settings);
+    out.overlay =
+        TrainingWorker::sampleOverlay(greedyPolicyOf(*policy, out.settings, field->projection()),
+                                      Environment(field, out.settings), policy->episodesTrained);
   } catch (const std::exception& e) {
     *error = tr("%1: %2").arg(QFileInfo(path).fileName(), QString::fromStdString(e.what()));
     return std::nullopt;

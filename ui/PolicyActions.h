@@ -45,6 +45,7 @@ class PolicyActions : public QObject {
     RunSettings settings;     // the policy's, with the session's data (file, slice, hour)
     RolloutResult replay;     // its greedy path on the session's field and hour
     bool layoutFits = false;  // its tiles cover this field's region: Start can continue
+    PolicyOverlay overlay;    // its value and greedy actions over the field
     QString status;           // what was loaded, for the status bar
   };
   // Reads a policy and replays it. A damaged file, another version or a mission that does

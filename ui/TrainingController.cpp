@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <exception>
 
+#include "WorkerThread.h"
 #include "io/PolicyFile.h"
 
 namespace oceanrl::ui {
@@ -27,18 +28,12 @@ bool TrainingController::start(TrainingRequest request) {
   if (isRunning() || !request.field) return false;
   request_ = std::move(request);
   clearResults();
-  auto* thread = new QThread(this);
-  thread->setObjectName("TrainingWorker");
   auto* worker = new TrainingWorker(request_.field, request_.settings, request_.initialWeights);
   worker->setEpisodeOffset(request_.episodeOffset);
   worker->setOverlaysWanted(overlaysWanted_);
   worker->setWatchRate(watchRate_);
   control_ = worker->control();
-  worker->moveToThread(thread);
-  connect(thread, &QThread::started, worker, &TrainingWorker::run);
-  connect(worker, &TrainingWorker::finished, thread, &QThread::quit, Qt::DirectConnection);
-  connect(thread, &QThread::finished, worker, &QObject::deleteLater);
-  connect(thread, &QThread::finished, thread, &QObject::deleteLater);
+  QThread* thread = moveToWorkerThread(worker, this, "TrainingWorker");
   connect(worker, &TrainingWorker::snapshot, this, [this](const TrainingSnapshot& s) {
     ++snapshots_;
     history_.insert(history_.end(), s.newEpisodes.begin(), s.newEpisodes.end());

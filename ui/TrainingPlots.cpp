@@ -34,7 +34,7 @@ void styleLearningPlot(QCustomPlot* plot, const QString& title, const QString& y
   plot->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
   for (QCPAxis* a : {plot->xAxis, plot->yAxis}) a->grid()->setPen(QPen(QColor(225, 225, 225)));
   plot->xAxis->ticker()->setTickCount(6);
-  plot->setMinimumSize(200, 160);
+  plot->setMinimumSize(200, 120);
 }
 
 LearningCurve::LearningCurve(QCustomPlot* plot, const QString& title, const QString& yLabel,

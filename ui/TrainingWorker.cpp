@@ -74,12 +74,17 @@ void TrainingWorker::waitForPace(Clock::time_point from) {
 
 PolicyOverlay TrainingWorker::sampleOverlay(const Trainer& trainer, int maxCells,
                                             int arrowsAcross) {
-  const Environment& env = trainer.environment();
+  return sampleOverlay(trainer.policy(), trainer.environment(), trainer.episodesDone(), maxCells,
+                       arrowsAcross);
+}
+
+PolicyOverlay TrainingWorker::sampleOverlay(const GreedyPolicy& policy, const Environment& env,
+                                            int episodes, int maxCells, int arrowsAcross) {
   const FlowField& f = env.field();
   const LocalProjection& proj = f.projection();
   const double width = f.xMax() - f.xMin(), height = f.yMax() - f.yMin();
   PolicyOverlay o;
-  o.episode = trainer.episodesDone();
+  o.episode = episodes;
   const double longest = std::max(width, height);
   o.nx = std::max(2, static_cast<int>(std::lround(maxCells * width / longest)));
   o.ny = std::max(2, static_cast<int>(std::lround(maxCells * height / longest)));
@@ -92,13 +97,13 @@ PolicyOverlay TrainingWorker::sampleOverlay(const Trainer& trainer, int maxCells
   std::vector<double> xs(o.nx), ys(o.ny);
   for (int i = 0; i < o.nx; ++i) xs[i] = f.xMin() + width * i / (o.nx - 1);
   for (int j = 0; j < o.ny; ++j) ys[j] = f.yMin() + height * j / (o.ny - 1);
-  o.value = trainer.policy().raster(env, xs, ys).value;
+  o.value = policy.raster(env, xs, ys).value;
   const double spacing = longest / std::max(2, arrowsAcross);
   xs.clear();
   ys.clear();
   for (double y = f.yMin() + 0.5 * spacing; y < f.yMax(); y += spacing) ys.push_back(y);
   for (double x = f.xMin() + 0.5 * spacing; x < f.xMax(); x += spacing) xs.push_back(x);
-  const PolicyRaster arrows = trainer.policy().raster(env, xs, ys);
+  const PolicyRaster arrows = policy.raster(env, xs, ys);
   const double vmax = env.vehicle().vmax;
   for (size_t k = 0; k < arrows.action.size(); ++k) {
     if (arrows.action[k] < 0) continue;
@@ -179,6 +184,7 @@ void TrainingWorker::run() {
       emitSnapshot(now, true);
       trainedSeconds = elapsedTraining(now);
       emit paused(trainer->episodesDone());
+      emit overlay(sampleOverlay(*trainer));  // what the policy is now, while it waits
       while (control.paused.load() && !control.stop.load()) {
         savePolicyIfAsked();
         std::this_thread::sleep_for(std::chrono::milliseconds(5));

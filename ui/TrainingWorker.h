@@ -127,6 +127,10 @@ class TrainingWorker : public QObject {
   // Samples the policy overlay from a trainer (any thread that owns the trainer).
   static PolicyOverlay sampleOverlay(const Trainer& trainer, int maxCells = 160,
                                      int arrowsAcross = 28);
+  // The same from a greedy policy (a loaded policy file's) acting in `env`, labelled with the
+  // episodes it learned.
+  static PolicyOverlay sampleOverlay(const GreedyPolicy& policy, const Environment& env,
+                                     int episodes, int maxCells = 160, int arrowsAcross = 28);
 
  public slots:
   // The training loop; returns when all episodes are done or a stop was requested.

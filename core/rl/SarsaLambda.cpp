@@ -30,17 +30,22 @@ SarsaLambda::SarsaLambda(int numFeatures, int numActions, int activePerState, do
     for (int a = 0; a < numActions_; ++a) b.base[a] = initialValue / activePerState;
 }
 
+double& SarsaLambda::settle(int i) {
+  Block& b = blocks_[i / kLanes];
+  const int a = i % kLanes;
+  b.base[a] += (acc_ - b.mark[a]) * b.zhat[a];
+  b.mark[a] = 0.0;
+  return b.zhat[a];
+}
+
 void SarsaLambda::renormalise() {
   size_t kept = 0;
   for (size_t k = 0; k < liveCount_; ++k) {
     const int i = live_[k];
-    Block& b = blocks_[i / kLanes];
-    const int a = i % kLanes;
-    b.base[a] += (acc_ - b.mark[a]) * b.zhat[a];
-    b.mark[a] = 0.0;
-    b.zhat[a] *= scale_;
-    if (b.zhat[a] < kNegligibleTrace) {
-      b.zhat[a] = 0.0;
+    double& z = settle(i);
+    z *= scale_;
+    if (z < kNegligibleTrace) {
+      z = 0.0;
     } else {
       live_[kept++] = i;
     }
@@ -52,12 +57,7 @@ void SarsaLambda::renormalise() {
 
 void SarsaLambda::resetTraces() {
   for (size_t k = 0; k < liveCount_; ++k) {
-    const int i = live_[k];
-    Block& b = blocks_[i / kLanes];
-    const int a = i % kLanes;
-    b.base[a] += (acc_ - b.mark[a]) * b.zhat[a];
-    b.mark[a] = 0.0;
-    b.zhat[a] = 0.0;
+    settle(live_[k]) = 0.0;
   }
   liveCount_ = 0;
   acc_ = 0.0;

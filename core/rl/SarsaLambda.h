@@ -124,6 +124,9 @@ class SarsaLambda {
     return q;
   }
   void renormalise();
+  // Moves live weight i's pending share (acc_ since its mark) into its base and clears the
+  // mark; returns its scaled trace, for the caller to rescale or clear.
+  double& settle(int i);
 
   int numActions_;
   int active_;

@@ -8,7 +8,7 @@ _oceanrl_run_values='--data --grid --time-range --depth --time-index --past-last
   --goal-radius-fraction --vmax --dt --turn --substeps --heading-mode --max-steps --obstacle
   --episodes --epsilon --alpha --lambda --gamma --seed --initial-value --epsilon-final
   --alpha-final --preset --tilings --tiles --time-tiles --config --tile-region --tile-margin'
-_oceanrl_run_switches='--surface --time-varying --tile-heading --tile-time'
+_oceanrl_run_switches='--surface --time-varying --tile-heading --tile-time --random-start-hour'
 
 _oceanrl_options() {
   case $1 in
