@@ -102,7 +102,10 @@ int trainSeeds(const Args& args, const RunSettings& settings, const RunExportOpt
         RunSettings s = settings;
         s.learner.seed = seeds[k];
         TrainingRun run(field, s);
-        if (initPolicy) run.trainer().learner().setWeights(initPolicy->weights);
+        if (initPolicy) {
+          run.trainer().learner().setWeights(initPolicy->weights);
+          run.trainer().setEpisodesBefore(initPolicy->episodesTrained);
+        }
         run.setOptimal(plan);
         run.train({}, &gInterrupted);
         if (gInterrupted.load()) return;
@@ -240,6 +243,7 @@ int runTrain(int argc, char** argv) {
       requireSameLayout(*initPolicy, run.trainer().tileCoder(), field->projection(), kNumActions,
                         path);
       run.trainer().learner().setWeights(initPolicy->weights);
+      run.trainer().setEpisodesBefore(initPolicy->episodesTrained);
     }
     const bool quiet = args.has("quiet");
     const double setupSeconds = secondsSince(tStart) - loadSeconds;

@@ -128,6 +128,7 @@ void TrainingWorker::run() {
                             " weights, this run's tile coder needs " +
                             std::to_string(trainer->learner().numWeights()));
       trainer->learner().setWeights(initialWeights_);
+      trainer->setEpisodesBefore(episodeOffset_);
     }
   } catch (const std::exception& e) {
     trainer.reset();

@@ -164,7 +164,7 @@ void writePolicyFile(const fs::path& file, const Trainer& trainer, const std::st
     nc.putAtt("source_data_sha256", sourceSha256);
     nc.putAtt("source_data_layer", field.origin().verticalLabel);
     nc.putAtt("history", nowIso() + " " + historyWithoutFolders(history, field.origin().path));
-    nc.putAtt("episodes_trained", netCDF::ncInt, trainer.episodesDone());
+    nc.putAtt("episodes_trained", netCDF::ncInt, trainer.episodesBefore() + trainer.episodesDone());
     nc.putAtt("config_json", config.dump());
     nc.putAtt("comment",
               "weights(feature, action) of a linear action-value function over tile-coded "

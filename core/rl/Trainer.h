@@ -36,6 +36,10 @@ class Trainer {
   // The policy being learned: its greedy actions, rollouts and rasters.
   const GreedyPolicy& policy() const { return policy_; }
   int episodesDone() const { return episodes_; }
+  // Episodes the starting weights had already learned (a policy training continues from);
+  // policy files store episodesBefore() + episodesDone() as what they learned in all.
+  void setEpisodesBefore(int episodes) { episodesBefore_ = episodes; }
+  int episodesBefore() const { return episodesBefore_; }
   std::int64_t totalSteps() const { return totalSteps_; }
   // Exploration rate of the last episode run (annealed if the settings ask for it).
   double epsilon() const { return epsilon_; }
@@ -100,6 +104,7 @@ class Trainer {
   int randomHours_ = 0;  // learner.randomStartHour: episodes start at hour 0..randomHours_-1
   int startHour_ = 0;    // the field's index of data.timeIndex, where the greedy path starts
   int episodes_ = 0;
+  int episodesBefore_ = 0;
   std::int64_t totalSteps_ = 0;
 };
 

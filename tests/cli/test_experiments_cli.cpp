@@ -72,6 +72,10 @@ TEST(ExperimentsCli, TrainWritesPolicyAndEvaluateReplaysTheSamePath) {
   const Result more = run("train --init-policy " + (d / "run" / "policy.nc").string() + " --out " +
                           (d / "more").string() + kQuick);
   EXPECT_EQ(more.code, 0) << more.output;
+  // The continued policy counts the episodes of both runs.
+  const Result counted = run("evaluate --policy " + (d / "more" / "policy.nc").string() +
+                             " --out " + (d / "more_eval").string() + " --json --quiet");
+  EXPECT_NE(counted.output.find("\"episodes_trained\": 80"), std::string::npos) << counted.output;
   expectRefusedWithoutOutput("train --init-policy " + (d / "run" / "policy.nc").string() +
                                  " --tiles 10 --out " + (d / "bad").string() + kQuick,
                              "does not match this run's", d / "bad");
