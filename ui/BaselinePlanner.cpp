@@ -4,6 +4,7 @@
 #include <QThread>
 #include <exception>
 
+#include "HandOver.h"
 #include "WorkerThread.h"
 #include "sim/Environment.h"
 
@@ -78,7 +79,9 @@ QString resultSummary(const std::optional<RolloutResult>& greedy, int greedyHour
 
 PlannerWorker::PlannerWorker(int request, std::shared_ptr<const FlowField> field,
                              const RunSettings& settings)
-    : request_(request), field_(std::move(field)), settings_(settings) {}
+    : request_(request), field_(std::move(field)), settings_(settings) {
+  orderHandOvers();
+}
 
 void PlannerWorker::run() {
   OptimalBaseline out;
@@ -96,8 +99,10 @@ void PlannerWorker::run() {
   } catch (const std::exception& e) {
     out.error = QString::fromStdString(e.what());
   }
-  emit planned(out);
-  emit finished();
+  handOver([&] {
+    emit planned(out);
+    emit finished();
+  });
 }
 
 BaselinePlanner::BaselinePlanner(QObject* parent) : QObject(parent) {
@@ -108,6 +113,7 @@ BaselinePlanner::BaselinePlanner(QObject* parent) : QObject(parent) {
 BaselinePlanner::~BaselinePlanner() {
   pending_.reset();
   if (thread_) thread_->wait();  // the worker quits its thread when its plan is done
+  settleHandOvers();
 }
 
 int BaselinePlanner::request(std::shared_ptr<const FlowField> field, const RunSettings& settings) {

@@ -32,6 +32,7 @@
 #include <thread>
 
 #include "DataPaths.h"
+#include "HandOver.h"
 #include "TrainingPlots.h"
 #include "WorkerThread.h"
 #include "io/ConfigJson.h"
@@ -124,7 +125,10 @@ ExperimentsPanel::ExperimentsPanel(QWidget* parent) : QWidget(parent) {
   restoreChoices();
 }
 
-ExperimentsPanel::~ExperimentsPanel() { shutdown(); }
+ExperimentsPanel::~ExperimentsPanel() {
+  shutdown();
+  settleHandOvers();
+}
 
 void ExperimentsPanel::setStatus(const QString& t) {
   statusFull_ = t;

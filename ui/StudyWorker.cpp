@@ -3,6 +3,8 @@
 
 #include <exception>
 
+#include "HandOver.h"
+
 namespace oceanrl::ui {
 
 StudyWorker::StudyWorker(std::shared_ptr<Study> study) : study_(std::move(study)) {
@@ -13,15 +15,18 @@ StudyWorker::StudyWorker(std::shared_ptr<Study> study) : study_(std::move(study)
     return 0;
   }();
   (void)registered;
+  orderHandOvers();
 }
 
 void StudyWorker::run() {
   StudyOutcome outcome;
   try {
     // Emitted from the study's own threads; each signal is queued to the panel with a copy.
-    study_->setProgressCallback([this](const SweepProgress& p) { emit progress(p); });
+    study_->setProgressCallback(
+        [this](const SweepProgress& p) { handOver([&] { emit progress(p); }); });
     study_->prepare();  // every file and mission checked before the folder is made
-    emit prepared(study_->finishedRuns());
+    const std::vector<int> kept = study_->finishedRuns();
+    handOver([&] { emit prepared(kept); });
     if (!study_->cancelled()) study_->run();
     if (study_->cancelled()) {
       // Nothing is written: the finished runs are kept in their folders for a resume.
@@ -39,7 +44,7 @@ void StudyWorker::run() {
     outcome.error = QString::fromStdString(e.what());
   }
   study_->setProgressCallback({});
-  emit finished(std::move(outcome));
+  handOver([&] { emit finished(std::move(outcome)); });
 }
 
 }  // namespace oceanrl::ui

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <exception>
 
+#include "HandOver.h"
 #include "WorkerThread.h"
 #include "io/PolicyFile.h"
 
@@ -16,6 +17,7 @@ TrainingController::TrainingController(QObject* parent) : QObject(parent) {}
 TrainingController::~TrainingController() {
   blockSignals(true);  // the receivers may be half destroyed already
   shutdown();
+  settleHandOvers();
 }
 
 void TrainingController::setState(State s) {

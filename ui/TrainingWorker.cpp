@@ -7,6 +7,7 @@
 #include <limits>
 #include <thread>
 
+#include "HandOver.h"
 #include "io/PolicyFile.h"
 
 namespace oceanrl::ui {
@@ -36,9 +37,15 @@ TrainingWorker::TrainingWorker(std::shared_ptr<const FlowField> field, const Run
       settings_(settings),
       initialWeights_(std::move(initialWeights)) {
   static const TypeRegistration registration;
+  orderHandOvers();
 }
 
 TrainingWorker::~TrainingWorker() = default;
+
+void TrainingWorker::emitOverlay(const Trainer& trainer) {
+  const PolicyOverlay o = sampleOverlay(trainer);  // sampled before the hand-over lock
+  handOver([&] { emit overlay(o); });
+}
 
 void TrainingWorker::savePolicyIfAsked() {
   if (!control_->saveWanted.exchange(false)) return;
@@ -55,7 +62,7 @@ void TrainingWorker::savePolicyIfAsked() {
   } catch (const std::exception& e) {
     error = QString::fromStdString(e.what());
   }
-  emit policySaved(path, error);
+  handOver([&] { emit policySaved(path, error); });
 }
 
 void TrainingWorker::waitForPace(Clock::time_point from) {
@@ -132,8 +139,11 @@ void TrainingWorker::run() {
     }
   } catch (const std::exception& e) {
     trainer.reset();
-    emit failed(QString::fromStdString(e.what()));
-    emit finished(false);
+    const QString message = QString::fromStdString(e.what());
+    handOver([&] {
+      emit failed(message);
+      emit finished(false);
+    });
     return;
   }
   const int total = settings_.learner.episodes;
@@ -171,7 +181,7 @@ void TrainingWorker::run() {
       s.episodesPerSecond = s.episodesDone / s.trainingSeconds;
     }
     control_->inFlight.fetch_add(1);
-    emit snapshot(s);
+    handOver([&] { emit snapshot(s); });
     lastEmit = now;
     pathFresh = false;
     return true;
@@ -184,8 +194,9 @@ void TrainingWorker::run() {
       const Clock::time_point now = Clock::now();
       emitSnapshot(now, true);
       trainedSeconds = elapsedTraining(now);
-      emit paused(trainer->episodesDone());
-      emit overlay(sampleOverlay(*trainer));  // what the policy is now, while it waits
+      const int episodesDone = trainer->episodesDone();
+      handOver([&] { emit paused(episodesDone); });
+      emitOverlay(*trainer);  // what the policy is now, while it waits
       while (control.paused.load() && !control.stop.load()) {
         savePolicyIfAsked();
         std::this_thread::sleep_for(std::chrono::milliseconds(5));
@@ -218,17 +229,21 @@ void TrainingWorker::run() {
     }
     if (control.overlaysWanted.load(std::memory_order_relaxed) &&
         secondsBetween(lastOverlay, now) * 1000.0 >= overlayIntervalMs_.load()) {
-      emit overlay(sampleOverlay(*trainer));
+      emitOverlay(*trainer);
       lastOverlay = Clock::now();
     }
   }
   const bool completed = trainer->episodesDone() >= total;
   emitSnapshot(Clock::now(), true);
-  emit overlay(sampleOverlay(*trainer));
-  emit greedyPath(trainer->greedyRollout());
+  emitOverlay(*trainer);
+  const RolloutResult greedy = trainer->greedyRollout();
+  handOver([&] { emit greedyPath(greedy); });
   savePolicyIfAsked();
-  emit trainerReleased(std::shared_ptr<const Trainer>(std::move(trainer_)));
-  emit finished(completed);
+  std::shared_ptr<const Trainer> released(std::move(trainer_));
+  handOver([&] {
+    emit trainerReleased(released);
+    emit finished(completed);
+  });
 }
 
 }  // namespace oceanrl::ui

@@ -150,6 +150,7 @@ class TrainingWorker : public QObject {
   void finished(bool completed);  // completed = all episodes ran
 
  private:
+  void emitOverlay(const Trainer& trainer);
   std::shared_ptr<const FlowField> field_;
   RunSettings settings_;
   std::vector<double> initialWeights_;
