@@ -27,6 +27,7 @@
 #include <cstring>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "MainWindow.h"
 #include "MapView.h"
@@ -53,6 +54,21 @@ static void runLoopFor(int ms, const std::function<bool()>& done = {}) {
   check.start(20);
   QTimer::singleShot(ms, &loop, &QEventLoop::quit);
   if (!done || !done()) loop.exec();
+}
+
+// "median [lowest - highest]" of `values` times `scale`, each printed with `format`.
+static std::string spread(std::vector<double> values, double scale = 1.0,
+                          const char* format = "%.0f") {
+  if (values.empty()) return "n/a";
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  const double median = n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+  auto text = [format, scale](double v) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, format, v * scale);
+    return std::string(buffer);
+  };
+  return text(median) + " [" + text(values.front()) + " - " + text(values.back()) + "]";
 }
 
 int main(int argc, char** argv) {
@@ -93,7 +109,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   window.show();
-  QTest::qWaitForWindowExposed(&window);
+  if (!QTest::qWaitForWindowExposed(&window)) std::fprintf(stderr, "the window was not exposed\n");
   window.panel()->episodesBox()->setValue(episodes);
   window.panel()->maxStepsBox()->setValue(maxSteps);
   RunSettings s = window.panel()->settings();
@@ -119,11 +135,11 @@ int main(int argc, char** argv) {
     idleLoad = (threadCpuSeconds() - cpu0) / (idle.elapsed() / 1000.0);
   }
 
-  // Rounds alternate headless and app runs; the best of each is reported, which filters out
-  // other processes competing for the cores.
-  double bestHeadless = 0, bestApp = 0, steps = 0, headlessSteps = 0;
-  double bestWorker = 0;
-  double snapshotRate = 0, redrawRate = 0, guiLoad = 0;
+  // Rounds alternate headless and app runs, so each round's ratio compares runs made under the
+  // same load; the summary gives each figure's median over the rounds and its range.
+  double steps = 0, headlessSteps = 0;
+  std::vector<double> headlessRates, workerRates, appRates, ratios, snapshotRates, redrawRates,
+      guiLoads;
   qint64 maxGap = 0;
   bool same = true;
   for (int round = 0; round < rounds; ++round) {
@@ -136,7 +152,7 @@ int main(int argc, char** argv) {
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       headlessSteps = static_cast<double>(trainer.totalSteps());
       roundHeadless = headlessSteps / secs;
-      bestHeadless = std::max(bestHeadless, roundHeadless);
+      headlessRates.push_back(roundHeadless);
     }
     if (!appOnly) {  // The worker thread alone, snapshots consumed but nothing drawn.
       QThread thread;
@@ -153,7 +169,7 @@ int main(int argc, char** argv) {
       w.start();
       thread.start();
       runLoopFor(600000, [&] { return finished; });
-      bestWorker = std::max(bestWorker, headlessSteps / (w.elapsed() / 1000.0));
+      workerRates.push_back(headlessSteps / (w.elapsed() / 1000.0));
       thread.quit();
       thread.wait();
     }
@@ -183,12 +199,11 @@ int main(int argc, char** argv) {
     steps = 0;
     for (const EpisodeStats& e : window.history()) steps += e.steps;
     same = same && (appOnly || steps == headlessSteps);
-    if (steps / secs > bestApp) {
-      bestApp = steps / secs;
-      snapshotRate = (window.snapshotsReceived() - snapshots0) / secs;
-      redrawRate = (window.refreshes() - refreshes0) / secs;
-      guiLoad = guiCpu / secs;
-    }
+    appRates.push_back(steps / secs);
+    if (!appOnly) ratios.push_back(steps / secs / roundHeadless);
+    snapshotRates.push_back((window.snapshotsReceived() - snapshots0) / secs);
+    redrawRates.push_back((window.refreshes() - refreshes0) / secs);
+    guiLoads.push_back(guiCpu / secs);
     maxGap = std::max(maxGap, gap);
     std::printf(
         "round %d: headless %.0f steps/s, app %.0f steps/s (%.1f %% of this round's headless), "
@@ -198,18 +213,21 @@ int main(int argc, char** argv) {
   }
   std::printf("settings:            %d episodes, step limit %d, bundled SCB field, %d rounds\n",
               episodes, maxSteps, rounds);
-  std::printf("headless steps/s:    %.0f  (%.0f steps per run)\n", bestHeadless, headlessSteps);
-  std::printf("worker alone steps/s: %.0f  (thread, no window)\n", bestWorker);
-  std::printf("app steps/s:         %.0f  (wall time from Start to the finished signal)\n",
-              bestApp);
-  std::printf("app / headless:      %.1f %%\n", 100.0 * bestApp / bestHeadless);
+  std::printf("(each figure: median [lowest - highest] over the rounds)\n");
+  std::printf("headless steps/s:    %s  (%.0f steps per run)\n", spread(headlessRates).c_str(),
+              headlessSteps);
+  std::printf("worker alone steps/s: %s  (thread, no window)\n", spread(workerRates).c_str());
+  std::printf("app steps/s:         %s  (wall time from Start to the finished signal)\n",
+              spread(appRates).c_str());
+  std::printf("app / headless:      %s %%  (per round, the two runs side by side)\n",
+              spread(ratios, 100.0, "%.1f").c_str());
   std::printf("same results:        %s\n", same ? "yes" : "NO");
-  std::printf("snapshots per s:     %.1f\n", snapshotRate);
-  std::printf("redraws per s:       %.1f\n", redrawRate);
+  std::printf("snapshots per s:     %s\n", spread(snapshotRates, 1.0, "%.1f").c_str());
+  std::printf("redraws per s:       %s\n", spread(redrawRates, 1.0, "%.1f").c_str());
   std::printf(
-      "GUI thread CPU:      %.0f %% of one core while training (%.1f %% of it the probe's, "
+      "GUI thread CPU:      %s %% of one core while training (%.1f %% of it the probe's, "
       "idle)\n",
-      100.0 * guiLoad, 100.0 * idleLoad);
+      spread(guiLoads, 100.0, "%.1f").c_str(), 100.0 * idleLoad);
   std::printf("max event-loop gap:  %.1f ms (longest wait between 5 ms timer ticks, all rounds)\n",
               maxGap / 1e6);
   const double appSteps = steps;
