@@ -379,7 +379,7 @@ bool MainWindow::loadPolicy(const QString& path) {
   resetResults();
   store_.applyToPanel(panel_, loaded->settings);
   applyMission(loaded->settings.mission);
-  training_->setGreedy(loaded->replay, session_->timeIndex());
+  training_->setGreedy(loaded->replay, loaded->settings.data);
   emit policyLoaded();
   map_->setGreedyPath(loaded->replay.path);
   map_->setPolicyOverlay(loaded->overlay);

@@ -119,10 +119,9 @@ void RunView::attachDataBar(DataToolBar* bar, const FieldSession* session) {
   connect(agent_, &AgentMarker::moved, this, [this](int index) {
     if (replaying_) {
       if (training_->greedyTimeVarying() && session_ && index < int(agent_->path().size())) {
-        const RunSettings& rs = training_->request().settings;
-        const int hour =
-            session_->hourAt(training_->greedyTimeIndex(), agent_->path()[index].elapsed,
-                             rs.data.pastLastTime == PastLastTime::Loop);
+        const DataSettings& data = training_->greedyData();
+        const int hour = session_->hourAt(data.timeIndex, agent_->path()[index].elapsed,
+                                          data.pastLastTime == PastLastTime::Loop);
         if (hour != map_->timeIndex()) {
           map_->setTimeIndex(hour);
           bar_->showHour(*session_, hour);

@@ -44,8 +44,7 @@ bool TrainingController::start(TrainingRequest request) {
   });
   connect(worker, &TrainingWorker::overlay, this, &TrainingController::overlay);
   connect(worker, &TrainingWorker::greedyPath, this, [this](const RolloutResult& r) {
-    setGreedy(r, request_.settings.data.timeIndex);
-    greedyTimeVarying_ = request_.settings.data.timeVarying;
+    setGreedy(r, request_.settings.data);
     emit greedyReady();
   });
   connect(worker, &TrainingWorker::failed, this, &TrainingController::failed);

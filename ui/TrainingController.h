@@ -67,18 +67,17 @@ class TrainingController : public QObject {
   TrainingRequest trainMoreRequest() const;
 
   const std::vector<EpisodeStats>& history() const { return history_; }
-  // The greedy rollout shown (end of a run, or a loaded policy's replay) and the model
-  // hour it was rolled out in.
+  // The greedy rollout shown (end of a run, or a loaded policy's replay) and the data it was
+  // rolled out on: the model hour it started in, and whether its clock met the currents of
+  // the hours it passed through (data.timeVarying, with data.pastLastTime).
   const std::optional<RolloutResult>& greedy() const { return greedy_; }
-  int greedyTimeIndex() const { return greedyTimeIndex_; }
-  void setGreedy(const RolloutResult& r, int timeIndex) {
+  const DataSettings& greedyData() const { return greedyData_; }
+  int greedyTimeIndex() const { return greedyData_.timeIndex; }
+  bool greedyTimeVarying() const { return greedyData_.timeVarying; }
+  void setGreedy(const RolloutResult& r, const DataSettings& data) {
     greedy_ = r;
-    greedyTimeIndex_ = timeIndex;
-    greedyTimeVarying_ = false;
+    greedyData_ = data;
   }
-  // Whether the greedy rollout met the currents of the hours its clock passed through
-  // (the run's data.timeVarying).
-  bool greedyTimeVarying() const { return greedyTimeVarying_; }
   // Forgets history and greedy rollout (not the Trainer); refused while running.
   void clearResults();
   int snapshotsReceived() const { return snapshots_; }
@@ -103,12 +102,11 @@ class TrainingController : public QObject {
   State state_ = State::Idle;
   std::vector<EpisodeStats> history_;
   std::optional<RolloutResult> greedy_;
-  int greedyTimeIndex_ = 0;
+  DataSettings greedyData_;
   std::shared_ptr<const Trainer> trainer_;
   int snapshots_ = 0;
   bool overlaysWanted_ = false;
   int watchRate_ = 0;
-  bool greedyTimeVarying_ = false;
 };
 
 }  // namespace oceanrl::ui

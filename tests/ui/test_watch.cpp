@@ -2,13 +2,15 @@
 // Watching the learner and the hours: the Watch pace sends every episode with its path and
 // the vehicle drives each one, Pause stops it, the pace switches both ways mid-run; the play
 // control steps through the hours until the user picks one; a replay of a time-varying run
-// shows the hour of the vehicle's clock; a stopped run's steps plot ends at its last episode.
+// shows the hour of the vehicle's clock, a loaded time-varying policy's too; a stopped run's steps
+// plot ends at its last episode.
 #include <gtest/gtest.h>
 
 #include <QCheckBox>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QSpinBox>
+#include <QTemporaryDir>
 #include <QToolButton>
 #include <cmath>
 #include <set>
@@ -190,6 +192,35 @@ int nearestHour(const FlowField& f, int start, double elapsed) {
   return best;
 }
 
+// Replays the greedy path shown and checks that the map and the slider follow the hour of
+// the vehicle's clock from `startHour` through at least two hours, then return to the hour
+// chosen, with the result text unchanged.
+void expectReplayFollowsTheClock(MainWindow& window, RunView& view, AgentMarker& agent,
+                                 int startHour) {
+  const std::vector<PathPoint>& path = window.lastGreedy()->path;
+  const QString result = window.resultText();
+  std::vector<std::pair<int, int>> seen;  // (point reached, hour shown)
+  const QMetaObject::Connection c =
+      QObject::connect(&agent, &AgentMarker::moved, &window, [&](int index) {
+        seen.emplace_back(index, window.map()->timeIndex());
+        EXPECT_EQ(window.timeSlider()->value(), window.map()->timeIndex());
+      });
+  ASSERT_TRUE(view.replayGreedy(2));
+  ASSERT_TRUE(test::waitFor([&] { return !view.replaying(); }));
+  QObject::disconnect(c);
+  ASSERT_GT(seen.size(), 3u);
+  std::set<int> hours;
+  for (const auto& [index, hour] : seen) {
+    EXPECT_EQ(hour, nearestHour(*window.field(), startHour, path[index].elapsed))
+        << "point " << index;
+    hours.insert(hour);
+  }
+  EXPECT_GE(hours.size(), 2u);
+  EXPECT_EQ(window.map()->timeIndex(), startHour);
+  EXPECT_EQ(window.timeSlider()->value(), startHour);
+  EXPECT_EQ(window.resultText().toStdString(), result.toStdString());
+}
+
 TEST_F(WatchTest, TimeVaryingReplayShowsTheHourOfTheVehiclesClock) {
   auto* timeVarying = window->panel()->editor("data.time_varying")->findChild<QCheckBox*>();
   ASSERT_TRUE(timeVarying);
@@ -198,30 +229,33 @@ TEST_F(WatchTest, TimeVaryingReplayShowsTheHourOfTheVehiclesClock) {
   ASSERT_TRUE(window->currentRunSettings().data.timeVarying);
   ASSERT_TRUE(runToEnd());
   ASSERT_TRUE(window->lastGreedy());
-  const std::vector<PathPoint>& path = window->lastGreedy()->path;
-  ASSERT_GT(path.back().elapsed, 2 * 3600.0);  // the clock passes at least two hours
+  ASSERT_GT(window->lastGreedy()->path.back().elapsed, 2 * 3600.0);  // two hours at least
   ASSERT_TRUE(waitForBaseline());
-  const QString result = window->resultText();
   ASSERT_TRUE(bar->replayButton()->isEnabled());
+  expectReplayFollowsTheClock(*window, *view, *agent, 0);
+}
 
-  std::vector<std::pair<int, int>> seen;  // (point reached, hour shown)
-  QObject::connect(agent, &AgentMarker::moved, window.get(), [&](int index) {
-    seen.emplace_back(index, window->map()->timeIndex());
-    EXPECT_EQ(window->timeSlider()->value(), window->map()->timeIndex());
-  });
-  ASSERT_TRUE(view->replayGreedy(2));
-  ASSERT_TRUE(test::waitFor([&] { return !view->replaying(); }));
-  ASSERT_GT(seen.size(), 3u);
-  std::set<int> hours;
-  for (const auto& [index, hour] : seen) {
-    EXPECT_EQ(hour, nearestHour(*window->field(), 0, path[index].elapsed)) << "point " << index;
-    hours.insert(hour);
-  }
-  EXPECT_GE(hours.size(), 2u);
-  // Afterwards the hour chosen again, and the results still of the hour they were made in.
-  EXPECT_EQ(window->map()->timeIndex(), 0);
-  EXPECT_EQ(window->timeSlider()->value(), 0);
-  EXPECT_EQ(window->resultText().toStdString(), result.toStdString());
+TEST_F(WatchTest, ALoadedTimeVaryingPolicyReplaysThroughTheHoursToo) {
+  auto* timeVarying = window->panel()->editor("data.time_varying")->findChild<QCheckBox*>();
+  ASSERT_TRUE(timeVarying);
+  timeVarying->setChecked(true);
+  setSmallRun(30, 300);
+  ASSERT_TRUE(runToEnd());
+  QTemporaryDir dir;
+  const QString file = dir.filePath("policy.nc");
+  QString error;
+  ASSERT_TRUE(window->savePolicy(file, &error)) << error.toStdString();
+  timeVarying->setChecked(false);  // the panel as the user left it: fixed hour
+  ASSERT_FALSE(window->currentRunSettings().data.timeVarying);
+
+  ASSERT_TRUE(window->loadPolicy(file)) << window->lastError().toStdString();
+  EXPECT_TRUE(window->currentRunSettings().data.timeVarying);  // the policy's own mode
+  EXPECT_TRUE(window->training()->greedyTimeVarying());
+  ASSERT_TRUE(window->lastGreedy());
+  ASSERT_GT(window->lastGreedy()->path.back().elapsed, 2 * 3600.0);
+  ASSERT_TRUE(waitForBaseline());
+  ASSERT_TRUE(bar->replayButton()->isEnabled());
+  expectReplayFollowsTheClock(*window, *view, *agent, 0);
 }
 
 TEST_F(WatchTest, ReplayOfAFixedHourRunKeepsTheHour) {
