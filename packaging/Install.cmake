@@ -116,6 +116,8 @@ set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
   "runs parameter studies on all cores (with Slurm and GNU parallel scripts)\n"
   "and ships small real current fields to start from.")
 string(REPLACE ";" "" CPACK_DEBIAN_PACKAGE_DESCRIPTION "${CPACK_DEBIAN_PACKAGE_DESCRIPTION}")
+# The app draws the real shoreline from GSHHG where it is installed (View > GSHHG shoreline).
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "gmt-gshhg-low")
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "parallel, ncview")
 set(CPACK_GENERATOR DEB)
 include(CPack)

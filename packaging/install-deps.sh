@@ -19,6 +19,7 @@ packages=(
   help2man dpkg-dev binutils man-db             # man page, .deb (dpkg-shlibdeps), checks
   desktop-file-utils appstream shared-mime-info # validators of the desktop files
   clang-format                                  # tests: every C++ file follows .clang-format
+  gmt-gshhg-low                                 # the app's View > GSHHG shoreline (and its tests)
 )
 
 missing=()

@@ -220,6 +220,10 @@ void MainWindow::showSlice() {
   planner_->clear();
   data_->showSession(*session_);
   map_->setField(field(), session_->timeIndex());
+  if (QAction* shore = view_->layers().shoreline) {
+    shore->setEnabled(map_->hasShoreline());
+    shore->setStatusTip(map_->shorelineSource());
+  }
   if (session_->placeMission(session_->mission()))
     showStatus(
         tr("The saved mission is not in open water here: start and goal were placed "

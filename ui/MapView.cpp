@@ -258,6 +258,9 @@ void MapView::setField(std::shared_ptr<const FlowField> field, int timeIndex) {
   hasOverlay_ = false;
   valueMap_->data()->clear();
   coast_->setField(field_.get());
+  shorelineSource_.clear();
+  coast_->setShoreline(field_ ? gshhgShorelineOf(*field_, &shorelineSource_)
+                              : std::vector<QPolygonF>{});
   rebuildSpeedMap();
   userNavigated_ = false;
   fitToField();
@@ -459,6 +462,14 @@ void MapView::setCurrentArrowsVisible(bool on) {
   markStaticChanged();
   QCustomPlot::replot(rpQueuedReplot);
 }
+
+void MapView::setShorelineVisible(bool on) {
+  coast_->setShorelineVisible(on);
+  markStaticChanged();
+  QCustomPlot::replot(rpQueuedReplot);
+}
+
+bool MapView::hasShoreline() const { return !coast_->shoreline().empty(); }
 
 void MapView::setPolicyArrowsVisible(bool on) {
   policyArrows_->setVisible(on);

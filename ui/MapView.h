@@ -69,6 +69,11 @@ class MapView : public QCustomPlot {
   int policyOverlayEpisode() const { return hasOverlay_ ? overlayEpisode_ : -1; }
 
   void setCurrentArrowsVisible(bool on);
+  // The GSHHG shoreline over the model's land (when one is installed); what was read, or why
+  // nothing was, for the View menu.
+  void setShorelineVisible(bool on);
+  const QString& shorelineSource() const { return shorelineSource_; }
+  bool hasShoreline() const;
   void setPolicyArrowsVisible(bool on);
   void setValueMapVisible(bool on);
   bool valueMapVisible() const { return valueMapVisible_; }
@@ -158,6 +163,7 @@ class MapView : public QCustomPlot {
   bool editable_ = true;
   bool valueMapVisible_ = false;
   bool optimalPathVisible_ = true;
+  QString shorelineSource_;
   bool userNavigated_ = false;
   bool hasOverlay_ = false;
   int overlayEpisode_ = 0;

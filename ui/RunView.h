@@ -42,6 +42,7 @@ class RunView : public QObject {
     QAction* policy = nullptr;  // greedy-action arrows (the run samples overlays for them)
     QAction* value = nullptr;
     QAction* optimal = nullptr;
+    QAction* shoreline = nullptr;  // GSHHG's, where installed
   };
   // The map's layer toggles, added to `menu`.
   const Layers& addLayerActions(QMenu* menu);

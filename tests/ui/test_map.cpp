@@ -205,6 +205,33 @@ TEST(MapView, ExportedImageShowsLandNoDataWaterAndThePathApart) {
                   << saveActual(image, "map_kinds_actual.png").toStdString();
 }
 
+// View > GSHHG shoreline draws the real coast as a line over the model's land, and only
+// when asked: the exported map gains the shoreline colour along the coast.
+TEST(MapView, TheGshhgShorelineIsDrawnOverTheLandWhenAskedFor) {
+  MapView map;
+  map.resize(900, 600);
+  map.setField(test::bundledField(), 0);
+  if (!map.hasShoreline())
+    GTEST_SKIP() << map.shorelineSource().toStdString()
+                 << " (packaging/install-deps.sh installs it)";
+  EXPECT_TRUE(map.shorelineSource().contains("binned_GSHHS_"))
+      << map.shorelineSource().toStdString();
+  map.setCurrentArrowsVisible(false);
+  auto shorelinePixels = [&](const char* name) {
+    map.replot();
+    QTemporaryDir dir;
+    const QString file = dir.filePath(name);
+    QString error;
+    EXPECT_TRUE(savePlot(&map, file, &error, 0, 0, 1.0)) << error.toStdString();
+    return pixelsNear(QImage(file).convertToFormat(QImage::Format_RGB32),
+                      CoastItem::shorelineColor(), 10);
+  };
+  const int hidden = shorelinePixels("hidden.png");
+  map.setShorelineVisible(true);
+  const int shown = shorelinePixels("shown.png");
+  EXPECT_GT(shown, hidden + 300) << "hidden " << hidden << ", shown " << shown;
+}
+
 TEST(MapView, HoverSaysNoDataWhereTheFileHasNone) {
   const auto field = threeKindField();
   MapView map;

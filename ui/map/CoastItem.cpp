@@ -1,7 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "map/CoastItem.h"
 
+#include <QFileInfo>
+#include <algorithm>
+#include <exception>
 #include <unordered_map>
+
+#include "ocean/Shoreline.h"
 
 namespace oceanrl::ui {
 
@@ -69,6 +74,38 @@ std::vector<QPolygonF> maskOutlines(const std::vector<std::uint8_t>& mask, int n
   return loops;
 }
 
+std::vector<QPolygonF> gshhgShorelineOf(const FlowField& f, QString* source) {
+  GeoBox box{1e300, -1e300, 1e300, -1e300};
+  for (const double x : {f.xMin(), f.xMax()})
+    for (const double y : {f.yMin(), f.yMax()}) {
+      const LonLat p = f.projection().toLonLat({x, y});
+      box.lonMin = std::min(box.lonMin, p.lon);
+      box.lonMax = std::max(box.lonMax, p.lon);
+      box.latMin = std::min(box.latMin, p.lat);
+      box.latMax = std::max(box.latMax, p.lat);
+    }
+  const std::string file = findGshhgFile(box);
+  if (file.empty()) {
+    *source = QObject::tr("no GSHHG shoreline installed (Debian: gmt-gshhg-low)");
+    return {};
+  }
+  std::vector<QPolygonF> lines;
+  try {
+    for (const std::vector<LonLat>& line : readGshhgShoreline(file, box).lines) {
+      QPolygonF poly;
+      poly.reserve(static_cast<int>(line.size()));
+      for (const LonLat& p : line) poly << QPointF(p.lon, p.lat);
+      lines.push_back(std::move(poly));
+    }
+  } catch (const std::exception& e) {
+    *source = QString::fromStdString(e.what());
+    return {};
+  }
+  *source =
+      QObject::tr("GSHHG shoreline, %1").arg(QFileInfo(QString::fromStdString(file)).fileName());
+  return lines;
+}
+
 CoastItem::CoastItem(QCustomPlot* plot) : QCPAbstractItem(plot) { setSelectable(false); }
 
 void CoastItem::setField(const FlowField* f) {
@@ -122,7 +159,7 @@ void CoastItem::paintNoData(QPainter* p, const QPainterPath& area) {
 
 void CoastItem::draw(QCPPainter* painter) {
   if (!(painter->modes() & (QCPPainter::pmVectorized | QCPPainter::pmNoCaching))) ++screenPaints_;
-  if (land_.empty() && noData_.empty()) return;
+  if (land_.empty() && noData_.empty() && !shorelineShown()) return;
   // The outlines close on the half-cell border around the grid: clip there.
   QCPAxis* xa = parentPlot()->xAxis;
   QCPAxis* ya = parentPlot()->yAxis;
@@ -138,6 +175,18 @@ void CoastItem::draw(QCPPainter* painter) {
     painter->setPen(QPen(coastColor(), 1.0));
     painter->setBrush(landColor());
     painter->drawPath(toPixels(land_));
+  }
+  if (shorelineShown()) {
+    QCPAxis* const x = parentPlot()->xAxis;
+    QCPAxis* const y = parentPlot()->yAxis;
+    painter->setPen(QPen(shorelineColor(), 1.2));
+    painter->setBrush(Qt::NoBrush);
+    for (const QPolygonF& line : shoreline_) {
+      QPolygonF px(line.size());
+      for (int k = 0; k < line.size(); ++k)
+        px[k] = QPointF(x->coordToPixel(line[k].x()), y->coordToPixel(line[k].y()));
+      painter->drawPolyline(px);
+    }
   }
   painter->restore();
 }

@@ -19,6 +19,11 @@ namespace oceanrl::ui {
 // region with its holes (lakes, islands).
 std::vector<QPolygonF> maskOutlines(const std::vector<std::uint8_t>& mask, int nx, int ny);
 
+// The GSHHG shoreline (ocean/Shoreline.h) over the field's lon/lat box, from the installed
+// file that suits its size; empty when none is installed or the file cannot be read, and
+// then `*source` says why. `*source` names the file otherwise.
+std::vector<QPolygonF> gshhgShorelineOf(const FlowField& field, QString* source);
+
 // Land as filled coastline polygons in the land colour, and the nodes without data as grey
 // hatching, drawn over the current raster (whose cells without data are transparent).
 // Threading: GUI thread only.
@@ -26,6 +31,12 @@ class CoastItem : public QCPAbstractItem {
  public:
   explicit CoastItem(QCustomPlot* plot);
   void setField(const FlowField* field);  // nullptr: nothing; reads the masks at once
+  // A real shoreline (lon/lat polylines, e.g. GSHHG's) drawn as a line over the model's
+  // land, clipped to the grid; empty: none.
+  void setShoreline(std::vector<QPolygonF> lines) { shoreline_ = std::move(lines); }
+  const std::vector<QPolygonF>& shoreline() const { return shoreline_; }
+  void setShorelineVisible(bool on) { shorelineVisible_ = on; }
+  bool shorelineShown() const { return shorelineVisible_ && !shoreline_.empty(); }
   double selectTest(const QPointF&, bool, QVariant*) const override { return -1; }
   // Paints into the screen buffer (not exports): the field layer's redraws.
   int screenPaints() const { return screenPaints_; }
@@ -34,6 +45,7 @@ class CoastItem : public QCPAbstractItem {
   static QColor coastColor() { return QColor(150, 128, 84); }
   static QColor noDataColor() { return QColor(226, 228, 232); }
   static QColor hatchColor() { return QColor(150, 154, 162); }
+  static QColor shorelineColor() { return QColor(38, 52, 74); }
   // The no-data look in any rectangle (the legend draws it too).
   static void paintNoData(QPainter* p, const QPainterPath& area);
 
@@ -43,6 +55,8 @@ class CoastItem : public QCPAbstractItem {
  private:
   QPainterPath toPixels(const std::vector<QPolygonF>& loops) const;
   std::vector<QPolygonF> land_, noData_;  // in lon/lat
+  std::vector<QPolygonF> shoreline_;      // open polylines, lon/lat
+  bool shorelineVisible_ = false;         // View > GSHHG shoreline
   QRectF bounds_;                         // lon/lat of the half-cell border
   int screenPaints_ = 0;
 };
