@@ -346,7 +346,9 @@ TEST(ExperimentsPanel, AFolderOfTheUsersFilesIsRefusedInTheAppsWords) {
   notes.close();
   panel.setOutputFolder(out);
   QSignalSpy finished(&panel, &ExperimentsPanel::finished);
-  if (panel.start()) ASSERT_TRUE(finished.count() == 1 || finished.wait(60000));
+  if (panel.start()) {
+    ASSERT_TRUE(finished.count() == 1 || finished.wait(60000));
+  }
   EXPECT_EQ(panel.state(), ExperimentsPanel::State::Failed);
   const QString error = panel.lastError();
   EXPECT_TRUE(error.contains(QStringLiteral("choose another output folder")))

@@ -250,7 +250,14 @@ TEST_F(MainWindowTest, ExportsMapAndPlotsAsPngSvgPdfAndTheCurveAsCsv) {
 
 TEST_F(MainWindowTest, TrainingPlotsForTheCommandLine) {
   std::vector<EpisodeStats> eps;
-  for (int k = 1; k <= 300; ++k) eps.push_back({k, 1000 / k + 5, -0.1 * (1000 / k + 5), k > 50});
+  for (int k = 1; k <= 300; ++k) {
+    EpisodeStats e;
+    e.episode = k;
+    e.steps = 1000 / k + 5;
+    e.ret = -0.1 * e.steps;
+    e.reachedGoal = k > 50;
+    eps.push_back(e);
+  }
   QTemporaryDir dir;
   QString err;
   ASSERT_TRUE(writeTrainingPlots(eps, dir.path(), &err)) << err.toStdString();
