@@ -11,6 +11,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QScreen>
 #include <QStatusBar>
 #include <QToolBar>
 #include <algorithm>
@@ -67,7 +68,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(panel_, &TrainingPanel::stopRequested, this, &MainWindow::stopTraining);
   connect(panel_, &TrainingPanel::resetRequested, this, &MainWindow::resetResults);
   connect(panel_, &TrainingPanel::missionEdited, this, &MainWindow::onMissionEdited);
-  resize(1500, 950);
+  // 1500x950, or the screen's free area where that is smaller (a 1024x700 screen).
+  const QRect free = screen() ? screen()->availableGeometry() : QRect(0, 0, 1500, 950);
+  resize(std::min(1500, free.width()), std::min(950, free.height()));
+  // The curves and study docks: 290 px, less on a low screen so the map and the settings
+  // keep room (30% of the height).
+  if (auto* bottom = findChild<QDockWidget*>("plotsDock"))
+    resizeDocks({bottom}, {std::min(290, height() * 3 / 10)}, Qt::Vertical);
 }
 
 MainWindow::~MainWindow() {
@@ -151,7 +158,6 @@ void MainWindow::buildLayout() {
   tabifyDockWidget(
       bottom, dock(tr("Mission"), "missionDock", missions_->panel(), Qt::BottomDockWidgetArea));
   bottom->raise();
-  resizeDocks({bottom}, {290}, Qt::Vertical);
   connect(experiments_, &ExperimentsPanel::statusChanged, this, [this](const QString& t) {
     statusBar()->showMessage(tr("Experiments: %1").arg(t), 10000);
   });

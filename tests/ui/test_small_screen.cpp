@@ -1,12 +1,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The window on a 1024x700 screen: the run controls stay in view before and after a run,
-// the settings scroll inside the panel, and the map keeps room to work in.
+// the settings scroll inside the panel, and the map keeps room to work in; a first start
+// opens the window within the screen.
 #include <gtest/gtest.h>
 
 #include <QPushButton>
+#include <QScreen>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QSignalSpy>
+#include <algorithm>
 
 #include "MainWindow.h"
 #include "MapView.h"
@@ -53,6 +56,19 @@ TEST_F(SmallScreenTest, RunControlsAndMapFitAndStayInViewAfterARun) {
   EXPECT_TRUE(shownWhole(panel->startButton()));
   EXPECT_TRUE(panel->startButton()->hasFocus());                 // ready for the next run
   EXPECT_EQ(settingsScroll()->verticalScrollBar()->value(), 0);  // the settings did not move
+}
+
+// A first start on a screen smaller than the usual 1500x950 opens the window at the screen's
+// free area (as small as the window's layout allows), never larger, so nothing is clipped.
+TEST(FirstStart, TheWindowOpensWithinTheScreen) {
+  MainWindow window;
+  ASSERT_TRUE(window.screen());
+  const QRect free = window.screen()->availableGeometry();
+  EXPECT_LE(window.width(), std::max({free.width(), window.minimumSizeHint().width(), 0}))
+      << "screen " << free.width() << "x" << free.height();
+  EXPECT_LE(window.height(), std::max({free.height(), window.minimumSizeHint().height(), 0}));
+  EXPECT_LE(window.width(), 1500);
+  EXPECT_LE(window.height(), 950);
 }
 
 }  // namespace
