@@ -29,7 +29,9 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string sliceKey(const std::string& path, const RunSettings& s) {
-  return path + (s.data.surface ? "|surface" : "|" + std::to_string(s.data.depthMetres));
+  std::string key = path + '|';
+  key += s.data.surface ? std::string("surface") : std::to_string(s.data.depthMetres);
+  return key;
 }
 
 // Everything the time-optimal plan depends on: the field (file and slice) and every

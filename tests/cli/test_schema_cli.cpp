@@ -116,10 +116,11 @@ class SchemaFlags : public ::testing::TestWithParam<FlagCase> {
     for (int run = 0; run < kRuns; ++run) {
       std::string args = "train --quiet --out " + (*tmp_ / std::to_string(run));
       if (run != 0) args += " --data " + dataFile(kScb) + " --episodes 2 --max-steps 50";
-      for (const FlagCase& c : kFlags)
-        if (c.run == run)
-          args += std::string(" --") + c.flag +
-                  (c.value ? replaceScb("=" + std::string(c.value), dataFile(kScb)) : "");
+      for (const FlagCase& c : kFlags) {
+        if (c.run != run) continue;
+        args += std::string(" --") + c.flag;
+        if (c.value) args += replaceScb(std::string("=").append(c.value), dataFile(kScb));
+      }
       const CliResult r = runCli(args);
       outputs_[run] = args + "\n" + r.output;
       const std::string text = readFile(*tmp_ / (std::to_string(run) + "/config.json"));

@@ -233,7 +233,7 @@ TEST(CliDesktop, UnreachableXDisplayIsReportedNotAnAbort) {
 }
 
 TEST(CliDesktop, UnknownTopLevelOptionIsAUsageErrorWithOrWithoutADisplay) {
-  for (const std::string env :
+  for (const std::string& env :
        {std::string(kNoDisplay), std::string("QT_QPA_PLATFORM=offscreen")}) {
     const auto r = runWithEnv(env, "--frobnicate");
     EXPECT_EQ(r.exitCode, 2) << env << "\n" << r.output;

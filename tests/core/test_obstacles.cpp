@@ -167,7 +167,9 @@ TEST(OptimalityGap, TrainedGreedyPathNeverCrossesTheOneCellWall) {
     EXPECT_TRUE(f->segmentIsClear(a.x, a.y, b.x, b.y)) << "segment " << k;
     EXPECT_FALSE(sampledSegmentHitsLand(*f, a, b)) << "segment " << k;
     // Crossing x = 0 is only possible north of the wall's end.
-    if ((a.x < 0) != (b.x < 0)) EXPECT_GT(std::min(a.y, b.y), 0.0) << "segment " << k;
+    if ((a.x < 0) != (b.x < 0)) {
+      EXPECT_GT(std::min(a.y, b.y), 0.0) << "segment " << k;
+    }
   }
   expectNoFasterThanOptimal(g, "one-cell wall");
   EXPECT_GE(static_cast<double>(g.greedy.steps) / g.optimalSteps, 1.0);
@@ -194,10 +196,13 @@ TEST(OptimalityGap, NoFixedPolicyGetsAcrossTheWallFasterThanTheOptimum) {
       out = env.step(action);
       ++steps;
       EXPECT_TRUE(f->segmentIsClear(before.x, before.y, env.state().x, env.state().y));
-      if ((before.x < 0) != (env.state().x < 0))
+      if ((before.x < 0) != (env.state().x < 0)) {
         EXPECT_GT(std::min(before.y, env.state().y), 0.0) << "action " << action;
+      }
     } while (!out.terminal && steps < 400);
-    if (out.reachedGoal) EXPECT_GE(steps, lowest) << "action " << action;
+    if (out.reachedGoal) {
+      EXPECT_GE(steps, lowest) << "action " << action;
+    }
   }
 }
 
