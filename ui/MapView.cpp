@@ -459,14 +459,12 @@ void MapView::setPolicyOverlay(const PolicyOverlay& o) {
 
 void MapView::setCurrentArrowsVisible(bool on) {
   currents_->setVisible(on);
-  markStaticChanged();
-  QCustomPlot::replot(rpQueuedReplot);
+  redrawField();
 }
 
 void MapView::setShorelineVisible(bool on) {
   coast_->setShorelineVisible(on);
-  markStaticChanged();
-  QCustomPlot::replot(rpQueuedReplot);
+  redrawField();
 }
 
 bool MapView::hasShoreline() const { return !coast_->shoreline().empty(); }
@@ -495,8 +493,7 @@ void MapView::setValueMapVisible(bool on) {
     colorScale_->setDataRange(QCPRange(0.0, speedScaleMax_));
     colorScale_->axis()->setLabel(tr("Current speed (m/s)"));
   }
-  markStaticChanged();
-  QCustomPlot::replot(rpQueuedReplot);
+  redrawField();
 }
 
 QPointF MapView::lonLatToPixel(LonLat p) const {

@@ -135,6 +135,10 @@ class MapView : public QCustomPlot {
   void placeLegend();
   void setPathData(QCPCurve* curve, QCPItemTracer* end, const std::vector<LonLat>& points);
   void markStaticChanged() { staticDirty_ = true; }
+  void redrawField() {  // the field layer changed: redraw it at the next frame
+    markStaticChanged();
+    QCustomPlot::replot(rpQueuedReplot);
+  }
 
   std::shared_ptr<const FlowField> field_;
   int timeIndex_ = 0;
