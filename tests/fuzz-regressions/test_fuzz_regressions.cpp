@@ -8,10 +8,12 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <string>
 #include <vector>
 
+#include "Errors.h"
 #include "FuzzInputs.h"
 #include "ocean/NcVariable.h"
 #include "ocean/OceanReader.h"
@@ -146,4 +148,43 @@ TEST(InMemoryNetcdf, NameIsServedFromMemoryOnlyWhileRegistered) {
     EXPECT_NO_THROW(openOceanFile("registered.nc"));
   }
   EXPECT_THROW(openOceanFile("registered.nc"), DataError);  // no such file on disk
+}
+
+// Classic headers whose counts cannot fit in their file (a variable with 4.2 billion
+// dimension ids, an attribute of 1.1 billion values) are refused before netCDF-C reads them:
+// it would allocate what the count says first (16.8 GB and 9 GB, found by the netcdf and
+// policy targets). On disk and in memory alike, with a message naming the damage.
+TEST(ClassicHeaderCheck, CountsThatCannotFitAreRefusedBeforeNetcdfCAllocates) {
+  for (const fs::path& file :
+       {kRegressions / "netcdf" / "classic-header-dimension-ids-16-gib.nc",
+        kRegressions / "policy" / "classic-header-attribute-values-9-gib.nc"}) {
+    SCOPED_TRACE(file.string());
+    const std::string bytes = readBytes(file);
+    ASSERT_GT(bytes.size(), 100u);
+    auto expectDamagedHeader = [](const std::function<void()>& open) {
+      try {
+        open();
+        ADD_FAILURE() << "the damaged header was read";
+      } catch (const DataError& e) {
+        EXPECT_NE(std::string(e.what()).find("damaged NetCDF header"), std::string::npos)
+            << e.what();
+        EXPECT_NE(std::string(e.what()).find("cannot fit in a file of"), std::string::npos)
+            << e.what();
+      }
+    };
+    expectDamagedHeader([&] { openNetcdf(file.string()); });
+    expectDamagedHeader([&] { loadFlowFieldFromMemory(bytes, SliceRequest{}, "memory.nc"); });
+  }
+}
+
+// The check passes every real file: the bundled fields open as before.
+TEST(ClassicHeaderCheck, TheBundledFilesStillOpen) {
+  for (const auto& entry : fs::directory_iterator(fs::path(OCEANRL_SOURCE_DIR) / "data")) {
+    if (entry.path().extension() != ".nc") continue;
+    SCOPED_TRACE(entry.path().string());
+    EXPECT_NO_THROW(openNetcdf(entry.path().string()));
+    const std::string bytes = readBytes(entry.path());
+    const InMemoryNetcdfFile memory("bundled-in-memory.nc", bytes);
+    EXPECT_NO_THROW(openNetcdf("bundled-in-memory.nc"));
+  }
 }
