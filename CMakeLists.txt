@@ -19,6 +19,7 @@ include(GNUInstallDirs)
 set(OCEANRL_INSTALL_DATADIR "${CMAKE_INSTALL_FULL_DATADIR}/oceanrl")
 option(OCEANRL_SANITIZE "Build with AddressSanitizer and UBSan (halts on the first report)" OFF)
 option(OCEANRL_TSAN "Build with ThreadSanitizer" OFF)
+option(OCEANRL_VECTOR_CLONES "Compile the training loop for AVX2 and AVX-512 as well" ON)
 option(OCEANRL_FUZZ "Build the libFuzzer targets in fuzz/ (clang; ASan and UBSan)" OFF)
 
 if(OCEANRL_SANITIZE)
@@ -36,6 +37,10 @@ if(OCEANRL_FUZZ)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined)
 endif()
 add_compile_options(-Wall -Wextra)
+# A seed gives the same numbers on every processor: the training loop is also compiled for
+# AVX2 and AVX-512 (core/rl/Trainer.cpp), and a multiply and an add fused into one rounding
+# there would give other results than the baseline x86-64 code.
+add_compile_options(-ffp-contract=off)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(NETCDF_CXX4 REQUIRED IMPORTED_TARGET netcdf-cxx4)

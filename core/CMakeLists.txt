@@ -13,3 +13,6 @@ target_compile_definitions(oceanrl_core PRIVATE OCEANRL_VERSION="${PROJECT_VERSI
 # Where the bundled files are (ocean/DataFiles.cpp alone: a new prefix recompiles one file).
 set_source_files_properties(ocean/DataFiles.cpp PROPERTIES COMPILE_DEFINITIONS
   "OCEANRL_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\";OCEANRL_INSTALL_DATADIR=\"${OCEANRL_INSTALL_DATADIR}\"")
+if(NOT OCEANRL_VECTOR_CLONES)
+  set_property(SOURCE rl/Trainer.cpp APPEND PROPERTY COMPILE_DEFINITIONS OCEANRL_NO_VECTOR_CLONES)
+endif()

@@ -32,16 +32,15 @@ FlowField::FlowField(int nx, int ny, int nt, double x0, double y0, double dx, do
   for (int t = 0; t < nt; ++t) times_[t] = t * 3600.0;
 }
 
-Vec2 FlowField::velocityAtElapsed(double x, double y, double elapsed) const {
-  if (nt_ == 1) return velocity(x, y, 0);
+Vec2 FlowField::velocityAtElapsedGrid(double gx, double gy, double elapsed, CellHint* cell) const {
   const double t = times_.front() + elapsed;
-  if (t <= times_.front()) return velocity(x, y, 0);
-  if (t >= times_.back()) return velocity(x, y, nt_ - 1);
+  if (nt_ == 1 || t <= times_.front()) return velocityAtGrid(timeSlice(0), gx, gy, cell);
+  if (t >= times_.back()) return velocityAtGrid(timeSlice(nt_ - 1), gx, gy, cell);
   const auto it = std::upper_bound(times_.begin(), times_.end(), t);
   const int k = static_cast<int>(it - times_.begin()) - 1;
   const double w = (t - times_[k]) / (times_[k + 1] - times_[k]);
-  const Vec2 a = velocity(x, y, k);
-  const Vec2 b = velocity(x, y, k + 1);
+  const Vec2 a = velocityAtGrid(timeSlice(k), gx, gy, cell);
+  const Vec2 b = velocityAtGrid(timeSlice(k + 1), gx, gy, cell);  // the same cell
   return {a.x + w * (b.x - a.x), a.y + w * (b.y - a.y)};
 }
 

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -149,27 +150,54 @@ class FlowField {
   }
   // velocity(x, y, t) with slice = timeSlice(t): the same arithmetic.
   Vec2 velocityIn(const float* slice, double x, double y) const {
-    double fx = (x - x0_) * invDx_;
-    double fy = (y - y0_) * invDy_;
-    fx = fx < 0.0 ? 0.0 : (fx > lastI_ ? lastI_ : fx);
-    fy = fy < 0.0 ? 0.0 : (fy > lastJ_ ? lastJ_ : fy);
-    int i = static_cast<int>(fx);
-    int j = static_cast<int>(fy);
+    CellHint cell;
+    return velocityAtGrid(slice, gridX(x), gridY(y), &cell);
+  }
+
+  // Grid units: node (i, j) sits at (i, j). The hot loop integrates in them, so a lookup
+  // needs no conversion from metres.
+  double gridX(double x) const { return (x - x0_) * invDx_; }
+  double gridY(double y) const { return (y - y0_) * invDy_; }
+  double gridPerMetreX() const { return invDx_; }
+  double gridPerMetreY() const { return invDy_; }
+
+  // The grid cell of the last lookup, kept by a caller between lookups (one per thread).
+  // Starts empty; any hint gives the same numbers, it only saves finding the cell.
+  struct CellHint {
+    double fi = std::numeric_limits<double>::quiet_NaN();  // lower-left node, grid units
+    double fj = std::numeric_limits<double>::quiet_NaN();
+    std::ptrdiff_t offset = 0;  // of the lower-left node's u in a time slice
+  };
+  // The bilinear current at grid point (gx, gy) of `slice` (clamped to the nodes). While
+  // the point stays in the cell of `cell` (most lookups of a step of a few hundred metres
+  // on a grid of kilometres) it skips the clamping and the float-to-int round trip that
+  // find a cell: they would lie on the chain of dependent lookups of an RK4 step. In the
+  // cell, gx - i is exact and equals what the search computes, so both ways give the same
+  // tx, ty and the same numbers.
+  Vec2 velocityAtGrid(const float* slice, double gx, double gy, CellHint* cell) const {
+    const double sx = gx - cell->fi, sy = gy - cell->fj;
+    if ((sx >= 0.0) & (sx < 1.0) & (sy >= 0.0) & (sy < 1.0)) [[likely]]
+      return blend(slice + cell->offset, sx, sy);
+    gx = gx < 0.0 ? 0.0 : (gx > lastI_ ? lastI_ : gx);
+    gy = gy < 0.0 ? 0.0 : (gy > lastJ_ ? lastJ_ : gy);
+    int i = static_cast<int>(gx);
+    int j = static_cast<int>(gy);
     if (i > nx_ - 2) i = nx_ - 2;
     if (j > ny_ - 2) j = ny_ - 2;
-    const double tx = fx - i;
-    const double ty = fy - j;
-    const float* p = slice + 2 * (static_cast<std::ptrdiff_t>(j) * nx_ + i);
-    const float* q = p + 2 * static_cast<std::ptrdiff_t>(nx_);
-    const double w00 = (1 - tx) * (1 - ty), w10 = tx * (1 - ty);
-    const double w01 = (1 - tx) * ty, w11 = tx * ty;
-    return {w00 * p[0] + w10 * p[2] + w01 * q[0] + w11 * q[2],
-            w00 * p[1] + w10 * p[3] + w01 * q[1] + w11 * q[3]};
+    cell->fi = i;
+    cell->fj = j;
+    cell->offset = 2 * (static_cast<std::ptrdiff_t>(j) * nx_ + i);
+    return blend(slice + cell->offset, gx - i, gy - j);
   }
 
   // Current at a continuous time in seconds since the first model time, linear between
   // model times; before the first and after the last time the end values are held.
-  Vec2 velocityAtElapsed(double x, double y, double elapsed) const;
+  Vec2 velocityAtElapsed(double x, double y, double elapsed) const {
+    CellHint cell;
+    return velocityAtElapsedGrid(gridX(x), gridY(y), elapsed, &cell);
+  }
+  // velocityAtElapsed at grid point (gx, gy), with a cell hint (velocityAtGrid).
+  Vec2 velocityAtElapsedGrid(double gx, double gy, double elapsed, CellHint* cell) const;
 
   // Queries in lon/lat for choosing and checking missions (not for the hot loop).
   // Water at p, as isWater(x, y) in this field's plane.
@@ -212,6 +240,18 @@ class FlowField {
   long waterCell(double x, double y) const;
   // 1 for every water cell connected side to side to water cell `seed`.
   std::vector<std::uint8_t> waterReachableFrom(long seed) const;
+  // Bilinear in the cell whose lower-left node's u is at p, at (tx, ty) in [0, 1]: per
+  // component a + b tx + c ty + d tx ty, as (a + c ty) + tx (b + d ty). The coefficients
+  // come from the nodes alone, so two multiplies and adds follow tx and ty; at the nodes
+  // it gives their values exactly.
+  Vec2 blend(const float* p, double tx, double ty) const {
+    const float* q = p + 2 * static_cast<std::ptrdiff_t>(nx_);
+    const double au = p[0], bu = p[2] - au, cu = q[0] - au;
+    const double du = (double(q[2]) - double(q[0])) - bu;
+    const double av = p[1], bv = p[3] - av, cv = q[1] - av;
+    const double dv = (double(q[3]) - double(q[1])) - bv;
+    return {(au + cu * ty) + tx * (bu + du * ty), (av + cv * ty) + tx * (bv + dv * ty)};
+  }
   size_t index(int t, int j, int i) const {
     return 2 * ((static_cast<size_t>(t) * ny_ + j) * nx_ + i);
   }

@@ -44,10 +44,13 @@ void Trainer::applySchedule() {
 
 // The training loop is compiled for wider vectors too and the widest the processor has is
 // chosen when the program starts (an ifunc). The code adds and multiplies in the same order
-// (no fused multiply-add), so every version gives the same numbers bit for bit. Not under
-// the sanitizers: their runtimes are not ready when the ifunc resolver runs at load time.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__linux__) && \
-    !defined(__SANITIZE_THREAD__) && !defined(__SANITIZE_ADDRESS__)
+// (no fused multiply-add: -ffp-contract=off), so every version gives the same numbers bit
+// for bit (Reproducibility.* checks them against numbers of the baseline code). Not under
+// the sanitizers: their runtimes are not ready when the ifunc resolver runs at load time;
+// not with -DOCEANRL_VECTOR_CLONES=OFF.
+#if !defined(OCEANRL_NO_VECTOR_CLONES) && defined(__x86_64__) && defined(__GNUC__) && \
+    !defined(__clang__) && defined(__linux__) && !defined(__SANITIZE_THREAD__) &&     \
+    !defined(__SANITIZE_ADDRESS__)
 #define OCEANRL_VECTOR_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
 #else
 #define OCEANRL_VECTOR_CLONES

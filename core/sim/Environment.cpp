@@ -83,6 +83,11 @@ Environment::Environment(std::shared_ptr<const FlowField> field, const RunSettin
   substeps_ = vehicle_.rk4Substeps;
   substep_ = vehicle_.dt / vehicle_.rk4Substeps;
   halfSubstep_ = 0.5 * substep_;
+  sixthSubstep_ = substep_ / 6.0;
+  gridHalfX_ = halfSubstep_ * field_->gridPerMetreX();
+  gridHalfY_ = halfSubstep_ * field_->gridPerMetreY();
+  gridFullX_ = substep_ * field_->gridPerMetreX();
+  gridFullY_ = substep_ * field_->gridPerMetreY();
   slice_ = field_->timeSlice(timeIndex_);
   reset();
 }

@@ -74,9 +74,7 @@ class Environment {
   // Current at (x, y) at elapsed time t of the episode (fixed hour or time-varying).
   Vec2 current(double x, double y, double elapsed) const {
     if (!timeVarying_) return field_->velocity(x, y, timeIndex_);
-    double t = startOffset_ + elapsed;
-    if (loop_ && span_ > 0.0) t = std::fmod(t, span_);
-    return field_->velocityAtElapsed(x, y, t);
+    return field_->velocityAtElapsed(x, y, modelElapsed(elapsed));
   }
 
   StepOutcome step(int action) {
@@ -130,16 +128,29 @@ class Environment {
   static constexpr double kStepReward = -0.1;
 
  private:
-  // Current in the hot loop: the fixed hour's nodes are looked up once (slice_).
+  // Seconds from the field's first time at elapsed time t of the episode.
+  double modelElapsed(double elapsed) const {
+    double t = startOffset_ + elapsed;
+    if (loop_ && span_ > 0.0) t = std::fmod(t, span_);
+    return t;
+  }
+
+  // Current in the hot loop at grid point (gx, gy) (FlowField::gridX): the fixed hour's
+  // nodes are looked up once (slice_) and the cell of the last lookup is kept (cell_).
   template <bool kTimeVarying>
-  Vec2 currentAt(double x, double y, double elapsed) const {
-    if constexpr (kTimeVarying) return current(x, y, elapsed);
-    return field_->velocityIn(slice_, x, y);
+  Vec2 currentAt(double gx, double gy, double elapsed) {
+    if constexpr (kTimeVarying)
+      return field_->velocityAtElapsedGrid(gx, gy, modelElapsed(elapsed), &cell_);
+    return field_->velocityAtGrid(slice_, gx, gy, &cell_);
   }
 
   // Goal-relative heading: the commanded heading is the goal bearing (Eq. 2) + dphi, held
   // for the step; rotation by precomputed cos/sin keeps trigonometry out of the loop.
   // Integrates from (*x, *y) and says whether a sub-step's chord left the water.
+  //
+  // The stages' points are taken in grid units, and what the vehicle's own motion adds
+  // to them is computed first: after each stage's current only one multiply and add lead
+  // to the next lookup (the four lookups depend on each other and set the step's time).
   template <bool kTimeVarying>
   bool moveGoalRelative(int action, double* px, double* py) {
     const double v = speed_[action];
@@ -153,12 +164,18 @@ class Environment {
     const double tx = v * hx, ty = v * hy;
     bool blocked = false;
     for (int s = 0; s < substeps_ && !blocked; ++s) {
-      const Vec2 k1 = currentAt<kTimeVarying>(x, y, t);
-      const Vec2 k2 = currentAt<kTimeVarying>(x + hh * (tx + k1.x), y + hh * (ty + k1.y), t + hh);
-      const Vec2 k3 = currentAt<kTimeVarying>(x + hh * (tx + k2.x), y + hh * (ty + k2.y), t + hh);
-      const Vec2 k4 = currentAt<kTimeVarying>(x + h * (tx + k3.x), y + h * (ty + k3.y), t + h);
-      const double nx = x + h * (tx + (k1.x + 2.0 * k2.x + 2.0 * k3.x + k4.x) / 6.0);
-      const double ny = y + h * (ty + (k1.y + 2.0 * k2.y + 2.0 * k3.y + k4.y) / 6.0);
+      const double gx = field_->gridX(x), gy = field_->gridY(y);
+      const double halfX = gx + gridHalfX_ * tx, halfY = gy + gridHalfY_ * ty;
+      const double fullX = gx + gridFullX_ * tx, fullY = gy + gridFullY_ * ty;
+      const Vec2 k1 = currentAt<kTimeVarying>(gx, gy, t);
+      const Vec2 k2 =
+          currentAt<kTimeVarying>(halfX + gridHalfX_ * k1.x, halfY + gridHalfY_ * k1.y, t + hh);
+      const Vec2 k3 =
+          currentAt<kTimeVarying>(halfX + gridHalfX_ * k2.x, halfY + gridHalfY_ * k2.y, t + hh);
+      const Vec2 k4 =
+          currentAt<kTimeVarying>(fullX + gridFullX_ * k3.x, fullY + gridFullY_ * k3.y, t + h);
+      const double nx = (x + h * tx) + sixthSubstep_ * ((k1.x + 2.0 * k2.x) + (2.0 * k3.x + k4.x));
+      const double ny = (y + h * ty) + sixthSubstep_ * ((k1.y + 2.0 * k2.y) + (2.0 * k3.y + k4.y));
       blocked = !field_->segmentIsClear(x, y, nx, ny);
       x = nx;
       y = ny;
@@ -183,7 +200,11 @@ class Environment {
   std::array<double, kNumActions> speed_{}, turn_{}, cosTurn_{}, sinTurn_{};
   int substeps_ = 1;
   double substep_ = 0.0, halfSubstep_ = 0.0;  // h = dt / substeps and 0.5 * h, seconds
-  const float* slice_ = nullptr;              // the fixed hour's nodes (field_->timeSlice)
+  double sixthSubstep_ = 0.0;                 // h / 6
+  // h / 2 and h in grid units per m/s, along x and y.
+  double gridHalfX_ = 0.0, gridHalfY_ = 0.0, gridFullX_ = 0.0, gridFullY_ = 0.0;
+  const float* slice_ = nullptr;  // the fixed hour's nodes (field_->timeSlice)
+  FlowField::CellHint cell_;      // the cell of the last lookup in slice_
   bool goalRelative_ = true;
   bool trackHeading_ = false;
   double dirX_ = 1.0, dirY_ = 0.0;
