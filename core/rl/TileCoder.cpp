@@ -54,6 +54,11 @@ TileCoder::TileCoder(int tilings, std::vector<Dimension> dims)
   for (int t = 0; t < tilings_; ++t)
     for (int k = 0; k < kMaxDims; ++k)
       offset_[t * kMaxDims + k] = static_cast<double>((t * (2 * k + 1)) % tilings_) / tilings_;
+  for (int t = 0; t < tilings_; ++t) {
+    offsetX_.push_back(offset_[t * kMaxDims]);
+    offsetY_.push_back(offset_[t * kMaxDims + 1]);
+    tilingBase_.push_back(t * tilesPerTiling_);
+  }
 }
 
 void TileCoder::activeFeaturesGeneric(const double* state, int* out) const {

@@ -45,12 +45,14 @@ class TileCoder {
   void activeFeatures(const double* state, int* out) const {
     if (plainXY_) {
       // The common case, (x, y) without wrapping: activeFeaturesGeneric() for two plain
-      // dimensions, the same arithmetic.
+      // dimensions, the same arithmetic, over arrays the compiler turns into vector code.
       const double u0 = clampedU(state[0], 0), u1 = clampedU(state[1], 1);
-      const double* off = offset_.data();
-      for (int t = 0; t < tilings_; ++t, off += kMaxDims)
-        out[t] = t * tilesPerTiling_ + static_cast<int>(u0 + off[0]) +
-                 static_cast<int>(u1 + off[1]) * stride_[1];
+      const double* ox = offsetX_.data();
+      const double* oy = offsetY_.data();
+      const int* base = tilingBase_.data();
+      const int rowStride = stride_[1];
+      for (int t = 0; t < tilings_; ++t)
+        out[t] = base[t] + static_cast<int>(u0 + ox[t]) + static_cast<int>(u1 + oy[t]) * rowStride;
       return;
     }
     activeFeaturesGeneric(state, out);
@@ -77,6 +79,8 @@ class TileCoder {
   std::array<int, kMaxDims> stride_{}, tiles_{};
   std::array<bool, kMaxDims> wrap_{};
   std::vector<double> offset_;  // [t * kMaxDims + k] = (t * (2k + 1) mod n) / n tile widths
+  std::vector<double> offsetX_, offsetY_;  // offset_ of dimensions 0 and 1, by tiling
+  std::vector<int> tilingBase_;            // t * tilesPerTiling_
 };
 
 }  // namespace oceanrl
