@@ -1,10 +1,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // `oceanrl sweep`: a parameter study (paper Fig. 7) on all cores, or one point of it.
+#include <unistd.h>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <mutex>
 #include <thread>
@@ -50,7 +55,43 @@ const char* kHelp =
     "  --episodes N        episodes per run for every point (overrides the study)\n"
     "  --seeds N           seeds 1..N for every point (overrides the study)\n"
     "  --no-plots          tables only\n"
-    "  --quiet             no progress lines\n";
+    "  --quiet             no progress lines\n"
+    "  --timings           print where the wall time went (start-up, loading and planning,\n"
+    "                      training, writing, tables, figure)\n";
+
+// Wall seconds since the process started (from /proc/self/stat, in clock ticks); -1 unknown.
+double secondsSinceProcessStart() {
+  std::FILE* f = std::fopen("/proc/self/stat", "r");
+  if (!f) return -1;
+  char buf[1024] = {};
+  const size_t n = std::fread(buf, 1, sizeof buf - 1, f);
+  std::fclose(f);
+  const char* p = std::strrchr(buf, ')');  // the command name may hold spaces
+  if (n == 0 || !p) return -1;
+  unsigned long long start = 0;
+  int field = 2;
+  for (const char* s = p + 1; *s && field < 22; ++s)
+    if (*s == ' ' && ++field == 22) start = std::strtoull(s + 1, nullptr, 10);
+  timespec now{};
+  if (start == 0 || ::clock_gettime(CLOCK_BOOTTIME, &now) != 0) return -1;
+  return now.tv_sec + now.tv_nsec * 1e-9 - static_cast<double>(start) / ::sysconf(_SC_CLK_TCK);
+}
+
+void printStudyTimings(const StudyTimings& t, double total) {
+  const double inside = t.prepare + t.run + t.finish;
+  std::fprintf(stderr,
+               "timings (wall s): process %.3f = start-up %.3f + prepare (load, check, folder) "
+               "%.3f + run %.3f + finish %.3f (records %.3f; figure %.3f, beside it tables "
+               "%.3f)\n"
+               "  run on %d thread(s), sums over them: train %.3f (CPU %.3f with the rollouts), set "
+               "up %.3f, plan %.3f, greedy rollout %.3f, wait for the writer thread (claims, "
+               "queue) %.3f, idle at the end %.3f\n"
+               "  writer thread: %.3f claiming and writing run folders (CPU %.3f), %.3f of it "
+               "after the training\n",
+               total, std::max(0.0, total - inside), t.prepare, t.run, t.finish, t.records,
+               t.figure, t.tables, t.threads, t.train, t.trainCpu, t.setUp, t.plan, t.rollout,
+               t.queueWait, t.idle, t.write, t.writeCpu, t.writeTail);
+}
 
 std::string findPreset(const std::string& name) {
   if (std::string found = oceanrl::findPreset(name); !found.empty()) return found;
@@ -63,7 +104,7 @@ int runSweep(int argc, char** argv) {
   try {
     const Args args(argc, argv, 2,
                     {"config", "preset", "out", "only", "threads", "episodes", "seeds"},
-                    {"list", "resume", "overwrite", "no-plots", "quiet", "help"});
+                    {"list", "resume", "overwrite", "no-plots", "quiet", "help", "timings"});
     if (args.has("help")) {
       std::printf("%s", kHelp);
       return 0;
@@ -151,8 +192,9 @@ int runSweep(int argc, char** argv) {
       std::fprintf(stderr, "%d runs in %.1f s on %d thread(s)\n", finished, s,
                    std::min<int>(study.options().threads, static_cast<int>(todo.size())));
     }
-    if (args.has("only")) return 0;
-    return finishStudy(study, false, !args.has("no-plots"), quiet);
+    const int rc = args.has("only") ? 0 : finishStudy(study, false, !args.has("no-plots"), quiet);
+    if (args.has("timings")) printStudyTimings(study.timings(), secondsSinceProcessStart());
+    return rc;
   } catch (...) {
     return reportFailure("sweep");
   }

@@ -104,6 +104,7 @@ bool savePlot(QCustomPlot* plot, const QString& path, QString* error, int width,
   // failed export never leaves half an image or destroys the previous one. PNG and SVG are
   // encoded in memory first, so a full disk is reported with its reason (and libpng does
   // not print its own error).
+  if (suffix == "png") return savePngImage(plotImage(plot, w, h, scale), path, error);
   const std::filesystem::path file(path.toStdString());
   const ExportCaption caption(plot);
   try {
@@ -117,30 +118,51 @@ bool savePlot(QCustomPlot* plot, const QString& path, QString* error, int width,
     QBuffer buffer(&bytes);
     buffer.open(QIODevice::WriteOnly);
     bool drawn = false;
-    if (suffix == "png") {
-      // As QCustomPlot::savePng: the pixmap at `scale`, tagged 96 dpi.
-      QImage image = plot->toPixmap(w, h, scale).toImage();
-      const int dotsPerMeter = static_cast<int>(96 / 0.0254);
-      image.setDotsPerMeterX(dotsPerMeter);
-      image.setDotsPerMeterY(dotsPerMeter);
-      drawn = !image.isNull() && image.save(&buffer, "PNG");
-    } else {
-      QSvgGenerator gen;
-      gen.setOutputDevice(&buffer);
-      gen.setSize(QSize(w, h));
-      gen.setViewBox(QRect(0, 0, w, h));
-      gen.setTitle(QStringLiteral("oceanrl"));
-      QCPPainter painter;
-      if (painter.begin(&gen)) {
-        plot->toPainter(&painter, w, h);
-        drawn = painter.end();
-      }
+    QSvgGenerator gen;
+    gen.setOutputDevice(&buffer);
+    gen.setSize(QSize(w, h));
+    gen.setViewBox(QRect(0, 0, w, h));
+    gen.setTitle(QStringLiteral("oceanrl"));
+    QCPPainter painter;
+    if (painter.begin(&gen)) {
+      plot->toPainter(&painter, w, h);
+      drawn = painter.end();
     }
     if (!drawn) {
       if (error) *error = QStringLiteral("could not draw %1").arg(path);
       return false;
     }
     writeBytesAtomically(file, std::string_view(bytes.constData(), bytes.size()));
+  } catch (const std::exception& e) {
+    if (error) *error = QString::fromStdString(e.what());
+    return false;
+  }
+  return true;
+}
+
+QImage plotImage(QCustomPlot* plot, int width, int height, double scale) {
+  const ExportCaption caption(plot);
+  // As QCustomPlot::savePng: the pixmap at `scale`, tagged 96 dpi.
+  QImage image = plot->toPixmap(width > 0 ? width : plot->width(),
+                                height > 0 ? height : plot->height(), scale)
+                     .toImage();
+  const int dotsPerMeter = static_cast<int>(96 / 0.0254);
+  image.setDotsPerMeterX(dotsPerMeter);
+  image.setDotsPerMeterY(dotsPerMeter);
+  return image;
+}
+
+bool savePngImage(const QImage& image, const QString& path, QString* error) {
+  QByteArray bytes;
+  QBuffer buffer(&bytes);
+  buffer.open(QIODevice::WriteOnly);
+  if (image.isNull() || !image.save(&buffer, "PNG")) {
+    if (error) *error = QStringLiteral("could not draw %1").arg(path);
+    return false;
+  }
+  try {
+    writeBytesAtomically(std::filesystem::path(path.toStdString()),
+                         std::string_view(bytes.constData(), bytes.size()));
   } catch (const std::exception& e) {
     if (error) *error = QString::fromStdString(e.what());
     return false;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <QImage>
 #include <QString>
 #include <memory>
 #include <vector>
@@ -29,6 +30,13 @@ namespace ui {
 // scale multiplies the pixel size of PNG output (2 = sharp on high-density screens).
 bool savePlot(QCustomPlot* plot, const QString& path, QString* error, int width = 0, int height = 0,
               double scale = 1.0);
+
+// The plot drawn for a PNG as savePlot draws it: width x height (0 = the widget's size)
+// pixels times `scale`, tagged 96 dpi; a null image if it cannot be drawn. GUI thread.
+QImage plotImage(QCustomPlot* plot, int width = 0, int height = 0, double scale = 1.0);
+// Encodes `image` as PNG and writes it to `path` as savePlot does (whole or not at all).
+// Any thread (it touches no widget). Returns false with *error set on failure.
+bool savePngImage(const QImage& image, const QString& path, QString* error);
 
 // The run's episodes.csv, written by the same code as `oceanrl train` (io/RunFolder.h):
 // episode,steps,return,reached_goal,end_lon,end_lat,optimality_gap. The gap column is

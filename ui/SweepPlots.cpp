@@ -7,6 +7,7 @@
 #include <QFileInfo>
 #include <algorithm>
 #include <map>
+#include <thread>
 
 #include "PlotExport.h"
 
@@ -174,12 +175,26 @@ bool writeSweepPlots(const std::vector<SweepCurve>& curves, const QString& baseP
   }
   const int width = 560 * columns, height = 400 * rows + 110;
   plot.resize(width, height);
-  plot.replot(QCustomPlot::rpImmediateRefresh);
-  for (const char* ext : {"png", "svg", "pdf"})
-    if (!ui::savePlot(&plot, QStringLiteral("%1.%2").arg(basePath, QString::fromLatin1(ext)), error,
-                      width, height))
-      return false;
-  return true;
+  // No replot: each export lays the plot out and draws it itself.
+  // The PNG is drawn here, then compressed and written on another thread while this one
+  // draws the SVG and the PDF (drawing needs the plot, which lives on this thread).
+  const QImage image = ui::plotImage(&plot, width, height);
+  QString pngError;
+  bool pngWritten = false;
+  std::thread png([&] {
+    pngWritten = ui::savePngImage(image, QStringLiteral("%1.png").arg(basePath), &pngError);
+  });
+  bool ok = true;
+  for (const char* ext : {"svg", "pdf"})
+    if (ok && !ui::savePlot(&plot, QStringLiteral("%1.%2").arg(basePath, QString::fromLatin1(ext)),
+                            error, width, height))
+      ok = false;
+  png.join();
+  if (!pngWritten) {
+    if (error) *error = pngError;
+    return false;
+  }
+  return ok;
 }
 
 QString studyPanelLabel(const SweepPoint& p) {

@@ -5,8 +5,10 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <condition_variable>
 #include <cstring>
+#include <ctime>
 #include <deque>
 #include <exception>
 #include <fstream>
@@ -40,6 +42,19 @@ std::string missionKey(const std::string& path, const RunSettings& s) {
   nlohmann::json j = settingsToJson(s);
   j.erase("learner");
   return sliceKey(path, s) + "|" + j.dump();
+}
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// CPU seconds of the calling thread.
+double threadCpuSeconds() {
+  timespec ts{};
+  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
 bool firstErrorSet(std::mutex& m, const std::exception_ptr& e) {
@@ -91,8 +106,35 @@ std::vector<int> Study::finishedRuns() const {
   return out;
 }
 
+StudyTimings Study::timings() const {
+  std::lock_guard<std::mutex> lock(timingsMutex_);
+  return timings_;
+}
+
+void Study::addTimes(const StudyTimings& t) {
+  std::lock_guard<std::mutex> lock(timingsMutex_);
+  timings_.prepare += t.prepare;
+  timings_.run += t.run;
+  timings_.plan += t.plan;
+  timings_.setUp += t.setUp;
+  timings_.train += t.train;
+  timings_.trainCpu += t.trainCpu;
+  timings_.rollout += t.rollout;
+  timings_.queueWait += t.queueWait;
+  timings_.idle += t.idle;
+  timings_.write += t.write;
+  timings_.writeTail += t.writeTail;
+  timings_.writeCpu += t.writeCpu;
+  timings_.finish += t.finish;
+  timings_.records += t.records;
+  timings_.tables += t.tables;
+  timings_.figure += t.figure;
+  timings_.threads = std::max(timings_.threads, t.threads);
+}
+
 void Study::prepare() {
   if (prepared_) return;
+  const auto t0 = Clock::now();
   missionOfPoint_.assign(plan_.points().size(), nullptr);
   for (const SweepPoint& p : plan_.points()) {
     const std::string path = options_.resolvePath(p.settings.data.path);
@@ -117,6 +159,9 @@ void Study::prepare() {
   }
   if (!options_.folder.empty()) prepareSweepFolder(options_.folder, plan_);
   prepared_ = true;
+  StudyTimings t;
+  t.prepare = secondsSince(t0);
+  addTimes(t);
 }
 
 const OptimalPath& Study::planOf(Mission& m) {
@@ -149,24 +194,28 @@ std::unique_ptr<Study::Trained> Study::train(const SweepRunSpec& spec) {
   auto t = std::make_unique<Trained>();
   t->spec = spec;
   Mission& mission = *missionOfPoint_[spec.point];
-  // The run folder is claimed before training, so a second process running the same run
-  // is refused at once instead of replacing this one's results at the end.
-  if (!options_.folder.empty())
-    t->out = std::make_unique<OutputFolder>(
-        options_.folder / "runs" / spec.name,
-        options_.finishedRuns == StudyOptions::FinishedRuns::Replace);
+  StudyTimings times;
+  auto t0 = Clock::now();
   t->run = std::make_unique<TrainingRun>(mission.field, spec.settings);
+  times.setUp = secondsSince(t0);
   TrainingRun& run = *t->run;
   const int total = spec.settings.learner.episodes;
   const int every = std::max(1, total / std::max(1, options_.progressUpdates));
   report(spec, run, RunState::Training);
+  t0 = Clock::now();
   run.setOptimal(planOf(mission));  // one plan per mission, shared by its runs
+  times.plan = secondsSince(t0);
+  const double cpu0 = threadCpuSeconds();
   run.train(
       [&](const TrainingRun& r) {
         const int done = static_cast<int>(r.episodes().size());
         if (done % every == 0 && done < total) report(spec, r, RunState::Training);
       },
       cancel_);
+  times.trainCpu = threadCpuSeconds() - cpu0;
+  times.train = run.trainingSeconds();
+  times.rollout = run.rolloutSeconds();
+  addTimes(times);
   if (cancel_->load()) {
     report(spec, run, RunState::Cancelled);
     return nullptr;
@@ -265,61 +314,147 @@ std::vector<SweepRunResult> Study::run(const std::vector<int>& runIndices) {
   // Writing a run folder waits mostly on the disk (fsync): one writer thread does it while
   // the training threads go on with the next runs. A run trained before a cancel is still
   // written, so a resume keeps it.
+  // The writer thread also claims each run's folder (OutputFolder: lock, staging folder,
+  // marker, each synced) as the run starts training, ahead of any write: a second process
+  // running the same run is refused at once (and this study stops), and no training thread
+  // waits on the disk. The claim is taken before the run's results are queued.
   std::mutex queueMutex;
-  std::condition_variable queueReady, queueRoom;
+  std::condition_variable queueReady, queueRoom, claimReady;
   const size_t maxQueued = 2 * static_cast<size_t>(threads);  // bounds the memory held
   std::deque<std::pair<size_t, std::unique_ptr<Trained>>> queue;
+  std::deque<size_t> claimRequests;                           // positions in `given`
+  std::vector<std::unique_ptr<OutputFolder>> claimed(given.size());
+  std::vector<char> claimDone(given.size(), 0);
+  const bool claimFolders = !options_.folder.empty();
   bool trainingOver = false;
+  const auto runStart = Clock::now();
+  Clock::time_point trainingEnd;
+  double writeSeconds = 0.0, writeCpu = 0.0;
+  auto claim = [&](size_t k) {
+    const auto t0 = Clock::now();
+    std::unique_ptr<OutputFolder> out;
+    try {
+      if (!cancel_->load())
+        out = std::make_unique<OutputFolder>(
+            options_.folder / "runs" / results[k].spec.name,
+            options_.finishedRuns == StudyOptions::FinishedRuns::Replace);
+    } catch (...) {
+      fail();
+    }
+    {
+      std::lock_guard<std::mutex> lock(queueMutex);
+      claimed[k] = std::move(out);
+      claimDone[k] = 1;
+    }
+    claimReady.notify_all();
+    writeSeconds += secondsSince(t0);
+  };
   std::thread writer([&] {
+    const double cpu0 = threadCpuSeconds();
+    struct CpuOnExit {
+      double cpu0;
+      double* out;
+      ~CpuOnExit() { *out = threadCpuSeconds() - cpu0; }
+    } cpuOnExit{cpu0, &writeCpu};
     while (true) {
       std::unique_lock<std::mutex> lock(queueMutex);
-      queueReady.wait(lock, [&] { return !queue.empty() || trainingOver; });
+      queueReady.wait(lock,
+                      [&] { return !claimRequests.empty() || !queue.empty() || trainingOver; });
+      if (!claimRequests.empty()) {
+        const size_t k = claimRequests.front();
+        claimRequests.pop_front();
+        lock.unlock();
+        claim(k);
+        continue;
+      }
       if (queue.empty()) return;
       auto [k, trained] = std::move(queue.front());
       queue.pop_front();
       lock.unlock();
       queueRoom.notify_all();
+      const auto t0 = Clock::now();
       try {
         if (!firstErrorSet(errorMutex, firstError)) results[k] = complete(*trained);
       } catch (...) {
         fail();
       }
+      trained.reset();
+      writeSeconds += secondsSince(t0);
     }
   });
-  auto worker = [&] {
+  std::vector<Clock::time_point> workerEnd(threads);
+  std::vector<double> planSeconds(threads, 0.0), waitSeconds(threads, 0.0);
+  auto worker = [&](int w) {
     while (true) {
       const size_t t = next.fetch_add(1);
-      if (t >= tasks || cancel_->load()) return;
+      if (t >= tasks || cancel_->load()) break;
       try {
         if (t < planTasks.size()) {
+          const auto t0 = Clock::now();
           planOf(*planTasks[t]);
+          planSeconds[w] += secondsSince(t0);
           continue;
         }
         const size_t k = todo[t - planTasks.size()];
-        if (auto trained = train(results[k].spec)) {
+        if (claimFolders) {
+          {
+            std::lock_guard<std::mutex> lock(queueMutex);
+            claimRequests.push_back(k);
+          }
+          queueReady.notify_one();
+        }
+        std::unique_ptr<Trained> trained = train(results[k].spec);
+        if (trained && claimFolders) {
+          const auto t0 = Clock::now();
+          std::unique_lock<std::mutex> lock(queueMutex);
+          claimReady.wait(lock, [&] { return claimDone[k] != 0; });
+          trained->out = std::move(claimed[k]);
+          lock.unlock();
+          waitSeconds[w] += secondsSince(t0);
+          if (!trained->out) trained.reset();  // not claimed: the study stops with the reason
+        }
+        if (trained) {
+          const auto t0 = Clock::now();
           std::unique_lock<std::mutex> lock(queueMutex);
           queueRoom.wait(lock, [&] { return queue.size() < maxQueued; });
           queue.emplace_back(k, std::move(trained));
           queueReady.notify_one();
+          lock.unlock();
+          waitSeconds[w] += secondsSince(t0);
         }
       } catch (...) {
         fail();
-        return;
+        break;
       }
     }
+    workerEnd[w] = Clock::now();
   };
   {
     std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-    worker();
+    for (int t = 1; t < threads; ++t) pool.emplace_back(worker, t);
+    worker(0);
     for (std::thread& t : pool) t.join();
   }
+  trainingEnd = Clock::now();
   {
     std::lock_guard<std::mutex> lock(queueMutex);
     trainingOver = true;
   }
   queueReady.notify_one();
   writer.join();
+  StudyTimings times;
+  times.threads = threads;
+  times.run = secondsSince(runStart);
+  times.write = writeSeconds;
+  times.writeCpu = writeCpu;
+  times.writeTail = secondsSince(trainingEnd);
+  const Clock::time_point lastEnd = *std::max_element(workerEnd.begin(), workerEnd.end());
+  for (int w = 0; w < threads; ++w) {
+    times.plan += planSeconds[w];
+    times.queueWait += waitSeconds[w];
+    times.idle += std::chrono::duration<double>(lastEnd - workerEnd[w]).count();
+  }
+  addTimes(times);
   if (firstError) std::rethrow_exception(firstError);
   return results;
 }
@@ -351,21 +486,55 @@ std::string studyFigureTitle(const SweepPlan& plan) {
 
 StudyTables Study::finish(bool partial, bool figure) {
   StudyTables t;
+  StudyTimings times;
+  const auto start = Clock::now();
+  auto t0 = start;
   t.records = records(&t.missing);
   if (!t.missing.empty() && !partial) return t;
   if (t.records.empty())
     throw SettingsError(options_.folder.string() + ": no finished runs to merge");
   t.curves = aggregateCurves(t.records);
+  times.records = secondsSince(t0);
   if (options_.folder.empty()) return t;
   // Each table is written whole beside, then renamed (io/AtomicFile.h): a reader never sees
   // half a table, and a failed finish keeps the previous one.
-  writeSummaryCsv(options_.folder / "summary.csv", t.records);
-  writeCurvesCsv(options_.folder / "curves.csv", t.curves);
-  t.written = true;
-  if (figure && options_.drawFigure) {
-    options_.drawFigure(t.curves, (options_.folder / "plots" / "sweep").string(), figureTitle());
-    t.figure = true;
+  // The tables are written on another thread while this one draws the figure (the figure's
+  // toolkit wants the calling thread): neither waits for the other's disk or drawing.
+  std::exception_ptr tablesError;
+  auto writeTables = [&] {
+    const auto tablesStart = Clock::now();
+    try {
+      writeSummaryCsv(options_.folder / "summary.csv", t.records);
+      writeCurvesCsv(options_.folder / "curves.csv", t.curves);
+    } catch (...) {
+      tablesError = std::current_exception();
+    }
+    times.tables = secondsSince(tablesStart);
+  };
+  const bool drawing = figure && options_.drawFigure;
+  std::thread tables;
+  if (drawing)
+    tables = std::thread(writeTables);
+  else
+    writeTables();
+  std::exception_ptr figureError;
+  if (drawing) {
+    t0 = Clock::now();
+    try {
+      options_.drawFigure(t.curves, (options_.folder / "plots" / "sweep").string(),
+                          figureTitle());
+      t.figure = true;
+    } catch (...) {
+      figureError = std::current_exception();
+    }
+    times.figure = secondsSince(t0);
+    tables.join();
   }
+  times.finish = secondsSince(start);
+  addTimes(times);
+  if (tablesError) std::rethrow_exception(tablesError);
+  t.written = true;
+  if (figureError) std::rethrow_exception(figureError);
   return t;
 }
 

@@ -32,6 +32,29 @@ struct StudyTables {
   bool figure = false;               // plots/sweep.png|svg|pdf drawn
 };
 
+// Where a study's wall time went, in seconds (`oceanrl sweep --timings`). Sums over the
+// threads are marked so; the rest are wall time of the calling thread.
+struct StudyTimings {
+  double prepare = 0.0;       // prepare(): loading the fields, checking the missions, folder
+  double run = 0.0;           // run(): wall, from its start to the last folder written
+  double plan = 0.0;          // sum: time-optimal plans
+  double setUp = 0.0;         // sum: a run's trainer built (before its training)
+  double train = 0.0;         // sum: the runs' training (summary.json training_time_s)
+  double trainCpu = 0.0;      // sum: CPU time of their threads meanwhile (training, rollout)
+  double rollout = 0.0;       // sum: greedy rollouts after training
+  double queueWait = 0.0;     // sum: training threads waiting for the writer thread (a claim,
+                              // room in the write queue)
+  double idle = 0.0;          // sum: training threads out of runs while others still train
+  double write = 0.0;         // writer thread: run folders claimed and written (wall)
+  double writeTail = 0.0;     // writer thread still writing after the training ended
+  double writeCpu = 0.0;      // writer thread: its CPU time for that
+  double finish = 0.0;        // finish(): wall
+  double records = 0.0;       // finish(): the records gathered
+  double tables = 0.0;        // finish(): summary.csv, curves.csv (beside the figure)
+  double figure = 0.0;        // finish(): plots/sweep.*
+  int threads = 0;
+};
+
 struct StudyOptions {
   // The study folder: sweep.json, runs/<run>/ (a full run folder each), summary.csv,
   // curves.csv, plots/. Empty: results stay in memory (finish() then writes nothing).
@@ -115,6 +138,8 @@ class Study {
   StudyTables finish(bool partial, bool figure = true);
 
   std::string figureTitle() const { return studyFigureTitle(plan_); }
+  // Where the time of prepare(), run() and finish() went so far.
+  StudyTimings timings() const;
 
  private:
   // A field and mission shared by runs: its time-optimal plan is computed once, by the
@@ -149,6 +174,9 @@ class Study {
   std::map<std::string, Mission> missions_;                         // by field, mission, vehicle
   mutable std::mutex recordsMutex_;
   std::map<int, SweepRecord> records_;  // finished in this object, by run; guarded
+  mutable std::mutex timingsMutex_;
+  StudyTimings timings_;  // guarded
+  void addTimes(const StudyTimings& t);
 };
 
 // Writes <dir>/sweep.json (the study config, overrides applied) unless an identical one is
