@@ -82,6 +82,47 @@ Study::Study(SweepPlan plan, StudyOptions options)
   if (!options_.folder.empty()) options_.folder = normaliseFolderPath(options_.folder);
 }
 
+Study::~Study() {
+  stopPlanner();
+  if (planner_.joinable()) planner_.join();
+}
+
+void Study::planInBackground(Mission* m) {
+  {
+    std::lock_guard<std::mutex> lock(plannerMutex_);
+    toPlan_.push_back(m);
+  }
+  plannerReady_.notify_one();
+  if (planner_.joinable()) return;
+  planner_ = std::thread([this] {
+    while (true) {
+      std::unique_lock<std::mutex> lock(plannerMutex_);
+      plannerReady_.wait(lock, [this] { return !toPlan_.empty() || plannerDone_; });
+      if (toPlan_.empty()) return;
+      Mission* next = toPlan_.front();
+      toPlan_.pop_front();
+      lock.unlock();
+      try {
+        const auto t0 = Clock::now();
+        planOf(*next);
+        StudyTimings t;
+        t.plan = secondsSince(t0);
+        addTimes(t);
+      } catch (...) {
+        // Left unplanned: run() plans it again and reports the failure with the run.
+      }
+    }
+  });
+}
+
+void Study::stopPlanner() {
+  {
+    std::lock_guard<std::mutex> lock(plannerMutex_);
+    plannerDone_ = true;
+  }
+  plannerReady_.notify_one();
+}
+
 Study Study::open(const fs::path& folder, StudyOptions options) {
   const fs::path file = folder / "sweep.json";
   std::error_code ec;
@@ -135,6 +176,11 @@ void Study::addTimes(const StudyTimings& t) {
 void Study::prepare() {
   if (prepared_) return;
   const auto t0 = Clock::now();
+  // However prepare() ends, the planner gets no more missions.
+  struct StopPlanner {
+    Study* study;
+    ~StopPlanner() { study->stopPlanner(); }
+  } stopPlannerOnExit{this};
   missionOfPoint_.assign(plan_.points().size(), nullptr);
   for (const SweepPoint& p : plan_.points()) {
     const std::string path = options_.resolvePath(p.settings.data.path);
@@ -154,9 +200,11 @@ void Study::prepare() {
     if (!m.field) {
       m.field = fields_[key];
       m.settings = p.settings;
+      planInBackground(&m);
     }
     missionOfPoint_[p.index] = &m;
   }
+  stopPlanner();  // it plans what it has and ends
   if (!options_.folder.empty()) prepareSweepFolder(options_.folder, plan_);
   prepared_ = true;
   StudyTimings t;

@@ -2,6 +2,8 @@
 #pragma once
 
 #include <atomic>
+#include <condition_variable>
+#include <deque>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -10,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "experiments/Sweep.h"
@@ -37,7 +40,7 @@ struct StudyTables {
 struct StudyTimings {
   double prepare = 0.0;       // prepare(): loading the fields, checking the missions, folder
   double run = 0.0;           // run(): wall, from its start to the last folder written
-  double plan = 0.0;          // sum: time-optimal plans
+  double plan = 0.0;          // sum: time-optimal plans (and waits for one)
   double setUp = 0.0;         // sum: a run's trainer built (before its training)
   double train = 0.0;         // sum: the runs' training (summary.json training_time_s)
   double trainCpu = 0.0;      // sum: CPU time of their threads meanwhile (training, rollout)
@@ -101,6 +104,9 @@ class Study {
   using ProgressCallback = std::function<void(const SweepProgress&)>;
 
   Study(SweepPlan plan, StudyOptions options);
+  ~Study();  // waits for the plans prepare() started
+  Study(const Study&) = delete;
+  Study& operator=(const Study&) = delete;
   // The study of an existing folder (its sweep.json). Throws SettingsError if there is none.
   static Study open(const std::filesystem::path& folder, StudyOptions options);
   // The study in `folder` if it is this plan's (same sweep.json), for showing its results.
@@ -172,6 +178,15 @@ class Study {
   std::map<std::string, std::shared_ptr<const FlowField>> fields_;  // by file and slice
   std::vector<Mission*> missionOfPoint_;                            // by point
   std::map<std::string, Mission> missions_;                         // by field, mission, vehicle
+  // prepare() plans each mission on this thread as soon as its field is loaded and checked,
+  // while it loads the next fields and makes the folder (run() plans what is left).
+  std::thread planner_;
+  std::mutex plannerMutex_;
+  std::condition_variable plannerReady_;
+  std::deque<Mission*> toPlan_;  // guarded
+  bool plannerDone_ = false;     // guarded: no more missions come
+  void planInBackground(Mission* m);
+  void stopPlanner();
   mutable std::mutex recordsMutex_;
   std::map<int, SweepRecord> records_;  // finished in this object, by run; guarded
   mutable std::mutex timingsMutex_;
