@@ -17,6 +17,7 @@
 #include "experiments/JobArray.h"
 #include "io/ConfigJson.h"
 #include "io/RunFolder.h"
+#include "io/Sha256.h"
 #include "ocean/OceanReader.h"
 #include "run/TrainingRun.h"
 #include "sim/Environment.h"
@@ -190,6 +191,14 @@ void Study::prepare() {
       request.surface = p.settings.data.surface;
       request.depthMetres = p.settings.data.depthMetres;
       fields_[key] = std::make_shared<const FlowField>(loadFlowField(path, request));
+      const std::string& file = fields_[key]->origin().path;
+      if (!sourceSha256_.count(file)) {
+        try {
+          sourceSha256_[file] = sha256OfFile(file);
+        } catch (const DataError&) {
+          sourceSha256_[file] = "";  // policy.nc tries again, and else leaves it unknown
+        }
+      }
     }
     try {
       Environment check(fields_[key], p.settings);  // start/goal in water, time index in range
@@ -276,7 +285,10 @@ SweepRunResult Study::complete(Trained& t) {
   const SweepPoint& point = plan_.points()[spec.point];
   const TrainingRun& run = *t.run;
   if (t.out) {
-    run.writeRunFolder(*t.out);
+    RunExportOptions exports;
+    const auto sha = sourceSha256_.find(run.field().origin().path);
+    if (sha != sourceSha256_.end()) exports.sourceSha256 = sha->second;
+    run.writeRunFolder(*t.out, exports);
     writeJson(t.out->file("sweep_run.json"), {{"study", plan_.name()},
                                               {"run", spec.index},
                                               {"run_name", spec.name},

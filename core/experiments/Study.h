@@ -177,6 +177,8 @@ class Study {
   bool prepared_ = false;
   std::map<std::string, std::shared_ptr<const FlowField>> fields_;  // by file and slice
   std::vector<Mission*> missionOfPoint_;                            // by point
+  // SHA-256 of each data file, taken once as it is loaded, for the runs' policy.nc.
+  std::map<std::string, std::string> sourceSha256_;  // by FieldOrigin::path
   std::map<std::string, Mission> missions_;                         // by field, mission, vehicle
   // prepare() plans each mission on this thread as soon as its field is loaded and checked,
   // while it loads the next fields and makes the folder (run() plans what is left).

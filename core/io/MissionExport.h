@@ -18,6 +18,9 @@ namespace oceanrl {
 struct RunExportOptions {
   double waypointSpacingMetres = 1000.0;  // along the ground track; start and end always kept
   bool writePolicy = true;                // policy.nc (train and sweeps; not evaluate)
+  // SHA-256 of the field's data file for policy.nc, when the caller has it (a study hashes
+  // each file once); empty: policy.nc hashes the file itself.
+  std::string sourceSha256;
 };
 
 // Compass bearing in degrees, clockwise from north in [0, 360), of a mathematical angle in

@@ -150,7 +150,8 @@ void TrainingRun::writeRunFolder(const OutputFolder& out, const RunExportOptions
     writePolicyFile(out.file("policy.nc"), trainer_,
                     "oceanrl " OCEANRL_VERSION " trained " + std::to_string(episodes_.size()) +
                         " episodes on " +
-                        std::filesystem::path(field_->origin().path).filename().string());
+                        std::filesystem::path(field_->origin().path).filename().string(),
+                    options.sourceSha256);
   nlohmann::json config = settingsToJson(s);
   config["version"] = 1;
   writeJson(out.file("config.json"), config);
