@@ -390,6 +390,7 @@ std::vector<SweepRunResult> Study::run(const std::vector<int>& runIndices) {
   const auto runStart = Clock::now();
   Clock::time_point trainingEnd;
   double writeSeconds = 0.0, writeCpu = 0.0;
+  std::mutex writeTimeMutex;
   auto claim = [&](size_t k) {
     const auto t0 = Clock::now();
     std::unique_ptr<OutputFolder> out;
@@ -407,6 +408,23 @@ std::vector<SweepRunResult> Study::run(const std::vector<int>& runIndices) {
       claimDone[k] = 1;
     }
     claimReady.notify_all();
+    std::lock_guard<std::mutex> timeLock(writeTimeMutex);
+    writeSeconds += secondsSince(t0);
+  };
+  // Writes the oldest queued run's folder; `lock` holds queueMutex and the queue is not empty.
+  auto writeNext = [&](std::unique_lock<std::mutex>& lock) {
+    auto [k, trained] = std::move(queue.front());
+    queue.pop_front();
+    lock.unlock();
+    queueRoom.notify_all();
+    const auto t0 = Clock::now();
+    try {
+      if (!firstErrorSet(errorMutex, firstError)) results[k] = complete(*trained);
+    } catch (...) {
+      fail();
+    }
+    trained.reset();
+    std::lock_guard<std::mutex> timeLock(writeTimeMutex);
     writeSeconds += secondsSince(t0);
   };
   std::thread writer([&] {
@@ -428,18 +446,7 @@ std::vector<SweepRunResult> Study::run(const std::vector<int>& runIndices) {
         continue;
       }
       if (queue.empty()) return;
-      auto [k, trained] = std::move(queue.front());
-      queue.pop_front();
-      lock.unlock();
-      queueRoom.notify_all();
-      const auto t0 = Clock::now();
-      try {
-        if (!firstErrorSet(errorMutex, firstError)) results[k] = complete(*trained);
-      } catch (...) {
-        fail();
-      }
-      trained.reset();
-      writeSeconds += secondsSince(t0);
+      writeNext(lock);
     }
   });
   std::vector<Clock::time_point> workerEnd(threads);
@@ -486,6 +493,13 @@ std::vector<SweepRunResult> Study::run(const std::vector<int>& runIndices) {
         fail();
         break;
       }
+    }
+    // Out of runs: help the writer thread with the folders still queued, so the last ones
+    // are not written one after the other while the cores idle.
+    while (true) {
+      std::unique_lock<std::mutex> lock(queueMutex);
+      if (queue.empty()) break;
+      writeNext(lock);
     }
     workerEnd[w] = Clock::now();
   };
