@@ -84,14 +84,16 @@ std::string studyFigureTitle(const SweepPlan& plan);
 
 // A parameter study from plan to tables, shared by `oceanrl sweep`, `oceanrl merge` and the
 // app's Experiments panel.
-//   prepare()  loads each current field once and plans each mission (time-optimal) once,
-//              shared read-only by every run; checks every mission; makes the folder.
+//   prepare()  loads each current field (and hashes its file) once and plans each mission
+//              (time-optimal) once, on a planner thread as its field is ready, shared
+//              read-only by every run; checks every mission; makes the folder.
 //   run()      trains the runs on a pool of std::threads, one Trainer per run and thread;
-//              runs whose folders already hold results are kept (resume). Each run's
-//              record is aggregated as it finishes.
-//   finish()   summary.csv, curves.csv and the figure, each written whole and renamed into
-//              place, from the records in memory and, for runs of earlier starts or other
-//              processes, from their folders.
+//              runs whose folders already hold results are kept (resume). A writer thread
+//              claims each run's folder as it starts and writes it when it is trained. Each
+//              run's record is aggregated as it finishes.
+//   finish()   summary.csv, curves.csv (on a second thread) and the figure (on the calling
+//              thread), each written whole and renamed into place, from the records in
+//              memory and, for runs of earlier starts or other processes, from their folders.
 // Each run's result depends only on its settings and seed: any thread count gives the same
 // numbers, and a resumed study the same tables as one run at once.
 //

@@ -24,7 +24,7 @@ _oceanrl_options() {
     evaluate) echo --policy --out --data --time-index --depth --past-last-time --max-steps \
       --waypoint-spacing --time-varying --surface --overwrite --quiet --all-hours --json --help ;;
     sweep) echo --config --preset --out --only --threads --episodes --seeds --list --resume \
-      --overwrite --no-plots --quiet --help ;;
+      --overwrite --no-plots --quiet --timings --help ;;
     merge) echo --smoothing --partial --no-plots --quiet --help ;;
   esac
 }
