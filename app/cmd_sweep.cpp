@@ -79,18 +79,19 @@ double secondsSinceProcessStart() {
 
 void printStudyTimings(const StudyTimings& t, double total) {
   const double inside = t.prepare + t.run + t.finish;
-  std::fprintf(stderr,
-               "timings (wall s): process %.3f = start-up %.3f + prepare (load, check, folder) "
-               "%.3f + run %.3f + finish %.3f (records %.3f; figure %.3f, beside it tables "
-               "%.3f)\n"
-               "  run on %d thread(s), sums over them: train %.3f (CPU %.3f with the rollouts), set "
-               "up %.3f, plan %.3f, greedy rollout %.3f, wait for the writer thread (claims, "
-               "queue) %.3f, idle at the end %.3f\n"
-               "  writer thread: %.3f claiming and writing run folders (CPU %.3f), %.3f of it "
-               "after the training\n",
-               total, std::max(0.0, total - inside), t.prepare, t.run, t.finish, t.records,
-               t.figure, t.tables, t.threads, t.train, t.trainCpu, t.setUp, t.plan, t.rollout,
-               t.queueWait, t.idle, t.write, t.writeCpu, t.writeTail);
+  std::fprintf(
+      stderr,
+      "timings (wall s): process %.3f = start-up %.3f + prepare (load, check, folder) "
+      "%.3f + run %.3f + finish %.3f (records %.3f; figure %.3f, beside it tables "
+      "%.3f)\n"
+      "  run on %d thread(s), sums over them: train %.3f (CPU %.3f with the rollouts), set "
+      "up %.3f, plan %.3f, greedy rollout %.3f, wait for the writer thread (claims, "
+      "queue) %.3f, idle at the end %.3f\n"
+      "  run folders: %.3f claiming and writing them (writer thread CPU %.3f), %.3f "
+      "after the training\n",
+      total, std::max(0.0, total - inside), t.prepare, t.run, t.finish, t.records, t.figure,
+      t.tables, t.threads, t.train, t.trainCpu, t.setUp, t.plan, t.rollout, t.queueWait, t.idle,
+      t.write, t.writeCpu, t.writeTail);
 }
 
 std::string findPreset(const std::string& name) {

@@ -143,9 +143,9 @@ bool savePlot(QCustomPlot* plot, const QString& path, QString* error, int width,
 QImage plotImage(QCustomPlot* plot, int width, int height, double scale) {
   const ExportCaption caption(plot);
   // As QCustomPlot::savePng: the pixmap at `scale`, tagged 96 dpi.
-  QImage image = plot->toPixmap(width > 0 ? width : plot->width(),
-                                height > 0 ? height : plot->height(), scale)
-                     .toImage();
+  QImage image =
+      plot->toPixmap(width > 0 ? width : plot->width(), height > 0 ? height : plot->height(), scale)
+          .toImage();
   const int dotsPerMeter = static_cast<int>(96 / 0.0254);
   image.setDotsPerMeterX(dotsPerMeter);
   image.setDotsPerMeterY(dotsPerMeter);

@@ -382,7 +382,7 @@ std::vector<SweepRunResult> Study::run(const std::vector<int>& runIndices) {
   std::condition_variable queueReady, queueRoom, claimReady;
   const size_t maxQueued = 2 * static_cast<size_t>(threads);  // bounds the memory held
   std::deque<std::pair<size_t, std::unique_ptr<Trained>>> queue;
-  std::deque<size_t> claimRequests;                           // positions in `given`
+  std::deque<size_t> claimRequests;  // positions in `given`
   std::vector<std::unique_ptr<OutputFolder>> claimed(given.size());
   std::vector<char> claimDone(given.size(), 0);
   const bool claimFolders = !options_.folder.empty();
@@ -595,8 +595,7 @@ StudyTables Study::finish(bool partial, bool figure) {
   if (drawing) {
     t0 = Clock::now();
     try {
-      options_.drawFigure(t.curves, (options_.folder / "plots" / "sweep").string(),
-                          figureTitle());
+      options_.drawFigure(t.curves, (options_.folder / "plots" / "sweep").string(), figureTitle());
       t.figure = true;
     } catch (...) {
       figureError = std::current_exception();

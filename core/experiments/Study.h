@@ -38,23 +38,23 @@ struct StudyTables {
 // Where a study's wall time went, in seconds (`oceanrl sweep --timings`). Sums over the
 // threads are marked so; the rest are wall time of the calling thread.
 struct StudyTimings {
-  double prepare = 0.0;       // prepare(): loading the fields, checking the missions, folder
-  double run = 0.0;           // run(): wall, from its start to the last folder written
-  double plan = 0.0;          // sum: time-optimal plans (and waits for one)
-  double setUp = 0.0;         // sum: a run's trainer built (before its training)
-  double train = 0.0;         // sum: the runs' training (summary.json training_time_s)
-  double trainCpu = 0.0;      // sum: CPU time of their threads meanwhile (training, rollout)
-  double rollout = 0.0;       // sum: greedy rollouts after training
-  double queueWait = 0.0;     // sum: training threads waiting for the writer thread (a claim,
-                              // room in the write queue)
-  double idle = 0.0;          // sum: training threads out of runs while others still train
-  double write = 0.0;         // writer thread: run folders claimed and written (wall)
-  double writeTail = 0.0;     // writer thread still writing after the training ended
-  double writeCpu = 0.0;      // writer thread: its CPU time for that
-  double finish = 0.0;        // finish(): wall
-  double records = 0.0;       // finish(): the records gathered
-  double tables = 0.0;        // finish(): summary.csv, curves.csv (beside the figure)
-  double figure = 0.0;        // finish(): plots/sweep.*
+  double prepare = 0.0;    // prepare(): loading the fields, checking the missions, folder
+  double run = 0.0;        // run(): wall, from its start to the last folder written
+  double plan = 0.0;       // sum: time-optimal plans (and waits for one)
+  double setUp = 0.0;      // sum: a run's trainer built (before its training)
+  double train = 0.0;      // sum: the runs' training (summary.json training_time_s)
+  double trainCpu = 0.0;   // sum: CPU time of their threads meanwhile (training, rollout)
+  double rollout = 0.0;    // sum: greedy rollouts after training
+  double queueWait = 0.0;  // sum: training threads waiting for the writer thread (a claim,
+                           // room in the write queue)
+  double idle = 0.0;       // sum: training threads out of runs while others still train
+  double write = 0.0;      // sum: run folders claimed and written (writer, idle trainers)
+  double writeTail = 0.0;  // writer thread still writing after the training ended
+  double writeCpu = 0.0;   // the writer thread's CPU time
+  double finish = 0.0;     // finish(): wall
+  double records = 0.0;    // finish(): the records gathered
+  double tables = 0.0;     // finish(): summary.csv, curves.csv (beside the figure)
+  double figure = 0.0;     // finish(): plots/sweep.*
   int threads = 0;
 };
 
@@ -181,7 +181,7 @@ class Study {
   std::vector<Mission*> missionOfPoint_;                            // by point
   // SHA-256 of each data file, taken once as it is loaded, for the runs' policy.nc.
   std::map<std::string, std::string> sourceSha256_;  // by FieldOrigin::path
-  std::map<std::string, Mission> missions_;                         // by field, mission, vehicle
+  std::map<std::string, Mission> missions_;          // by field, mission, vehicle
   // prepare() plans each mission on this thread as soon as its field is loaded and checked,
   // while it loads the next fields and makes the folder (run() plans what is left).
   std::thread planner_;

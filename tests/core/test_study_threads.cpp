@@ -2,7 +2,6 @@
 // The study's threads: folder claims on the writer thread, tables beside the figure, each
 // data file hashed once, and the timings that account for them.
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <filesystem>
@@ -129,8 +128,9 @@ TEST(StudyThreads, TheFigureIsDrawnOnTheCallingThreadBesideTheTables) {
 TEST(StudyThreads, AFigureThatFailsIsReportedAfterTheTablesAreWritten) {
   const fs::path folder = tempDir("figurefails");
   StudyOptions options = optionsIn(folder, 2);
-  options.drawFigure = [](const std::vector<SweepCurve>&, const std::string&,
-                          const std::string&) { throw std::runtime_error("no room for plots"); };
+  options.drawFigure = [](const std::vector<SweepCurve>&, const std::string&, const std::string&) {
+    throw std::runtime_error("no room for plots");
+  };
   Study study(tinyPlan(), options);
   study.run();
   try {
