@@ -85,9 +85,9 @@ void printStudyTimings(const StudyTimings& t, double total) {
       "%.3f + run %.3f + finish %.3f (records %.3f; figure %.3f, beside it tables "
       "%.3f)\n"
       "  run on %d thread(s), sums over them: train %.3f (CPU %.3f with the rollouts), set "
-      "up %.3f, plan %.3f, greedy rollout %.3f, wait for the writer thread (claims, "
+      "up %.3f, plan %.3f, greedy rollout %.3f, wait for the writers (claims, "
       "queue) %.3f, idle at the end %.3f\n"
-      "  run folders: %.3f claiming and writing them (writer thread CPU %.3f), %.3f "
+      "  run folders: %.3f claiming and writing them (writer threads CPU %.3f), %.3f "
       "after the training\n",
       total, std::max(0.0, total - inside), t.prepare, t.run, t.finish, t.records, t.figure,
       t.tables, t.threads, t.train, t.trainCpu, t.setUp, t.plan, t.rollout, t.queueWait, t.idle,

@@ -371,10 +371,10 @@ std::vector<SweepRunResult> Study::run(const std::vector<int>& runIndices) {
     if (!firstError) firstError = std::current_exception();
     cancel_->store(true);  // stop the others: the study is incomplete anyway
   };
-  // Writing a run folder waits mostly on the disk (fsync): one writer thread does it while
-  // the training threads go on with the next runs. A run trained before a cancel is still
+  // Writing a run folder waits mostly on the disk (fsync): writer threads do it while the
+  // training threads go on with the next runs. A run trained before a cancel is still
   // written, so a resume keeps it.
-  // The writer thread also claims each run's folder (OutputFolder: lock, staging folder,
+  // The writer threads also claim each run's folder (OutputFolder: lock, staging folder,
   // marker, each synced) as the run starts training, ahead of any write: a second process
   // running the same run is refused at once (and this study stops), and no training thread
   // waits on the disk. The claim is taken before the run's results are queued.
@@ -427,13 +427,17 @@ std::vector<SweepRunResult> Study::run(const std::vector<int>& runIndices) {
     std::lock_guard<std::mutex> timeLock(writeTimeMutex);
     writeSeconds += secondsSince(t0);
   };
-  std::thread writer([&] {
-    const double cpu0 = threadCpuSeconds();
+  auto writer = [&] {
     struct CpuOnExit {
       double cpu0;
+      std::mutex* mutex;
       double* out;
-      ~CpuOnExit() { *out = threadCpuSeconds() - cpu0; }
-    } cpuOnExit{cpu0, &writeCpu};
+      ~CpuOnExit() {
+        const double used = threadCpuSeconds() - cpu0;
+        std::lock_guard<std::mutex> lock(*mutex);
+        *out += used;
+      }
+    } cpuOnExit{threadCpuSeconds(), &writeTimeMutex, &writeCpu};
     while (true) {
       std::unique_lock<std::mutex> lock(queueMutex);
       queueReady.wait(lock,
@@ -448,7 +452,11 @@ std::vector<SweepRunResult> Study::run(const std::vector<int>& runIndices) {
       if (queue.empty()) return;
       writeNext(lock);
     }
-  });
+  };
+  // Two writer threads, so one's claims and writes need not wait for the other's fsyncs
+  // (on a busy disk one thread fell behind the training threads, which then waited).
+  std::vector<std::thread> writers;
+  for (int w = 0; w < (claimFolders ? 2 : 1); ++w) writers.emplace_back(writer);
   std::vector<Clock::time_point> workerEnd(threads);
   std::vector<double> planSeconds(threads, 0.0), waitSeconds(threads, 0.0);
   auto worker = [&](int w) {
@@ -514,8 +522,8 @@ std::vector<SweepRunResult> Study::run(const std::vector<int>& runIndices) {
     std::lock_guard<std::mutex> lock(queueMutex);
     trainingOver = true;
   }
-  queueReady.notify_one();
-  writer.join();
+  queueReady.notify_all();
+  for (std::thread& w : writers) w.join();
   StudyTimings times;
   times.threads = threads;
   times.run = secondsSince(runStart);

@@ -49,8 +49,8 @@ struct StudyTimings {
                            // room in the write queue)
   double idle = 0.0;       // sum: training threads out of runs while others still train
   double write = 0.0;      // sum: run folders claimed and written (writer, idle trainers)
-  double writeTail = 0.0;  // writer thread still writing after the training ended
-  double writeCpu = 0.0;   // the writer thread's CPU time
+  double writeTail = 0.0;  // writer threads still writing after the training ended
+  double writeCpu = 0.0;   // the writer threads' CPU time
   double finish = 0.0;     // finish(): wall
   double records = 0.0;    // finish(): the records gathered
   double tables = 0.0;     // finish(): summary.csv, curves.csv (beside the figure)
@@ -88,8 +88,8 @@ std::string studyFigureTitle(const SweepPlan& plan);
 //              (time-optimal) once, on a planner thread as its field is ready, shared
 //              read-only by every run; checks every mission; makes the folder.
 //   run()      trains the runs on a pool of std::threads, one Trainer per run and thread;
-//              runs whose folders already hold results are kept (resume). A writer thread
-//              claims each run's folder as it starts and writes it when it is trained. Each
+//              runs whose folders already hold results are kept (resume). Writer threads
+//              claim each run's folder as it starts and write it when it is trained. Each
 //              run's record is aggregated as it finishes.
 //   finish()   summary.csv, curves.csv (on a second thread) and the figure (on the calling
 //              thread), each written whole and renamed into place, from the records in
