@@ -5,8 +5,10 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <condition_variable>
 #include <cstring>
+#include <ctime>
 #include <deque>
 #include <exception>
 #include <fstream>
@@ -15,6 +17,7 @@
 #include "experiments/JobArray.h"
 #include "io/ConfigJson.h"
 #include "io/RunFolder.h"
+#include "io/Sha256.h"
 #include "ocean/OceanReader.h"
 #include "run/TrainingRun.h"
 #include "sim/Environment.h"
@@ -42,6 +45,19 @@ std::string missionKey(const std::string& path, const RunSettings& s) {
   return sliceKey(path, s) + "|" + j.dump();
 }
 
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// CPU seconds of the calling thread.
+double threadCpuSeconds() {
+  timespec ts{};
+  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 bool firstErrorSet(std::mutex& m, const std::exception_ptr& e) {
   std::lock_guard<std::mutex> lock(m);
   return static_cast<bool>(e);
@@ -65,6 +81,47 @@ Study::Study(SweepPlan plan, StudyOptions options)
       cancel_(options_.cancelFlag ? options_.cancelFlag : &ownCancel_) {
   if (!options_.resolvePath) options_.resolvePath = [](const std::string& p) { return p; };
   if (!options_.folder.empty()) options_.folder = normaliseFolderPath(options_.folder);
+}
+
+Study::~Study() {
+  stopPlanner();
+  if (planner_.joinable()) planner_.join();
+}
+
+void Study::planInBackground(Mission* m) {
+  {
+    std::lock_guard<std::mutex> lock(plannerMutex_);
+    toPlan_.push_back(m);
+  }
+  plannerReady_.notify_one();
+  if (planner_.joinable()) return;
+  planner_ = std::thread([this] {
+    while (true) {
+      std::unique_lock<std::mutex> lock(plannerMutex_);
+      plannerReady_.wait(lock, [this] { return !toPlan_.empty() || plannerDone_; });
+      if (toPlan_.empty()) return;
+      Mission* next = toPlan_.front();
+      toPlan_.pop_front();
+      lock.unlock();
+      try {
+        const auto t0 = Clock::now();
+        planOf(*next);
+        StudyTimings t;
+        t.plan = secondsSince(t0);
+        addTimes(t);
+      } catch (...) {
+        // Left unplanned: run() plans it again and reports the failure with the run.
+      }
+    }
+  });
+}
+
+void Study::stopPlanner() {
+  {
+    std::lock_guard<std::mutex> lock(plannerMutex_);
+    plannerDone_ = true;
+  }
+  plannerReady_.notify_one();
 }
 
 Study Study::open(const fs::path& folder, StudyOptions options) {
@@ -91,8 +148,40 @@ std::vector<int> Study::finishedRuns() const {
   return out;
 }
 
+StudyTimings Study::timings() const {
+  std::lock_guard<std::mutex> lock(timingsMutex_);
+  return timings_;
+}
+
+void Study::addTimes(const StudyTimings& t) {
+  std::lock_guard<std::mutex> lock(timingsMutex_);
+  timings_.prepare += t.prepare;
+  timings_.run += t.run;
+  timings_.plan += t.plan;
+  timings_.setUp += t.setUp;
+  timings_.train += t.train;
+  timings_.trainCpu += t.trainCpu;
+  timings_.rollout += t.rollout;
+  timings_.queueWait += t.queueWait;
+  timings_.idle += t.idle;
+  timings_.write += t.write;
+  timings_.writeTail += t.writeTail;
+  timings_.writeCpu += t.writeCpu;
+  timings_.finish += t.finish;
+  timings_.records += t.records;
+  timings_.tables += t.tables;
+  timings_.figure += t.figure;
+  timings_.threads = std::max(timings_.threads, t.threads);
+}
+
 void Study::prepare() {
   if (prepared_) return;
+  const auto t0 = Clock::now();
+  // However prepare() ends, the planner gets no more missions.
+  struct StopPlanner {
+    Study* study;
+    ~StopPlanner() { study->stopPlanner(); }
+  } stopPlannerOnExit{this};
   missionOfPoint_.assign(plan_.points().size(), nullptr);
   for (const SweepPoint& p : plan_.points()) {
     const std::string path = options_.resolvePath(p.settings.data.path);
@@ -102,6 +191,14 @@ void Study::prepare() {
       request.surface = p.settings.data.surface;
       request.depthMetres = p.settings.data.depthMetres;
       fields_[key] = std::make_shared<const FlowField>(loadFlowField(path, request));
+      const std::string& file = fields_[key]->origin().path;
+      if (!sourceSha256_.count(file)) {
+        try {
+          sourceSha256_[file] = sha256OfFile(file);
+        } catch (const DataError&) {
+          sourceSha256_[file] = "";  // policy.nc tries again, and else leaves it unknown
+        }
+      }
     }
     try {
       Environment check(fields_[key], p.settings);  // start/goal in water, time index in range
@@ -112,11 +209,16 @@ void Study::prepare() {
     if (!m.field) {
       m.field = fields_[key];
       m.settings = p.settings;
+      planInBackground(&m);
     }
     missionOfPoint_[p.index] = &m;
   }
+  stopPlanner();  // it plans what it has and ends
   if (!options_.folder.empty()) prepareSweepFolder(options_.folder, plan_);
   prepared_ = true;
+  StudyTimings t;
+  t.prepare = secondsSince(t0);
+  addTimes(t);
 }
 
 const OptimalPath& Study::planOf(Mission& m) {
@@ -149,24 +251,28 @@ std::unique_ptr<Study::Trained> Study::train(const SweepRunSpec& spec) {
   auto t = std::make_unique<Trained>();
   t->spec = spec;
   Mission& mission = *missionOfPoint_[spec.point];
-  // The run folder is claimed before training, so a second process running the same run
-  // is refused at once instead of replacing this one's results at the end.
-  if (!options_.folder.empty())
-    t->out = std::make_unique<OutputFolder>(
-        options_.folder / "runs" / spec.name,
-        options_.finishedRuns == StudyOptions::FinishedRuns::Replace);
+  StudyTimings times;
+  auto t0 = Clock::now();
   t->run = std::make_unique<TrainingRun>(mission.field, spec.settings);
+  times.setUp = secondsSince(t0);
   TrainingRun& run = *t->run;
   const int total = spec.settings.learner.episodes;
   const int every = std::max(1, total / std::max(1, options_.progressUpdates));
   report(spec, run, RunState::Training);
+  t0 = Clock::now();
   run.setOptimal(planOf(mission));  // one plan per mission, shared by its runs
+  times.plan = secondsSince(t0);
+  const double cpu0 = threadCpuSeconds();
   run.train(
       [&](const TrainingRun& r) {
         const int done = static_cast<int>(r.episodes().size());
         if (done % every == 0 && done < total) report(spec, r, RunState::Training);
       },
       cancel_);
+  times.trainCpu = threadCpuSeconds() - cpu0;
+  times.train = run.trainingSeconds();
+  times.rollout = run.rolloutSeconds();
+  addTimes(times);
   if (cancel_->load()) {
     report(spec, run, RunState::Cancelled);
     return nullptr;
@@ -179,7 +285,10 @@ SweepRunResult Study::complete(Trained& t) {
   const SweepPoint& point = plan_.points()[spec.point];
   const TrainingRun& run = *t.run;
   if (t.out) {
-    run.writeRunFolder(*t.out);
+    RunExportOptions exports;
+    const auto sha = sourceSha256_.find(run.field().origin().path);
+    if (sha != sourceSha256_.end()) exports.sourceSha256 = sha->second;
+    run.writeRunFolder(*t.out, exports);
     writeJson(t.out->file("sweep_run.json"), {{"study", plan_.name()},
                                               {"run", spec.index},
                                               {"run_name", spec.name},
@@ -262,64 +371,172 @@ std::vector<SweepRunResult> Study::run(const std::vector<int>& runIndices) {
     if (!firstError) firstError = std::current_exception();
     cancel_->store(true);  // stop the others: the study is incomplete anyway
   };
-  // Writing a run folder waits mostly on the disk (fsync): one writer thread does it while
-  // the training threads go on with the next runs. A run trained before a cancel is still
+  // Writing a run folder waits mostly on the disk (fsync): writer threads do it while the
+  // training threads go on with the next runs. A run trained before a cancel is still
   // written, so a resume keeps it.
+  // The writer threads also claim each run's folder (OutputFolder: lock, staging folder,
+  // marker, each synced) as the run starts training, ahead of any write: a second process
+  // running the same run is refused at once (and this study stops), and no training thread
+  // waits on the disk. The claim is taken before the run's results are queued.
   std::mutex queueMutex;
-  std::condition_variable queueReady, queueRoom;
+  std::condition_variable queueReady, queueRoom, claimReady;
   const size_t maxQueued = 2 * static_cast<size_t>(threads);  // bounds the memory held
   std::deque<std::pair<size_t, std::unique_ptr<Trained>>> queue;
+  std::deque<size_t> claimRequests;  // positions in `given`
+  std::vector<std::unique_ptr<OutputFolder>> claimed(given.size());
+  std::vector<char> claimDone(given.size(), 0);
+  const bool claimFolders = !options_.folder.empty();
   bool trainingOver = false;
-  std::thread writer([&] {
+  const auto runStart = Clock::now();
+  Clock::time_point trainingEnd;
+  double writeSeconds = 0.0, writeCpu = 0.0;
+  std::mutex writeTimeMutex;
+  auto claim = [&](size_t k) {
+    const auto t0 = Clock::now();
+    std::unique_ptr<OutputFolder> out;
+    try {
+      if (!cancel_->load())
+        out = std::make_unique<OutputFolder>(
+            options_.folder / "runs" / results[k].spec.name,
+            options_.finishedRuns == StudyOptions::FinishedRuns::Replace);
+    } catch (...) {
+      fail();
+    }
+    {
+      std::lock_guard<std::mutex> lock(queueMutex);
+      claimed[k] = std::move(out);
+      claimDone[k] = 1;
+    }
+    claimReady.notify_all();
+    std::lock_guard<std::mutex> timeLock(writeTimeMutex);
+    writeSeconds += secondsSince(t0);
+  };
+  // Writes the oldest queued run's folder; `lock` holds queueMutex and the queue is not empty.
+  auto writeNext = [&](std::unique_lock<std::mutex>& lock) {
+    auto [k, trained] = std::move(queue.front());
+    queue.pop_front();
+    lock.unlock();
+    queueRoom.notify_all();
+    const auto t0 = Clock::now();
+    try {
+      if (!firstErrorSet(errorMutex, firstError)) results[k] = complete(*trained);
+    } catch (...) {
+      fail();
+    }
+    trained.reset();
+    std::lock_guard<std::mutex> timeLock(writeTimeMutex);
+    writeSeconds += secondsSince(t0);
+  };
+  auto writer = [&] {
+    struct CpuOnExit {
+      double cpu0;
+      std::mutex* mutex;
+      double* out;
+      ~CpuOnExit() {
+        const double used = threadCpuSeconds() - cpu0;
+        std::lock_guard<std::mutex> lock(*mutex);
+        *out += used;
+      }
+    } cpuOnExit{threadCpuSeconds(), &writeTimeMutex, &writeCpu};
     while (true) {
       std::unique_lock<std::mutex> lock(queueMutex);
-      queueReady.wait(lock, [&] { return !queue.empty() || trainingOver; });
-      if (queue.empty()) return;
-      auto [k, trained] = std::move(queue.front());
-      queue.pop_front();
-      lock.unlock();
-      queueRoom.notify_all();
-      try {
-        if (!firstErrorSet(errorMutex, firstError)) results[k] = complete(*trained);
-      } catch (...) {
-        fail();
+      queueReady.wait(lock,
+                      [&] { return !claimRequests.empty() || !queue.empty() || trainingOver; });
+      if (!claimRequests.empty()) {
+        const size_t k = claimRequests.front();
+        claimRequests.pop_front();
+        lock.unlock();
+        claim(k);
+        continue;
       }
+      if (queue.empty()) return;
+      writeNext(lock);
     }
-  });
-  auto worker = [&] {
+  };
+  // Two writer threads, so one's claims and writes need not wait for the other's fsyncs
+  // (on a busy disk one thread fell behind the training threads, which then waited).
+  std::vector<std::thread> writers;
+  for (int w = 0; w < (claimFolders ? 2 : 1); ++w) writers.emplace_back(writer);
+  std::vector<Clock::time_point> workerEnd(threads);
+  std::vector<double> planSeconds(threads, 0.0), waitSeconds(threads, 0.0);
+  auto worker = [&](int w) {
     while (true) {
       const size_t t = next.fetch_add(1);
-      if (t >= tasks || cancel_->load()) return;
+      if (t >= tasks || cancel_->load()) break;
       try {
         if (t < planTasks.size()) {
+          const auto t0 = Clock::now();
           planOf(*planTasks[t]);
+          planSeconds[w] += secondsSince(t0);
           continue;
         }
         const size_t k = todo[t - planTasks.size()];
-        if (auto trained = train(results[k].spec)) {
+        if (claimFolders) {
+          {
+            std::lock_guard<std::mutex> lock(queueMutex);
+            claimRequests.push_back(k);
+          }
+          queueReady.notify_one();
+        }
+        std::unique_ptr<Trained> trained = train(results[k].spec);
+        if (trained && claimFolders) {
+          const auto t0 = Clock::now();
+          std::unique_lock<std::mutex> lock(queueMutex);
+          claimReady.wait(lock, [&] { return claimDone[k] != 0; });
+          trained->out = std::move(claimed[k]);
+          lock.unlock();
+          waitSeconds[w] += secondsSince(t0);
+          if (!trained->out) trained.reset();  // not claimed: the study stops with the reason
+        }
+        if (trained) {
+          const auto t0 = Clock::now();
           std::unique_lock<std::mutex> lock(queueMutex);
           queueRoom.wait(lock, [&] { return queue.size() < maxQueued; });
           queue.emplace_back(k, std::move(trained));
           queueReady.notify_one();
+          lock.unlock();
+          waitSeconds[w] += secondsSince(t0);
         }
       } catch (...) {
         fail();
-        return;
+        break;
       }
     }
+    // Out of runs: help the writer thread with the folders still queued, so the last ones
+    // are not written one after the other while the cores idle.
+    while (true) {
+      std::unique_lock<std::mutex> lock(queueMutex);
+      if (queue.empty()) break;
+      writeNext(lock);
+    }
+    workerEnd[w] = Clock::now();
   };
   {
     std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-    worker();
+    for (int t = 1; t < threads; ++t) pool.emplace_back(worker, t);
+    worker(0);
     for (std::thread& t : pool) t.join();
   }
+  trainingEnd = Clock::now();
   {
     std::lock_guard<std::mutex> lock(queueMutex);
     trainingOver = true;
   }
-  queueReady.notify_one();
-  writer.join();
+  queueReady.notify_all();
+  for (std::thread& w : writers) w.join();
+  StudyTimings times;
+  times.threads = threads;
+  times.run = secondsSince(runStart);
+  times.write = writeSeconds;
+  times.writeCpu = writeCpu;
+  times.writeTail = secondsSince(trainingEnd);
+  const Clock::time_point lastEnd = *std::max_element(workerEnd.begin(), workerEnd.end());
+  for (int w = 0; w < threads; ++w) {
+    times.plan += planSeconds[w];
+    times.queueWait += waitSeconds[w];
+    times.idle += std::chrono::duration<double>(lastEnd - workerEnd[w]).count();
+  }
+  addTimes(times);
   if (firstError) std::rethrow_exception(firstError);
   return results;
 }
@@ -351,21 +568,54 @@ std::string studyFigureTitle(const SweepPlan& plan) {
 
 StudyTables Study::finish(bool partial, bool figure) {
   StudyTables t;
+  StudyTimings times;
+  const auto start = Clock::now();
+  auto t0 = start;
   t.records = records(&t.missing);
   if (!t.missing.empty() && !partial) return t;
   if (t.records.empty())
     throw SettingsError(options_.folder.string() + ": no finished runs to merge");
   t.curves = aggregateCurves(t.records);
+  times.records = secondsSince(t0);
   if (options_.folder.empty()) return t;
   // Each table is written whole beside, then renamed (io/AtomicFile.h): a reader never sees
   // half a table, and a failed finish keeps the previous one.
-  writeSummaryCsv(options_.folder / "summary.csv", t.records);
-  writeCurvesCsv(options_.folder / "curves.csv", t.curves);
-  t.written = true;
-  if (figure && options_.drawFigure) {
-    options_.drawFigure(t.curves, (options_.folder / "plots" / "sweep").string(), figureTitle());
-    t.figure = true;
+  // The tables are written on another thread while this one draws the figure (the figure's
+  // toolkit wants the calling thread): neither waits for the other's disk or drawing.
+  std::exception_ptr tablesError;
+  auto writeTables = [&] {
+    const auto tablesStart = Clock::now();
+    try {
+      writeSummaryCsv(options_.folder / "summary.csv", t.records);
+      writeCurvesCsv(options_.folder / "curves.csv", t.curves);
+    } catch (...) {
+      tablesError = std::current_exception();
+    }
+    times.tables = secondsSince(tablesStart);
+  };
+  const bool drawing = figure && options_.drawFigure;
+  std::thread tables;
+  if (drawing)
+    tables = std::thread(writeTables);
+  else
+    writeTables();
+  std::exception_ptr figureError;
+  if (drawing) {
+    t0 = Clock::now();
+    try {
+      options_.drawFigure(t.curves, (options_.folder / "plots" / "sweep").string(), figureTitle());
+      t.figure = true;
+    } catch (...) {
+      figureError = std::current_exception();
+    }
+    times.figure = secondsSince(t0);
+    tables.join();
   }
+  times.finish = secondsSince(start);
+  addTimes(times);
+  if (tablesError) std::rethrow_exception(tablesError);
+  t.written = true;
+  if (figureError) std::rethrow_exception(figureError);
   return t;
 }
 

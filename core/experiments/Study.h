@@ -2,6 +2,8 @@
 #pragma once
 
 #include <atomic>
+#include <condition_variable>
+#include <deque>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -10,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "experiments/Sweep.h"
@@ -30,6 +33,29 @@ struct StudyTables {
   std::vector<std::string> missing;  // runs without results
   bool written = false;              // summary.csv and curves.csv
   bool figure = false;               // plots/sweep.png|svg|pdf drawn
+};
+
+// Where a study's wall time went, in seconds (`oceanrl sweep --timings`). Sums over the
+// threads are marked so; the rest are wall time of the calling thread.
+struct StudyTimings {
+  double prepare = 0.0;    // prepare(): loading the fields, checking the missions, folder
+  double run = 0.0;        // run(): wall, from its start to the last folder written
+  double plan = 0.0;       // sum: time-optimal plans (and waits for one)
+  double setUp = 0.0;      // sum: a run's trainer built (before its training)
+  double train = 0.0;      // sum: the runs' training (summary.json training_time_s)
+  double trainCpu = 0.0;   // sum: CPU time of their threads meanwhile (training, rollout)
+  double rollout = 0.0;    // sum: greedy rollouts after training
+  double queueWait = 0.0;  // sum: training threads waiting for the writer thread (a claim,
+                           // room in the write queue)
+  double idle = 0.0;       // sum: training threads out of runs while others still train
+  double write = 0.0;      // sum: run folders claimed and written (writer, idle trainers)
+  double writeTail = 0.0;  // writer threads still writing after the training ended
+  double writeCpu = 0.0;   // the writer threads' CPU time
+  double finish = 0.0;     // finish(): wall
+  double records = 0.0;    // finish(): the records gathered
+  double tables = 0.0;     // finish(): summary.csv, curves.csv (beside the figure)
+  double figure = 0.0;     // finish(): plots/sweep.*
+  int threads = 0;
 };
 
 struct StudyOptions {
@@ -58,14 +84,16 @@ std::string studyFigureTitle(const SweepPlan& plan);
 
 // A parameter study from plan to tables, shared by `oceanrl sweep`, `oceanrl merge` and the
 // app's Experiments panel.
-//   prepare()  loads each current field once and plans each mission (time-optimal) once,
-//              shared read-only by every run; checks every mission; makes the folder.
+//   prepare()  loads each current field (and hashes its file) once and plans each mission
+//              (time-optimal) once, on a planner thread as its field is ready, shared
+//              read-only by every run; checks every mission; makes the folder.
 //   run()      trains the runs on a pool of std::threads, one Trainer per run and thread;
-//              runs whose folders already hold results are kept (resume). Each run's
-//              record is aggregated as it finishes.
-//   finish()   summary.csv, curves.csv and the figure, each written whole and renamed into
-//              place, from the records in memory and, for runs of earlier starts or other
-//              processes, from their folders.
+//              runs whose folders already hold results are kept (resume). Writer threads
+//              claim each run's folder as it starts and write it when it is trained. Each
+//              run's record is aggregated as it finishes.
+//   finish()   summary.csv, curves.csv (on a second thread) and the figure (on the calling
+//              thread), each written whole and renamed into place, from the records in
+//              memory and, for runs of earlier starts or other processes, from their folders.
 // Each run's result depends only on its settings and seed: any thread count gives the same
 // numbers, and a resumed study the same tables as one run at once.
 //
@@ -78,6 +106,9 @@ class Study {
   using ProgressCallback = std::function<void(const SweepProgress&)>;
 
   Study(SweepPlan plan, StudyOptions options);
+  ~Study();  // waits for the plans prepare() started
+  Study(const Study&) = delete;
+  Study& operator=(const Study&) = delete;
   // The study of an existing folder (its sweep.json). Throws SettingsError if there is none.
   static Study open(const std::filesystem::path& folder, StudyOptions options);
   // The study in `folder` if it is this plan's (same sweep.json), for showing its results.
@@ -115,6 +146,8 @@ class Study {
   StudyTables finish(bool partial, bool figure = true);
 
   std::string figureTitle() const { return studyFigureTitle(plan_); }
+  // Where the time of prepare(), run() and finish() went so far.
+  StudyTimings timings() const;
 
  private:
   // A field and mission shared by runs: its time-optimal plan is computed once, by the
@@ -146,9 +179,23 @@ class Study {
   bool prepared_ = false;
   std::map<std::string, std::shared_ptr<const FlowField>> fields_;  // by file and slice
   std::vector<Mission*> missionOfPoint_;                            // by point
-  std::map<std::string, Mission> missions_;                         // by field, mission, vehicle
+  // SHA-256 of each data file, taken once as it is loaded, for the runs' policy.nc.
+  std::map<std::string, std::string> sourceSha256_;  // by FieldOrigin::path
+  std::map<std::string, Mission> missions_;          // by field, mission, vehicle
+  // prepare() plans each mission on this thread as soon as its field is loaded and checked,
+  // while it loads the next fields and makes the folder (run() plans what is left).
+  std::thread planner_;
+  std::mutex plannerMutex_;
+  std::condition_variable plannerReady_;
+  std::deque<Mission*> toPlan_;  // guarded
+  bool plannerDone_ = false;     // guarded: no more missions come
+  void planInBackground(Mission* m);
+  void stopPlanner();
   mutable std::mutex recordsMutex_;
   std::map<int, SweepRecord> records_;  // finished in this object, by run; guarded
+  mutable std::mutex timingsMutex_;
+  StudyTimings timings_;  // guarded
+  void addTimes(const StudyTimings& t);
 };
 
 // Writes <dir>/sweep.json (the study config, overrides applied) unless an identical one is
