@@ -7,11 +7,13 @@
 #include <sys/statvfs.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cstring>
 #include <mutex>
 #include <optional>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -27,8 +29,13 @@ std::mutex& aliasMutex() {
   return m;
 }
 
-std::vector<std::pair<fs::path, fs::path>>& aliases() {
-  static std::vector<std::pair<fs::path, fs::path>> a;
+struct Alias {
+  fs::path staging, target;
+  bool deferSync = false;
+};
+
+std::vector<Alias>& aliases() {
+  static std::vector<Alias> a;
   return a;
 }
 
@@ -42,6 +49,15 @@ std::optional<fs::path> inside(const fs::path& p, const fs::path& base) {
   fs::path rest;
   for (; i != p.end(); ++i) rest /= *i;
   return rest;
+}
+
+// `path` lies in a staging folder whose files are flushed together before it is renamed
+// into place (DisplayAlias with deferSync).
+bool syncDeferred(const fs::path& path) {
+  std::lock_guard<std::mutex> lock(aliasMutex());
+  for (const Alias& a : aliases())
+    if (a.deferSync && inside(path, a.staging)) return true;
+  return false;
 }
 
 [[noreturn]] void fail(const fs::path& path, const std::string& reason) {
@@ -81,6 +97,8 @@ void syncFolder(const fs::path& folder) {
 // fsync `tmp`, give it the mode of the file it replaces, rename it over `target`.
 void commitTemporary(const fs::path& tmp, const fs::path& target, const fs::path& shown,
                      bool alreadySynced) {
+  const bool deferred = syncDeferred(target);
+  if (deferred) alreadySynced = true;
   auto discard = [&] {
     std::error_code ignored;
     fs::remove(tmp, ignored);
@@ -108,7 +126,7 @@ void commitTemporary(const fs::path& tmp, const fs::path& target, const fs::path
     discard();
     fail(shown, errnoText(e));
   }
-  syncFolder(folderOf(target));
+  if (!deferred) syncFolder(folderOf(target));
 }
 
 fs::path temporaryFor(const fs::path& target) {
@@ -132,20 +150,21 @@ fs::path realTarget(const fs::path& path) {
 std::string displayPath(const fs::path& path) {
   std::lock_guard<std::mutex> lock(aliasMutex());
   for (auto it = aliases().rbegin(); it != aliases().rend(); ++it)
-    if (const auto rest = inside(path, it->first)) return (it->second / *rest).string();
+    if (const auto rest = inside(path, it->staging)) return (it->target / *rest).string();
   return path.string();
 }
 
-DisplayAlias::DisplayAlias(fs::path staging, fs::path target) : staging_(std::move(staging)) {
+DisplayAlias::DisplayAlias(fs::path staging, fs::path target, bool deferSync)
+    : staging_(std::move(staging)) {
   std::lock_guard<std::mutex> lock(aliasMutex());
-  aliases().emplace_back(staging_, std::move(target));
+  aliases().push_back({staging_, std::move(target), deferSync});
 }
 
 DisplayAlias::~DisplayAlias() {
   std::lock_guard<std::mutex> lock(aliasMutex());
   auto& a = aliases();
   for (auto it = a.begin(); it != a.end(); ++it)
-    if (it->first == staging_) {
+    if (it->staging == staging_) {
       a.erase(it);
       break;
     }
@@ -224,7 +243,7 @@ void writeBytesAtomically(const fs::path& path, std::string_view bytes) {
     }
     done += static_cast<size_t>(n);
   }
-  if (::fsync(fd) != 0 && errno != EINVAL) abandon(errno);
+  if (!syncDeferred(target) && ::fsync(fd) != 0 && errno != EINVAL) abandon(errno);
   if (::close(fd) != 0) {
     const int e = errno;
     std::error_code ignored;
@@ -232,6 +251,36 @@ void writeBytesAtomically(const fs::path& path, std::string_view bytes) {
     fail(path, errnoText(e));
   }
   commitTemporary(tmp, target, path, true);
+}
+
+void syncFolderContents(const fs::path& folder) {
+  std::vector<fs::path> entries;
+  std::error_code ec;
+  for (fs::recursive_directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec))
+    if (it->is_regular_file(ec) || it->is_directory(ec)) entries.push_back(it->path());
+  if (ec) fail(folder, ec.message());
+  entries.push_back(folder);
+  // In parallel: a journalling file system commits concurrent flushes together.
+  std::atomic<size_t> next{0};
+  std::mutex failureMutex;
+  std::optional<std::pair<fs::path, int>> failure;
+  auto work = [&] {
+    for (size_t k; (k = next.fetch_add(1)) < entries.size();) {
+      const int fd = ::open(entries[k].c_str(), O_RDONLY | O_CLOEXEC);
+      const int e = fd < 0 ? errno : (::fsync(fd) != 0 && errno != EINVAL ? errno : 0);
+      if (fd >= 0) ::close(fd);
+      if (e != 0) {
+        std::lock_guard<std::mutex> lock(failureMutex);
+        if (!failure) failure.emplace(entries[k], e);
+      }
+    }
+  };
+  const size_t helpers = std::min<size_t>(entries.size() - 1, 7);
+  std::vector<std::thread> threads;
+  for (size_t t = 0; t < helpers; ++t) threads.emplace_back(work);
+  work();
+  for (std::thread& t : threads) t.join();
+  if (failure) fail(failure->first, errnoText(failure->second));
 }
 
 }  // namespace oceanrl

@@ -35,9 +35,12 @@ void writeBytesAtomically(const std::filesystem::path& path, std::string_view by
 std::string displayPath(const std::filesystem::path& path);
 
 // While alive, files under `staging` are shown as under `target` in messages. Thread-safe.
+// With `deferSync`, the files written atomically under `staging` (a folder nothing reads
+// until it is renamed into place) are not flushed one by one: the owner calls
+// syncFolderContents(staging) once before the rename.
 class DisplayAlias {
  public:
-  DisplayAlias(std::filesystem::path staging, std::filesystem::path target);
+  DisplayAlias(std::filesystem::path staging, std::filesystem::path target, bool deferSync = false);
   ~DisplayAlias();
   DisplayAlias(const DisplayAlias&) = delete;
   DisplayAlias& operator=(const DisplayAlias&) = delete;
@@ -45,6 +48,10 @@ class DisplayAlias {
  private:
   std::filesystem::path staging_;
 };
+
+// Flushes every file and folder under `folder`, and `folder`, to disk (fsync), several at a
+// time. Throws SettingsError naming the first that fails.
+void syncFolderContents(const std::filesystem::path& folder);
 
 // True unless no process `pid` exists (kill(pid, 0) fails with ESRCH). A process of another
 // user counts as alive.

@@ -278,7 +278,7 @@ OutputFolder::OutputFolder(fs::path target, bool overwrite)
   if (!fs::create_directory(staging_, ec))
     throw SettingsError("cannot create output folder in " + parent.string() + ": " +
                         (ec ? ec.message() : staging_.string() + " is in the way"));
-  alias_ = std::make_unique<DisplayAlias>(staging_, target_);
+  alias_ = std::make_unique<DisplayAlias>(staging_, target_, true);
   try {
     writeJson(staging_ / kFolderMarker, {{"kind", "partial"},
                                          {"oceanrl_version", versionText()},
@@ -315,6 +315,8 @@ void OutputFolder::commit() {
     if (e.back() != '/') files.push_back(e);
   writeJson(staging_ / kFolderMarker,
             {{"kind", "run"}, {"oceanrl_version", versionText()}, {"files", files}});
+  // Every file reaches the disk before the folder appears under its name.
+  syncFolderContents(staging_);
   std::error_code ec;
   fs::path old;
   if (fs::exists(target_, ec)) {
