@@ -9,9 +9,9 @@
 # lines.
 #   usage: scripts/dynamic_suite.sh [OUT_DIR] [--table-only | [--seeds LIST] TRAIN OPTIONS ...]
 #          (default OUT_DIR results/dynamic_suite; --seeds as `train --seeds`, default 1-10;
-#          default options --random-start-hour --time-tiles 2; any option given replaces
-#          those; --table-only prints the table of a suite already run into OUT_DIR;
-#          OCEANRL=path picks the executable)
+#          default options --random-start-hour --time-tiles 2 --episodes 90000 --lambda 0.9;
+#          any option given replaces those; --table-only prints the table of a suite already
+#          run into OUT_DIR; OCEANRL=path picks the executable)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=results/dynamic_suite
@@ -21,7 +21,7 @@ exe=${OCEANRL:-build/app/oceanrl}
 seeds=1-10
 if [[ ${1:-} == --table-only ]]; then run=0; shift; fi
 if [[ ${1:-} == --seeds ]]; then seeds=$2; shift 2; fi
-(($# > 0)) || set -- --random-start-hour --time-tiles 2
+(($# > 0)) || set -- --random-start-hour --time-tiles 2 --episodes 90000 --lambda 0.9
 if ((run)); then
   mkdir -p "$out"
   start=$(date +%s)

@@ -8,13 +8,15 @@
 # per run, and overall rows.
 #   usage: scripts/learner_suite.sh [OUT_DIR] [--table-only | --seeds N --threads N ...]
 #          (default OUT_DIR results/learner_suite; other options go to `oceanrl sweep`;
-#          --table-only prints the table of a suite already run into OUT_DIR)
+#          --table-only prints the table of a suite already run into OUT_DIR; OCEANRL=path
+#          picks the executable)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=results/learner_suite
 if [[ $# -gt 0 && $1 != --* ]]; then out=$1; shift; fi
 study=resources/sweeps/learner_suite.json
 run=1
+exe=${OCEANRL:-build/app/oceanrl}
 if [[ ${1:-} == --table-only ]]; then run=0; shift; fi
 mkdir -p "$out"
 # The paper's settings on the same missions: the study with the defaults as its base.
@@ -28,8 +30,8 @@ json.dump(s, open(sys.argv[2], "w"), indent=1)
 PY
 if ((run)); then
   start=$(date +%s)
-  build/app/oceanrl sweep --config "$study" --out "$out/best" --overwrite --quiet --no-plots "$@"
-  build/app/oceanrl sweep --config "$out/learner_suite_paper.json" --out "$out/paper" \
+  "$exe" sweep --config "$study" --out "$out/best" --overwrite --quiet --no-plots "$@"
+  "$exe" sweep --config "$out/learner_suite_paper.json" --out "$out/paper" \
     --overwrite --quiet --no-plots "$@"
   echo "suite ran in $(($(date +%s) - start)) s" >&2
 fi

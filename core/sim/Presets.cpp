@@ -12,13 +12,15 @@ const std::vector<Preset>& presets() {
        "Padrao et al.: 2000 episodes, epsilon 0.15, alpha 0.7, lambda 0.9, 8 tilings of 8x8",
        {}},
       {"best",
-       "near time-optimal: 8 tilings of 70x70 over the mission's region, gamma 0.99, optimistic "
+       "near time-optimal: 8 tilings of 70x70 over the mission's region, lambda 0.7, gamma 0.99, "
+       "optimistic "
        "q = 100, epsilon 0.1 -> 0 and alpha 0.4 -> 0.02 over 30000 episodes",
        {{"learner.episodes", 30000},
         {"learner.tilings", 8},
         {"learner.tiles", 70},  // resources/sweeps/learner_hard_missions*.json
         {"learner.gamma", 0.99},
-        {"learner.lambda", 0.9},
+        // resources/sweeps/learner_suite_lambda.json: 0.5-0.8 beat 0.9 on the suite
+        {"learner.lambda", 0.7},
         {"learner.initial_value", 100.0},
         {"learner.epsilon", 0.1},
         {"learner.epsilon_final", 0.0},
