@@ -26,7 +26,7 @@ if ((run)); then
   mkdir -p "$out"
   start=$(date +%s)
   "$exe" train --preset best --time-varying --tile-time "$@" --seeds "$seeds" \
-    --out "$out/train" --overwrite --quiet
+    --out "$out/train" --overwrite --quiet >/dev/null
   mkdir -p "$out/hours"
   for dir in "$out"/train/seed-*/; do
     "$exe" evaluate --policy "$dir/policy.nc" --all-hours --time-varying \

@@ -77,7 +77,8 @@ class Environment {
     return field_->velocityAtElapsed(x, y, modelElapsed(elapsed));
   }
 
-  StepOutcome step(int action) {
+  // Inlined into the training loop (and its vector versions), whose hot path it is.
+  [[gnu::always_inline]] StepOutcome step(int action) {
     double x = state_.x, y = state_.y, phi = state_.heading;
     bool blocked;
     if (goalRelative_) [[likely]] {
@@ -152,7 +153,7 @@ class Environment {
   // to them is computed first: after each stage's current only one multiply and add lead
   // to the next lookup (the four lookups depend on each other and set the step's time).
   template <bool kTimeVarying>
-  bool moveGoalRelative(int action, double* px, double* py) {
+  [[gnu::always_inline]] bool moveGoalRelative(int action, double* px, double* py) {
     const double v = speed_[action];
     const double h = substep_, hh = halfSubstep_;
     double x = *px, y = *py, t = state_.elapsed;

@@ -16,7 +16,6 @@
 
 #include "CoreTestSupport.h"
 #include "rl/Trainer.h"
-#include "sim/Presets.h"
 
 namespace oceanrl {
 namespace {
@@ -65,11 +64,21 @@ TEST(Reproducibility, PaperSettingsTrainTheSameOnEveryProcessor) {
   expectFingerprint(s, {208695, 0x1.4ecb3333332fbp+12, 0x8378aa51042e2528ULL});
 }
 
-TEST(Reproducibility, TheBestPresetTrainsTheSameOnEveryProcessor) {
-  RunSettings s = testing::shortRun(0, 3000);
-  applyPreset("best", &s);
-  s.learner.episodes = 3000;
-  s.learner.seed = 5;
+// The settings of a near time-optimal run (fine tiles over the mission, optimism, annealing),
+// written out so that retuning the `best` preset does not change these numbers.
+TEST(Reproducibility, NearOptimalSettingsTrainTheSameOnEveryProcessor) {
+  RunSettings s = testing::shortRun(3000, 3000);
+  LearnerSettings& l = s.learner;
+  l.tiles = 70;
+  l.tileRegion = TileRegion::Mission;
+  l.gamma = 0.99;
+  l.lambda = 0.9;
+  l.initialValue = 100.0;
+  l.epsilon = 0.1;
+  l.epsilonFinal = 0.0;
+  l.alpha = 0.4;
+  l.alphaFinal = 0.02;
+  l.seed = 5;
   expectFingerprint(s, {4436090, -0x1.0a8aa00000005p+18, 0x725a2bced6b8a67eULL});
 }
 
