@@ -14,6 +14,8 @@
 namespace oceanrl {
 namespace {
 
+constexpr int kPanelWidth = 560;  // pixels of one panel of a study figure
+
 QString parameterLabel(const std::string& name) {
   if (name == "epsilon") return QStringLiteral("ε");
   if (name == "alpha") return QStringLiteral("α");
@@ -130,15 +132,20 @@ bool writeSweepPlots(const std::vector<SweepCurve>& curves, const QString& baseP
           const auto& sd = metric == 0 ? c.sdSteps : c.sdReturn;
           const std::vector<double> m = movingAverage(mean, smoothing);
           const std::vector<double> s = movingAverage(sd, smoothing);
-          QVector<double> x(m.size()), y(m.size()), yLo(m.size()), yHi(m.size());
+          // One point per pixel of the panel's width is drawn (and the last episode): the
+          // curves are moving averages over `smoothing` episodes, so more points add nothing
+          // to see but cost drawing time and file size (30000 episodes in a vector file).
+          const size_t every = std::max<size_t>(1, (m.size() + kPanelWidth - 1) / kPanelWidth);
+          QVector<double> x, y, yLo, yHi;
           for (size_t e = 0; e < m.size(); ++e) {
-            x[e] = static_cast<double>(e + 1);
-            y[e] = m[e];
-            yLo[e] = m[e] - s[e];
-            yHi[e] = m[e] + s[e];
-            lo = any ? std::min(lo, yLo[e]) : yLo[e];
-            hi = any ? std::max(hi, yHi[e]) : yHi[e];
+            lo = any ? std::min(lo, m[e] - s[e]) : m[e] - s[e];
+            hi = any ? std::max(hi, m[e] + s[e]) : m[e] + s[e];
             any = true;
+            if (e % every != 0 && e + 1 != m.size()) continue;
+            x.push_back(static_cast<double>(e + 1));
+            y.push_back(m[e]);
+            yLo.push_back(m[e] - s[e]);
+            yHi.push_back(m[e] + s[e]);
           }
           maxEpisode = std::max(maxEpisode, static_cast<double>(m.size()));
           const QColor color = valueColor(k++);
@@ -173,7 +180,7 @@ bool writeSweepPlots(const std::vector<SweepCurve>& curves, const QString& baseP
       }
     }
   }
-  const int width = 560 * columns, height = 400 * rows + 110;
+  const int width = kPanelWidth * columns, height = 400 * rows + 110;
   plot.resize(width, height);
   // No replot: each export lays the plot out and draws it itself.
   // The PNG is drawn here, then compressed and written on another thread while this one
