@@ -265,7 +265,7 @@ TEST(Presets, BestGivesItsLearnerSettingsAndDefaultsTheRest) {
   EXPECT_EQ(s.learner.tilings, 8);
   EXPECT_EQ(s.learner.tiles, 70);
   EXPECT_DOUBLE_EQ(s.learner.gamma, 0.99);
-  EXPECT_DOUBLE_EQ(s.learner.lambda, 0.9);
+  EXPECT_DOUBLE_EQ(s.learner.lambda, 0.7);
   EXPECT_DOUBLE_EQ(s.learner.initialValue, 100.0);
   EXPECT_DOUBLE_EQ(s.learner.epsilon, 0.1);
   EXPECT_EQ(s.learner.epsilonFinal, std::optional<double>(0.0));
