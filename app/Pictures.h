@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "experiments/Study.h"
 #include "experiments/SweepResults.h"
 #include "rl/Episode.h"
 
@@ -31,8 +33,10 @@ inline constexpr const char* kNoPicturesHint =
 bool writeTrainingPictures(const std::vector<EpisodeStats>& episodes, const std::string& dir,
                            std::string* error);
 
-// <basePath>.png, .svg and .pdf, as ui/SweepPlots.h writeSweepPlots.
-bool writeSweepPictures(const std::vector<SweepCurve>& curves, const std::string& basePath,
-                        const std::string& title, std::string* error, int smoothing);
+// The figure of a study, <basePath>.png, .svg and .pdf, drawn panel by panel (ui/SweepPlots.h
+// SweepFigure). Throws SettingsError "plots: REASON" (in a build without Qt, always).
+std::unique_ptr<StudyFigure> makeSweepPictures(const StudyFigureLayout& layout,
+                                               const std::string& basePath,
+                                               const std::string& title, int smoothing);
 
 }  // namespace oceanrl::cli

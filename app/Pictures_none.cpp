@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "Commands.h"
+#include "Errors.h"
 #include "Pictures.h"
 
 namespace oceanrl::cli {
@@ -16,10 +17,9 @@ bool writeTrainingPictures(const std::vector<EpisodeStats>&, const std::string&,
   return false;
 }
 
-bool writeSweepPictures(const std::vector<SweepCurve>&, const std::string&, const std::string&,
-                        std::string* error, int) {
-  if (error) *error = withoutPicturesMessage("the curves are in curves.csv");
-  return false;
+std::unique_ptr<StudyFigure> makeSweepPictures(const StudyFigureLayout&, const std::string&,
+                                               const std::string&, int) {
+  throw SettingsError("plots: " + withoutPicturesMessage("the curves are in curves.csv"));
 }
 
 int runDesktop(int, char**) {

@@ -18,13 +18,11 @@ bool writeTrainingPictures(const std::vector<EpisodeStats>& episodes, const std:
   return ok;
 }
 
-bool writeSweepPictures(const std::vector<SweepCurve>& curves, const std::string& basePath,
-                        const std::string& title, std::string* error, int smoothing) {
-  QString e;
-  const bool ok = writeSweepPlots(curves, QString::fromStdString(basePath),
-                                  QString::fromStdString(title), &e, smoothing);
-  if (!ok && error) *error = e.toStdString();
-  return ok;
+std::unique_ptr<StudyFigure> makeSweepPictures(const StudyFigureLayout& layout,
+                                               const std::string& basePath,
+                                               const std::string& title, int smoothing) {
+  return std::make_unique<SweepFigure>(layout, QString::fromStdString(basePath),
+                                       QString::fromStdString(title), smoothing);
 }
 
 }  // namespace oceanrl::cli

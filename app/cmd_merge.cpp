@@ -30,11 +30,9 @@ const char* kHelp =
 StudyOptions studyOptions(bool plots, int smoothing) {
   StudyOptions options;
   if (plots)
-    options.drawFigure = [smoothing](const std::vector<SweepCurve>& curves, const std::string& base,
+    options.makeFigure = [smoothing](const StudyFigureLayout& layout, const std::string& base,
                                      const std::string& title) {
-      std::string error;
-      if (!writeSweepPictures(curves, base, title, &error, smoothing))
-        throw SettingsError("plots: " + error);
+      return makeSweepPictures(layout, base, title, smoothing);
     };
   return options;
 }

@@ -83,15 +83,15 @@ void printStudyTimings(const StudyTimings& t, double total) {
       stderr,
       "timings (wall s): process %.3f = start-up %.3f + prepare (load, check, folder) "
       "%.3f + run %.3f + finish %.3f (records %.3f; figure %.3f, beside it tables "
-      "%.3f)\n"
+      "%.3f); %d figure panel(s) drawn while the runs trained, in %.3f\n"
       "  run on %d thread(s), sums over them: train %.3f (CPU %.3f with the rollouts), set "
       "up %.3f, plan %.3f, greedy rollout %.3f, wait for the writers (claims, "
       "queue) %.3f, idle at the end %.3f\n"
       "  run folders: %.3f claiming and writing them (writer threads CPU %.3f), %.3f "
       "after the training\n",
       total, std::max(0.0, total - inside), t.prepare, t.run, t.finish, t.records, t.figure,
-      t.tables, t.threads, t.train, t.trainCpu, t.setUp, t.plan, t.rollout, t.queueWait, t.idle,
-      t.write, t.writeCpu, t.writeTail);
+      t.tables, t.panelsRunning, t.figureRunning, t.threads, t.train, t.trainCpu, t.setUp, t.plan,
+      t.rollout, t.queueWait, t.idle, t.write, t.writeCpu, t.writeTail);
 }
 
 std::string findPreset(const std::string& name) {
@@ -146,6 +146,9 @@ int runSweep(int argc, char** argv) {
       for (const SweepRunSpec& r : plan.runs()) todo.push_back(r.index);
     }
     StudyOptions options = studyOptions(!args.has("no-plots"));
+    // A whole study draws its figure's panels as their runs finish (a job of a job array
+    // draws none: `merge` does).
+    options.drawWhileRunning = !args.has("only");
     options.threads = args.integer("threads", 0);
     if (options.threads < 0) throw UsageError("--threads must be >= 1 (0 = all cores)");
     if (options.threads == 0) options.threads = availableCpus();

@@ -152,11 +152,11 @@ QImage plotImage(QCustomPlot* plot, int width, int height, double scale) {
   return image;
 }
 
-bool savePngImage(const QImage& image, const QString& path, QString* error) {
+bool savePngImage(const QImage& image, const QString& path, QString* error, int quality) {
   QByteArray bytes;
   QBuffer buffer(&bytes);
   buffer.open(QIODevice::WriteOnly);
-  if (image.isNull() || !image.save(&buffer, "PNG")) {
+  if (image.isNull() || !image.save(&buffer, "PNG", quality)) {
     if (error) *error = QStringLiteral("could not draw %1").arg(path);
     return false;
   }

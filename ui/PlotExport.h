@@ -35,8 +35,9 @@ bool savePlot(QCustomPlot* plot, const QString& path, QString* error, int width 
 // pixels times `scale`, tagged 96 dpi; a null image if it cannot be drawn. GUI thread.
 QImage plotImage(QCustomPlot* plot, int width = 0, int height = 0, double scale = 1.0);
 // Encodes `image` as PNG and writes it to `path` as savePlot does (whole or not at all).
-// Any thread (it touches no widget). Returns false with *error set on failure.
-bool savePngImage(const QImage& image, const QString& path, QString* error);
+// Any thread (it touches no widget). `quality` as QImage::save (-1: zlib's default level;
+// 80: its fastest). Returns false with *error set on failure.
+bool savePngImage(const QImage& image, const QString& path, QString* error, int quality = -1);
 
 // The run's episodes.csv, written by the same code as `oceanrl train` (io/RunFolder.h):
 // episode,steps,return,reached_goal,end_lon,end_lat,optimality_gap. The gap column is

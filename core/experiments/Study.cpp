@@ -73,7 +73,47 @@ std::string readText(const fs::path& f) {
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
+template <typename T>
+void addUnique(std::vector<T>* v, const T& x) {
+  if (std::find(v->begin(), v->end(), x) == v->end()) v->push_back(x);
+}
+
+int indexOf(const std::vector<std::string>& v, const std::string& x) {
+  const auto it = std::find(v.begin(), v.end(), x);
+  return it == v.end() ? -1 : static_cast<int>(it - v.begin());
+}
+
 }  // namespace
+
+StudyFigureLayout figureLayoutOf(const std::vector<SweepCurve>& curves) {
+  StudyFigureLayout layout;
+  for (const SweepCurve& c : curves) {
+    addUnique(&layout.conditions, c.condition);
+    addUnique(&layout.parameters, c.parameter);
+  }
+  return layout;
+}
+
+StudyFigureLayout Study::planFigureLayout() const {
+  StudyFigureLayout layout;
+  for (const SweepPoint& p : plan_.points()) {
+    addUnique(&layout.conditions, p.condition);
+    addUnique(&layout.parameters, p.parameter);
+  }
+  return layout;
+}
+
+std::vector<std::vector<int>> Study::panelRuns(const StudyFigureLayout& layout) const {
+  std::vector<std::vector<int>> panels(layout.conditions.size() * layout.parameters.size());
+  for (const SweepPoint& p : plan_.points()) {
+    const int c = indexOf(layout.conditions, p.condition);
+    const int k = indexOf(layout.parameters, p.parameter);
+    if (c < 0 || k < 0) continue;
+    std::vector<int>& runs = panels[c * layout.parameters.size() + k];
+    for (const int r : plan_.runsOfPoint(p.index)) runs.push_back(r);
+  }
+  return panels;
+}
 
 Study::Study(SweepPlan plan, StudyOptions options)
     : plan_(std::move(plan)),
@@ -171,6 +211,8 @@ void Study::addTimes(const StudyTimings& t) {
   timings_.records += t.records;
   timings_.tables += t.tables;
   timings_.figure += t.figure;
+  timings_.figureRunning += t.figureRunning;
+  timings_.panelsRunning += t.panelsRunning;
   timings_.threads = std::max(timings_.threads, t.threads);
 }
 
@@ -353,6 +395,57 @@ std::vector<SweepRunResult> Study::run(const std::vector<int>& runIndices) {
 
   std::vector<SweepRunResult> results(given.size());
   for (size_t k = 0; k < given.size(); ++k) results[k].spec = plan_.runs()[given[k]];
+
+  // The figure, drawn on this thread panel by panel as the last run of each is written.
+  bool drawing =
+      options_.makeFigure && options_.drawWhileRunning && !options_.folder.empty() && !todo.empty();
+  std::vector<std::vector<int>> panels;
+  std::vector<int> pendingOfPanel;  // runs of the panel to be written; -1: not in this run()
+  std::vector<int> panelOfRun(plan_.runs().size(), -1);
+  std::mutex panelMutex;
+  std::condition_variable panelReady;
+  std::deque<int> readyPanels;  // guarded by panelMutex, as workersDone
+  int workersDone = 0;
+  if (drawing) {
+    try {
+      if (!figure_) {
+        figureLayout_ = planFigureLayout();
+        figure_ = options_.makeFigure(figureLayout_, (options_.folder / "plots" / "sweep").string(),
+                                      figureTitle());
+        panelDrawn_.assign(figureLayout_.conditions.size() * figureLayout_.parameters.size(), 0);
+      }
+    } catch (...) {
+      figure_.reset();  // finish() tries again and reports why
+      drawing = false;
+    }
+  }
+  if (drawing) {
+    panels = panelRuns(figureLayout_);
+    std::vector<char> trains(plan_.runs().size(), 0);
+    for (const size_t k : todo) trains[given[k]] = 1;
+    pendingOfPanel.assign(panels.size(), 0);
+    for (size_t p = 0; p < panels.size(); ++p) {
+      for (const int r : panels[p]) {
+        panelOfRun[r] = static_cast<int>(p);
+        if (trains[r])
+          ++pendingOfPanel[p];
+        else if (!holdsResults(options_.folder / "runs" / plan_.runs()[r].name))
+          pendingOfPanel[p] = -1;  // a run this call does not train: finish() draws the panel
+        if (pendingOfPanel[p] < 0) break;
+      }
+      if (pendingOfPanel[p] == 0 && !panelDrawn_[p]) readyPanels.push_back(static_cast<int>(p));
+    }
+  }
+  auto panelWritten = [&](int run) {
+    if (!drawing || panelOfRun[run] < 0) return;
+    {
+      std::lock_guard<std::mutex> lock(panelMutex);
+      int& pending = pendingOfPanel[panelOfRun[run]];
+      if (pending <= 0 || --pending > 0) return;
+      readyPanels.push_back(panelOfRun[run]);
+    }
+    panelReady.notify_one();
+  };
   // The pool's first tasks plan the missions (each needed only when its runs end), so no
   // core waits for a plan at the start or the end.
   std::vector<Mission*> planTasks;
@@ -419,7 +512,10 @@ std::vector<SweepRunResult> Study::run(const std::vector<int>& runIndices) {
     queueRoom.notify_all();
     const auto t0 = Clock::now();
     try {
-      if (!firstErrorSet(errorMutex, firstError)) results[k] = complete(*trained);
+      if (!firstErrorSet(errorMutex, firstError)) {
+        results[k] = complete(*trained);
+        panelWritten(results[k].spec.index);
+      }
     } catch (...) {
       fail();
     }
@@ -510,11 +606,45 @@ std::vector<SweepRunResult> Study::run(const std::vector<int>& runIndices) {
       writeNext(lock);
     }
     workerEnd[w] = Clock::now();
+    {
+      std::lock_guard<std::mutex> lock(panelMutex);
+      ++workersDone;
+    }
+    panelReady.notify_all();
+  };
+  double figureSeconds = 0.0;
+  int panelsDrawn = 0;
+  // Draws the figure's panels as they are ready until the training threads are done (the
+  // panels of the runs written after that are left to finish()).
+  auto drawPanels = [&] {
+    while (true) {
+      std::unique_lock<std::mutex> lock(panelMutex);
+      panelReady.wait(lock, [&] { return !readyPanels.empty() || workersDone == threads; });
+      if (readyPanels.empty()) return;
+      const int p = readyPanels.front();
+      readyPanels.pop_front();
+      lock.unlock();
+      if (!figure_ || cancel_->load()) continue;
+      const auto t0 = Clock::now();
+      try {
+        const int columns = static_cast<int>(figureLayout_.parameters.size());
+        figure_->addPanel(p / columns, p % columns, aggregateCurves(recordsOf(panels[p], nullptr)));
+        panelDrawn_[p] = 1;
+        ++panelsDrawn;
+      } catch (...) {
+        figure_.reset();  // finish() draws it again and reports why
+      }
+      figureSeconds += secondsSince(t0);
+    }
   };
   {
+    // Drawing, this thread draws and `threads` others train; else it trains as one of them.
     std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t) pool.emplace_back(worker, t);
-    worker(0);
+    for (int t = drawing ? 0 : 1; t < threads; ++t) pool.emplace_back(worker, t);
+    if (drawing)
+      drawPanels();
+    else
+      worker(0);
     for (std::thread& t : pool) t.join();
   }
   trainingEnd = Clock::now();
@@ -530,6 +660,8 @@ std::vector<SweepRunResult> Study::run(const std::vector<int>& runIndices) {
   times.write = writeSeconds;
   times.writeCpu = writeCpu;
   times.writeTail = secondsSince(trainingEnd);
+  times.figureRunning = figureSeconds;
+  times.panelsRunning = panelsDrawn;
   const Clock::time_point lastEnd = *std::max_element(workerEnd.begin(), workerEnd.end());
   for (int w = 0; w < threads; ++w) {
     times.plan += planSeconds[w];
@@ -542,16 +674,25 @@ std::vector<SweepRunResult> Study::run(const std::vector<int>& runIndices) {
 }
 
 std::vector<SweepRecord> Study::records(std::vector<std::string>* missing) const {
+  std::vector<int> all;
+  for (const SweepRunSpec& spec : plan_.runs()) all.push_back(spec.index);
+  return recordsOf(all, missing);
+}
+
+std::vector<SweepRecord> Study::recordsOf(const std::vector<int>& runs,
+                                          std::vector<std::string>* missing) const {
   std::vector<SweepRecord> out;
   std::map<int, SweepRecord> fromMemory;
   {
     std::lock_guard<std::mutex> lock(recordsMutex_);
-    fromMemory = records_;
+    for (const int run : runs)
+      if (const auto it = records_.find(run); it != records_.end()) fromMemory.emplace(*it);
   }
-  for (const SweepRunSpec& spec : plan_.runs()) {
+  for (const int run : runs) {
+    const SweepRunSpec& spec = plan_.runs()[run];
     const auto it = fromMemory.find(spec.index);
     if (it != fromMemory.end()) {
-      out.push_back(it->second);
+      out.push_back(std::move(it->second));
     } else if (!options_.folder.empty() && holdsResults(options_.folder / "runs" / spec.name)) {
       out.push_back(readSweepRecord(options_.folder, plan_, spec));
     } else if (missing) {
@@ -593,7 +734,7 @@ StudyTables Study::finish(bool partial, bool figure) {
     }
     times.tables = secondsSince(tablesStart);
   };
-  const bool drawing = figure && options_.drawFigure;
+  const bool drawing = figure && options_.makeFigure;
   std::thread tables;
   if (drawing)
     tables = std::thread(writeTables);
@@ -603,11 +744,33 @@ StudyTables Study::finish(bool partial, bool figure) {
   if (drawing) {
     t0 = Clock::now();
     try {
-      options_.drawFigure(t.curves, (options_.folder / "plots" / "sweep").string(), figureTitle());
+      // The panels run() drew are kept if the figure's grid is still the one of the curves
+      // (a partial merge may lack a condition or a parameter).
+      const StudyFigureLayout layout = figureLayoutOf(t.curves);
+      if (!figure_ || !(layout == figureLayout_)) {
+        figure_.reset();
+        figure_ = options_.makeFigure(layout, (options_.folder / "plots" / "sweep").string(),
+                                      figureTitle());
+        figureLayout_ = layout;
+        panelDrawn_.assign(layout.conditions.size() * layout.parameters.size(), 0);
+      }
+      const int columns = static_cast<int>(layout.parameters.size());
+      for (size_t p = 0; p < panelDrawn_.size(); ++p) {
+        if (panelDrawn_[p]) continue;
+        const int c = static_cast<int>(p) / columns, k = static_cast<int>(p) % columns;
+        std::vector<SweepCurve> panel;
+        for (const SweepCurve& curve : t.curves)
+          if (curve.condition == layout.conditions[c] && curve.parameter == layout.parameters[k])
+            panel.push_back(curve);
+        figure_->addPanel(c, k, panel);
+        panelDrawn_[p] = 1;
+      }
+      figure_->write();
       t.figure = true;
     } catch (...) {
       figureError = std::current_exception();
     }
+    figure_.reset();
     times.figure = secondsSince(t0);
     tables.join();
   }

@@ -38,24 +38,48 @@ struct StudyTables {
 // Where a study's wall time went, in seconds (`oceanrl sweep --timings`). Sums over the
 // threads are marked so; the rest are wall time of the calling thread.
 struct StudyTimings {
-  double prepare = 0.0;    // prepare(): loading the fields, checking the missions, folder
-  double run = 0.0;        // run(): wall, from its start to the last folder written
-  double plan = 0.0;       // sum: time-optimal plans (and waits for one)
-  double setUp = 0.0;      // sum: a run's trainer built (before its training)
-  double train = 0.0;      // sum: the runs' training (summary.json training_time_s)
-  double trainCpu = 0.0;   // sum: CPU time of their threads meanwhile (training, rollout)
-  double rollout = 0.0;    // sum: greedy rollouts after training
-  double queueWait = 0.0;  // sum: training threads waiting for the writer thread (a claim,
-                           // room in the write queue)
-  double idle = 0.0;       // sum: training threads out of runs while others still train
-  double write = 0.0;      // sum: run folders claimed and written (writer, idle trainers)
-  double writeTail = 0.0;  // writer threads still writing after the training ended
-  double writeCpu = 0.0;   // the writer threads' CPU time
-  double finish = 0.0;     // finish(): wall
-  double records = 0.0;    // finish(): the records gathered
-  double tables = 0.0;     // finish(): summary.csv, curves.csv (beside the figure)
-  double figure = 0.0;     // finish(): plots/sweep.*
+  double prepare = 0.0;        // prepare(): loading the fields, checking the missions, folder
+  double run = 0.0;            // run(): wall, from its start to the last folder written
+  double plan = 0.0;           // sum: time-optimal plans (and waits for one)
+  double setUp = 0.0;          // sum: a run's trainer built (before its training)
+  double train = 0.0;          // sum: the runs' training (summary.json training_time_s)
+  double trainCpu = 0.0;       // sum: CPU time of their threads meanwhile (training, rollout)
+  double rollout = 0.0;        // sum: greedy rollouts after training
+  double queueWait = 0.0;      // sum: training threads waiting for the writer thread (a claim,
+                               // room in the write queue)
+  double idle = 0.0;           // sum: training threads out of runs while others still train
+  double write = 0.0;          // sum: run folders claimed and written (writer, idle trainers)
+  double writeTail = 0.0;      // writer threads still writing after the training ended
+  double writeCpu = 0.0;       // the writer threads' CPU time
+  double finish = 0.0;         // finish(): wall
+  double records = 0.0;        // finish(): the records gathered
+  double tables = 0.0;         // finish(): summary.csv, curves.csv (beside the figure)
+  double figure = 0.0;         // finish(): plots/sweep.* (the panels left, the files)
+  double figureRunning = 0.0;  // run(): panels drawn while the runs trained (calling thread)
+  int panelsRunning = 0;       // run(): how many
   int threads = 0;
+};
+
+// The grid of a study's figure: a row pair (steps, return) per condition and a column per
+// swept parameter, in order of first appearance.
+struct StudyFigureLayout {
+  std::vector<std::string> conditions, parameters;
+  bool operator==(const StudyFigureLayout&) const = default;
+};
+StudyFigureLayout figureLayoutOf(const std::vector<SweepCurve>& curves);
+
+// A study's figure, drawn a panel at a time (one condition and one parameter: its steps and
+// its return cell) and then written; pictures live outside core (ui/SweepPlots.h). Used on
+// one thread, the one that calls Study::run and finish. Throws a std::exception with the
+// reason on failure.
+class StudyFigure {
+ public:
+  virtual ~StudyFigure() = default;
+  // Draws the panel of layout.conditions[condition] and layout.parameters[parameter]: one
+  // curve per point (plan order); none draws its empty axes. Once per panel, in any order.
+  virtual void addPanel(int condition, int parameter, const std::vector<SweepCurve>& curves) = 0;
+  // Writes <basePath>.png|svg|pdf, each whole and renamed into place; every panel was added.
+  virtual void write() = 0;
 };
 
 struct StudyOptions {
@@ -72,11 +96,15 @@ struct StudyOptions {
   int progressUpdates = 50;  // progress calls per run while it trains (plus the last)
   // An outside cancel flag (e.g. set by a signal handler); null = the study's own.
   std::atomic<bool>* cancelFlag = nullptr;
-  // Draws the study figure at <basePath>.png|svg|pdf (pictures live outside core); throws a
-  // std::exception with the reason on failure. Unset: finish() writes tables only.
-  std::function<void(const std::vector<SweepCurve>& curves, const std::string& basePath,
-                     const std::string& title)>
-      drawFigure;
+  // Makes the study figure <basePath>.png|svg|pdf (pictures live outside core). Unset:
+  // finish() writes tables only.
+  std::function<std::unique_ptr<StudyFigure>(const StudyFigureLayout&, const std::string& basePath,
+                                             const std::string& title)>
+      makeFigure;
+  // With makeFigure: run() draws each panel of the figure as its last run is written, on the
+  // thread that called it, while `threads` other threads train; finish() is left the panels
+  // of the last runs and the files. For a study that ends with finish(figure = true).
+  bool drawWhileRunning = false;
 };
 
 // The title of a study's figure: its title (or name) and, on a second line, its caption.
@@ -94,6 +122,7 @@ std::string studyFigureTitle(const SweepPlan& plan);
 //   finish()   summary.csv, curves.csv (on a second thread) and the figure (on the calling
 //              thread), each written whole and renamed into place, from the records in
 //              memory and, for runs of earlier starts or other processes, from their folders.
+//              With drawWhileRunning, run() has drawn the figure's panels as they completed.
 // Each run's result depends only on its settings and seed: any thread count gives the same
 // numbers, and a resumed study the same tables as one run at once.
 //
@@ -140,7 +169,7 @@ class Study {
   // from the run folder. Runs without results go to *missing.
   std::vector<SweepRecord> records(std::vector<std::string>* missing) const;
 
-  // Writes summary.csv, curves.csv and (with drawFigure and `figure`) plots/sweep.*.
+  // Writes summary.csv, curves.csv and (with makeFigure and `figure`) plots/sweep.*.
   // Without `partial`, writes nothing while runs lack results (see StudyTables::missing);
   // with it, the tables of the finished runs. Throws SettingsError if no run has finished.
   StudyTables finish(bool partial, bool figure = true);
@@ -170,6 +199,15 @@ class Study {
   std::unique_ptr<Trained> train(const SweepRunSpec& spec);
   // Writes its folder, keeps its record and reports it Done.
   SweepRunResult complete(Trained& trained);
+  // The records of these runs (from memory, else their folders); runs without go to *missing.
+  std::vector<SweepRecord> recordsOf(const std::vector<int>& runs,
+                                     std::vector<std::string>* missing) const;
+  // The figure's panels: by condition * parameters + parameter, the runs of its points.
+  std::vector<std::vector<int>> panelRuns(const StudyFigureLayout& layout) const;
+  StudyFigureLayout planFigureLayout() const;
+  std::unique_ptr<StudyFigure> figure_;  // being drawn (run() with drawWhileRunning)
+  StudyFigureLayout figureLayout_;       // figure_'s
+  std::vector<char> panelDrawn_;         // figure_'s, by panel
 
   SweepPlan plan_;
   StudyOptions options_;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <stdexcept>
 #include <thread>
@@ -102,22 +103,73 @@ TEST(StudyThreads, ARunFolderBeingWrittenElsewhereStopsTheStudyWithTheReason) {
   fs::remove_all(folder);
 }
 
+// A figure that keeps what it was given, and on which thread.
+struct FigureLog {
+  std::vector<std::pair<int, int>> panels;      // (condition, parameter), in order
+  std::vector<std::vector<SweepCurve>> curves;  // of each
+  std::vector<std::thread::id> threads;         // of each call, write() last
+  int writes = 0;
+  std::vector<StudyFigureLayout> layouts;  // of each figure made
+  std::string base;
+  bool failWrite = false;
+};
+
+class LoggedFigure final : public StudyFigure {
+ public:
+  explicit LoggedFigure(FigureLog* log) : log_(log) {}
+  void addPanel(int condition, int parameter, const std::vector<SweepCurve>& curves) override {
+    log_->panels.emplace_back(condition, parameter);
+    log_->curves.push_back(curves);
+    log_->threads.push_back(std::this_thread::get_id());
+  }
+  void write() override {
+    log_->threads.push_back(std::this_thread::get_id());
+    if (log_->failWrite) throw std::runtime_error("no room for plots");
+    ++log_->writes;
+  }
+
+ private:
+  FigureLog* log_;
+};
+
+StudyOptions loggedFigureIn(const fs::path& folder, FigureLog* log, bool whileRunning) {
+  StudyOptions options = optionsIn(folder, 2);
+  options.drawWhileRunning = whileRunning;
+  options.makeFigure = [log](const StudyFigureLayout& layout, const std::string& base,
+                             const std::string&) {
+    log->layouts.push_back(layout);
+    log->base = base;
+    return std::make_unique<LoggedFigure>(log);
+  };
+  return options;
+}
+
+// Two parameters under one condition: two panels of two points (values) each.
+SweepPlan twoPanelPlan() {
+  return SweepPlan::fromJson({{"name", "tiny_panels"},
+                              {"seeds", 2},
+                              {"base",
+                               {{"data", {{"path", kScb}}},
+                                {"learner", {{"episodes", 20}}},
+                                {"environment", {{"max_steps", 150}}}}},
+                              {"parameters",
+                               {{{"name", "epsilon"}, {"values", {0.1, 0.3}}},
+                                {{"name", "alpha"}, {"values", {0.2, 0.5}}}}}});
+}
+
 TEST(StudyThreads, TheFigureIsDrawnOnTheCallingThreadBesideTheTables) {
   const fs::path folder = tempDir("figure");
-  StudyOptions options = optionsIn(folder, 2);
-  std::thread::id drawnOn;
-  size_t curves = 0;
-  options.drawFigure = [&](const std::vector<SweepCurve>& c, const std::string& base,
-                           const std::string&) {
-    drawnOn = std::this_thread::get_id();
-    curves = c.size();
-    EXPECT_EQ(base, (folder / "plots" / "sweep").string());
-  };
-  Study study(tinyPlan(), options);
+  FigureLog log;
+  Study study(tinyPlan(), loggedFigureIn(folder, &log, false));
   study.run();
+  EXPECT_TRUE(log.layouts.empty());  // not while running unless asked
   const StudyTables t = study.finish(false);
-  EXPECT_EQ(drawnOn, std::this_thread::get_id());
-  EXPECT_EQ(curves, 2u);
+  ASSERT_EQ(log.layouts.size(), 1u);
+  EXPECT_EQ(log.base, (folder / "plots" / "sweep").string());
+  ASSERT_EQ(log.panels.size(), 1u);
+  EXPECT_EQ(log.curves[0].size(), 2u);  // two values of epsilon
+  EXPECT_EQ(log.writes, 1);
+  for (const std::thread::id id : log.threads) EXPECT_EQ(id, std::this_thread::get_id());
   EXPECT_TRUE(t.written);
   EXPECT_TRUE(t.figure);
   EXPECT_TRUE(fs::exists(folder / "summary.csv"));
@@ -125,13 +177,81 @@ TEST(StudyThreads, TheFigureIsDrawnOnTheCallingThreadBesideTheTables) {
   fs::remove_all(folder);
 }
 
+TEST(StudyThreads, WhileRunningEachPanelIsDrawnOnceWithAllItsSeedsOnTheCallingThread) {
+  const fs::path folder = tempDir("panels");
+  const SweepPlan plan = twoPanelPlan();
+  // The epsilon panel's runs are trained first, by another study object: when the second
+  // one starts, that panel is complete and is drawn while the alpha runs train.
+  std::vector<int> epsilonRuns, alphaRuns;
+  for (const SweepPoint& p : plan.points())
+    for (const int r : plan.runsOfPoint(p.index))
+      (p.parameter == "epsilon" ? epsilonRuns : alphaRuns).push_back(r);
+  ASSERT_EQ(epsilonRuns.size(), 4u);
+  {
+    Study first(plan, optionsIn(folder, 2));
+    first.run(epsilonRuns);
+  }
+  FigureLog log;
+  StudyOptions options = loggedFigureIn(folder, &log, true);
+  options.finishedRuns = StudyOptions::FinishedRuns::Keep;
+  Study study(plan, options);
+  study.run();
+  const StudyTimings during = study.timings();
+  ASSERT_EQ(log.layouts.size(), 1u);
+  EXPECT_EQ(log.layouts[0].conditions.size(), 1u);
+  EXPECT_EQ(log.layouts[0].parameters, (std::vector<std::string>{"epsilon", "alpha"}));
+  EXPECT_GE(during.panelsRunning, 1);
+  ASSERT_GE(log.panels.size(), 1u);
+  EXPECT_EQ(log.panels[0], std::make_pair(0, 0));  // epsilon, ready at the start
+  const StudyTables t = study.finish(false);
+  EXPECT_TRUE(t.figure);
+  EXPECT_EQ(log.layouts.size(), 1u);  // the same figure, finished
+  // Each panel once, with every seed of each of its points, as the tables have them.
+  ASSERT_EQ(log.panels.size(), 2u);
+  EXPECT_NE(log.panels[0], log.panels[1]);
+  for (size_t k = 0; k < log.panels.size(); ++k) {
+    ASSERT_EQ(log.curves[k].size(), 2u);
+    for (const SweepCurve& c : log.curves[k]) {
+      EXPECT_EQ(c.seeds, 2);
+      EXPECT_EQ(c.parameter, log.layouts[0].parameters[log.panels[k].second]);
+      const auto same = std::find_if(t.curves.begin(), t.curves.end(),
+                                     [&](const SweepCurve& x) { return x.point == c.point; });
+      ASSERT_NE(same, t.curves.end());
+      EXPECT_EQ(same->meanSteps, c.meanSteps);
+      EXPECT_EQ(same->sdReturn, c.sdReturn);
+    }
+  }
+  EXPECT_EQ(log.writes, 1);
+  for (const std::thread::id id : log.threads) EXPECT_EQ(id, std::this_thread::get_id());
+  fs::remove_all(folder);
+}
+
+TEST(StudyThreads, APartialMergeDrawsTheGridOfTheRunsItHas) {
+  const fs::path folder = tempDir("partialfigure");
+  const SweepPlan plan = twoPanelPlan();
+  std::vector<int> epsilonRuns;
+  for (const SweepPoint& p : plan.points())
+    if (p.parameter == "epsilon")
+      for (const int r : plan.runsOfPoint(p.index)) epsilonRuns.push_back(r);
+  FigureLog log;
+  Study study(plan, loggedFigureIn(folder, &log, true));
+  study.run(epsilonRuns);  // the alpha panel can never be complete in this call
+  const StudyTables t = study.finish(true);
+  EXPECT_TRUE(t.figure);
+  EXPECT_EQ(t.missing.size(), 4u);
+  // Drawn while running for the plan's two columns; finished for the one the runs fill.
+  ASSERT_FALSE(log.layouts.empty());
+  EXPECT_EQ(log.layouts.back().parameters, std::vector<std::string>{"epsilon"});
+  EXPECT_EQ(log.panels.back(), std::make_pair(0, 0));
+  EXPECT_EQ(log.writes, 1);
+  fs::remove_all(folder);
+}
+
 TEST(StudyThreads, AFigureThatFailsIsReportedAfterTheTablesAreWritten) {
   const fs::path folder = tempDir("figurefails");
-  StudyOptions options = optionsIn(folder, 2);
-  options.drawFigure = [](const std::vector<SweepCurve>&, const std::string&, const std::string&) {
-    throw std::runtime_error("no room for plots");
-  };
-  Study study(tinyPlan(), options);
+  FigureLog log;
+  log.failWrite = true;
+  Study study(tinyPlan(), loggedFigureIn(folder, &log, true));
   study.run();
   try {
     study.finish(false);
