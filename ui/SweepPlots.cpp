@@ -298,14 +298,9 @@ bool writeSweepPlots(const std::vector<SweepCurve>& curves, const QString& baseP
     if (curves.empty()) fail(QStringLiteral("no finished runs to plot"));
     const StudyFigureLayout layout = figureLayoutOf(curves);
     SweepFigure figure(layout, basePath, title, smoothing);
-    for (size_t c = 0; c < layout.conditions.size(); ++c)
-      for (size_t k = 0; k < layout.parameters.size(); ++k) {
-        std::vector<SweepCurve> panel;
-        for (const SweepCurve& curve : curves)
-          if (curve.condition == layout.conditions[c] && curve.parameter == layout.parameters[k])
-            panel.push_back(curve);
-        figure.addPanel(static_cast<int>(c), static_cast<int>(k), panel);
-      }
+    for (int c = 0; c < static_cast<int>(layout.conditions.size()); ++c)
+      for (int k = 0; k < static_cast<int>(layout.parameters.size()); ++k)
+        figure.addPanel(c, k, curvesOfPanel(curves, layout, c, k));
     figure.write();
     return true;
   } catch (const std::exception& e) {

@@ -94,6 +94,17 @@ StudyFigureLayout figureLayoutOf(const std::vector<SweepCurve>& curves) {
   return layout;
 }
 
+std::vector<SweepCurve> curvesOfPanel(const std::vector<SweepCurve>& curves,
+                                      const StudyFigureLayout& layout, int condition,
+                                      int parameter) {
+  std::vector<SweepCurve> out;
+  for (const SweepCurve& c : curves)
+    if (c.condition == layout.conditions.at(condition) &&
+        c.parameter == layout.parameters.at(parameter))
+      out.push_back(c);
+  return out;
+}
+
 StudyFigureLayout Study::planFigureLayout() const {
   StudyFigureLayout layout;
   for (const SweepPoint& p : plan_.points()) {
@@ -758,11 +769,7 @@ StudyTables Study::finish(bool partial, bool figure) {
       for (size_t p = 0; p < panelDrawn_.size(); ++p) {
         if (panelDrawn_[p]) continue;
         const int c = static_cast<int>(p) / columns, k = static_cast<int>(p) % columns;
-        std::vector<SweepCurve> panel;
-        for (const SweepCurve& curve : t.curves)
-          if (curve.condition == layout.conditions[c] && curve.parameter == layout.parameters[k])
-            panel.push_back(curve);
-        figure_->addPanel(c, k, panel);
+        figure_->addPanel(c, k, curvesOfPanel(t.curves, layout, c, k));
         panelDrawn_[p] = 1;
       }
       figure_->write();

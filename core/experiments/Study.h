@@ -67,6 +67,10 @@ struct StudyFigureLayout {
   bool operator==(const StudyFigureLayout&) const = default;
 };
 StudyFigureLayout figureLayoutOf(const std::vector<SweepCurve>& curves);
+// The curves of one panel: of layout.conditions[condition] and layout.parameters[parameter].
+std::vector<SweepCurve> curvesOfPanel(const std::vector<SweepCurve>& curves,
+                                      const StudyFigureLayout& layout, int condition,
+                                      int parameter);
 
 // A study's figure, drawn a panel at a time (one condition and one parameter: its steps and
 // its return cell) and then written; pictures live outside core (ui/SweepPlots.h). Used on

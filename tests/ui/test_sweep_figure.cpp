@@ -44,14 +44,6 @@ std::vector<SweepCurve> curves() {
   return out;
 }
 
-std::vector<SweepCurve> panelOf(const std::vector<SweepCurve>& all, const StudyFigureLayout& l,
-                                int c, int k) {
-  std::vector<SweepCurve> out;
-  for (const SweepCurve& x : all)
-    if (x.condition == l.conditions[c] && x.parameter == l.parameters[k]) out.push_back(x);
-  return out;
-}
-
 QByteArray readAll(const QString& path) {
   QFile f(path);
   return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
@@ -69,7 +61,8 @@ TEST(SweepFigure, PanelsInAnyOrderGiveTheFigureDrawnAtOnce) {
   ASSERT_TRUE(writeSweepPlots(all, dir.filePath("atonce"), kTitle, &error)) << error.toStdString();
   {
     SweepFigure figure(layout, dir.filePath("reversed"), kTitle);
-    for (int p = 3; p >= 0; --p) figure.addPanel(p / 2, p % 2, panelOf(all, layout, p / 2, p % 2));
+    for (int p = 3; p >= 0; --p)
+      figure.addPanel(p / 2, p % 2, curvesOfPanel(all, layout, p / 2, p % 2));
     figure.write();
   }
   const QImage atOnce(dir.filePath("atonce.png")), reversed(dir.filePath("reversed.png"));
@@ -96,7 +89,8 @@ TEST(SweepFigure, WritesAPdfPageAndAnSvgOfTheFiguresSize) {
   const std::vector<SweepCurve> all = curves();
   const StudyFigureLayout layout = figureLayoutOf(all);
   SweepFigure figure(layout, dir.filePath("plots/sweep"), kTitle);
-  for (int p = 0; p < 4; ++p) figure.addPanel(p / 2, p % 2, panelOf(all, layout, p / 2, p % 2));
+  for (int p = 0; p < 4; ++p)
+    figure.addPanel(p / 2, p % 2, curvesOfPanel(all, layout, p / 2, p % 2));
   EXPECT_FALSE(QFile::exists(dir.filePath("plots/sweep.png")));  // nothing before write()
   figure.write();
   const QByteArray pdf = readAll(dir.filePath("plots/sweep.pdf"));
@@ -125,7 +119,8 @@ TEST(SweepFigure, AFolderThatCannotBeMadeIsOneMessage) {
   const std::vector<SweepCurve> all = curves();
   const StudyFigureLayout layout = figureLayoutOf(all);
   SweepFigure figure(layout, dir.filePath("plots/sweep"), kTitle);
-  for (int p = 0; p < 4; ++p) figure.addPanel(p / 2, p % 2, panelOf(all, layout, p / 2, p % 2));
+  for (int p = 0; p < 4; ++p)
+    figure.addPanel(p / 2, p % 2, curvesOfPanel(all, layout, p / 2, p % 2));
   try {
     figure.write();
     ADD_FAILURE() << "wrote into a file";
