@@ -26,18 +26,16 @@ namespace oceanrl {
 namespace ui {
 namespace {
 
-// Qt's PDF writer does not report a write that failed when the file is flushed at close
-// (a full disk): a complete PDF ends with its trailer.
+// pdfEndsWithTrailer of a PDF file.
 bool completePdf(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary | std::ios::ate);
   const std::streamoff size = in.tellg();
   if (!in || size < 16) return false;
   const std::streamoff n = std::min<std::streamoff>(size, 64);
-  std::string tail(static_cast<size_t>(n), '\0');
+  QByteArray tail(static_cast<qsizetype>(n), '\0');
   in.seekg(size - n);
   in.read(tail.data(), n);
-  if (!in) return false;
-  return tail.find("%%EOF") != std::string::npos;
+  return in && pdfEndsWithTrailer(tail);
 }
 
 // A map is exported with its caption (file, hour, depth, mission, gap) in a row under it,
@@ -119,10 +117,7 @@ bool savePlot(QCustomPlot* plot, const QString& path, QString* error, int width,
     buffer.open(QIODevice::WriteOnly);
     bool drawn = false;
     QSvgGenerator gen;
-    gen.setOutputDevice(&buffer);
-    gen.setSize(QSize(w, h));
-    gen.setViewBox(QRect(0, 0, w, h));
-    gen.setTitle(QStringLiteral("oceanrl"));
+    setUpSvg(&gen, &buffer, w, h);
     QCPPainter painter;
     if (painter.begin(&gen)) {
       plot->toPainter(&painter, w, h);
@@ -146,11 +141,24 @@ QImage plotImage(QCustomPlot* plot, int width, int height, double scale) {
   QImage image =
       plot->toPixmap(width > 0 ? width : plot->width(), height > 0 ? height : plot->height(), scale)
           .toImage();
-  const int dotsPerMeter = static_cast<int>(96 / 0.0254);
-  image.setDotsPerMeterX(dotsPerMeter);
-  image.setDotsPerMeterY(dotsPerMeter);
+  tagScreenDpi(&image);
   return image;
 }
+
+void tagScreenDpi(QImage* image) {
+  const int dotsPerMeter = static_cast<int>(96 / 0.0254);
+  image->setDotsPerMeterX(dotsPerMeter);
+  image->setDotsPerMeterY(dotsPerMeter);
+}
+
+void setUpSvg(QSvgGenerator* svg, QIODevice* device, int w, int h) {
+  svg->setOutputDevice(device);
+  svg->setSize(QSize(w, h));
+  svg->setViewBox(QRect(0, 0, w, h));
+  svg->setTitle(QStringLiteral("oceanrl"));
+}
+
+bool pdfEndsWithTrailer(const QByteArray& tail) { return tail.right(64).contains("%%EOF"); }
 
 bool savePngImage(const QImage& image, const QString& path, QString* error, int quality) {
   QByteArray bytes;

@@ -11,6 +11,9 @@
 class QCustomPlot;
 class QApplication;
 
+class QSvgGenerator;
+class QIODevice;
+
 namespace oceanrl {
 
 // Writes the learning curves of a run to `dir`: steps.png and return.png (plus steps.pdf,
@@ -34,6 +37,13 @@ bool savePlot(QCustomPlot* plot, const QString& path, QString* error, int width 
 // The plot drawn for a PNG as savePlot draws it: width x height (0 = the widget's size)
 // pixels times `scale`, tagged 96 dpi; a null image if it cannot be drawn. GUI thread.
 QImage plotImage(QCustomPlot* plot, int width = 0, int height = 0, double scale = 1.0);
+// Tags `image` 96 dpi, as QCustomPlot's PNG export does.
+void tagScreenDpi(QImage* image);
+// Sets `svg` up to write a w x h pixel picture (view box and size) to `device`.
+void setUpSvg(QSvgGenerator* svg, QIODevice* device, int w, int h);
+// Qt's PDF writer does not report a write that failed (a full disk): a complete PDF ends
+// with its trailer. `tail` is the PDF's last bytes (64 are enough).
+bool pdfEndsWithTrailer(const QByteArray& tail);
 // Encodes `image` as PNG and writes it to `path` as savePlot does (whole or not at all).
 // Any thread (it touches no widget). `quality` as QImage::save (-1: zlib's default level;
 // 80: its fastest). Returns false with *error set on failure.

@@ -198,14 +198,9 @@ SweepFigure::SweepFigure(const StudyFigureLayout& layout, const QString& basePat
   if (c.image.isNull())
     fail(QStringLiteral("no memory for a %1 x %2 image").arg(width_).arg(height_));
   c.image.fill(Qt::white);
-  const int dotsPerMeter = static_cast<int>(96 / 0.0254);
-  c.image.setDotsPerMeterX(dotsPerMeter);
-  c.image.setDotsPerMeterY(dotsPerMeter);
+  ui::tagScreenDpi(&c.image);
   c.svgBuffer.open(QIODevice::WriteOnly);
-  c.svg.setOutputDevice(&c.svgBuffer);
-  c.svg.setSize(QSize(width_, height_));
-  c.svg.setViewBox(QRect(0, 0, width_, height_));
-  c.svg.setTitle(QStringLiteral("oceanrl"));
+  ui::setUpSvg(&c.svg, &c.svgBuffer, width_, height_);
   // As QCustomPlot::savePdf: a page of width x height points, drawn in pixels (96 dpi).
   c.pdfBuffer.open(QIODevice::WriteOnly);
   c.pdf = std::make_unique<QPdfWriter>(&c.pdfBuffer);
@@ -274,9 +269,7 @@ void SweepFigure::write() {
   c->pdf.reset();  // flushes the PDF's last objects and trailer
   std::exception_ptr error;
   try {
-    // Qt's PDF writer does not report a write that failed: a complete PDF ends with its
-    // trailer.
-    if (!drawn || !c->pdfBytes.right(64).contains("%%EOF"))
+    if (!drawn || !ui::pdfEndsWithTrailer(c->pdfBytes))
       fail(QStringLiteral("could not draw %1").arg(basePath_));
     for (const auto& [ext, bytes] :
          {std::pair{"svg", &c->svgBytes}, std::pair{"pdf", &c->pdfBytes}})

@@ -114,6 +114,14 @@ StudyFigureLayout Study::planFigureLayout() const {
   return layout;
 }
 
+void Study::startFigure(const StudyFigureLayout& layout) {
+  figure_.reset();
+  figure_ =
+      options_.makeFigure(layout, (options_.folder / "plots" / "sweep").string(), figureTitle());
+  figureLayout_ = layout;
+  panelDrawn_.assign(layout.conditions.size() * layout.parameters.size(), 0);
+}
+
 std::vector<std::vector<int>> Study::panelRuns(const StudyFigureLayout& layout) const {
   std::vector<std::vector<int>> panels(layout.conditions.size() * layout.parameters.size());
   for (const SweepPoint& p : plan_.points()) {
@@ -419,12 +427,7 @@ std::vector<SweepRunResult> Study::run(const std::vector<int>& runIndices) {
   int workersDone = 0;
   if (drawing) {
     try {
-      if (!figure_) {
-        figureLayout_ = planFigureLayout();
-        figure_ = options_.makeFigure(figureLayout_, (options_.folder / "plots" / "sweep").string(),
-                                      figureTitle());
-        panelDrawn_.assign(figureLayout_.conditions.size() * figureLayout_.parameters.size(), 0);
-      }
+      if (!figure_) startFigure(planFigureLayout());
     } catch (...) {
       figure_.reset();  // finish() tries again and reports why
       drawing = false;
@@ -758,13 +761,7 @@ StudyTables Study::finish(bool partial, bool figure) {
       // The panels run() drew are kept if the figure's grid is still the one of the curves
       // (a partial merge may lack a condition or a parameter).
       const StudyFigureLayout layout = figureLayoutOf(t.curves);
-      if (!figure_ || !(layout == figureLayout_)) {
-        figure_.reset();
-        figure_ = options_.makeFigure(layout, (options_.folder / "plots" / "sweep").string(),
-                                      figureTitle());
-        figureLayout_ = layout;
-        panelDrawn_.assign(layout.conditions.size() * layout.parameters.size(), 0);
-      }
+      if (!figure_ || !(layout == figureLayout_)) startFigure(layout);
       const int columns = static_cast<int>(layout.parameters.size());
       for (size_t p = 0; p < panelDrawn_.size(); ++p) {
         if (panelDrawn_[p]) continue;

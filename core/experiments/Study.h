@@ -209,6 +209,8 @@ class Study {
   // The figure's panels: by condition * parameters + parameter, the runs of its points.
   std::vector<std::vector<int>> panelRuns(const StudyFigureLayout& layout) const;
   StudyFigureLayout planFigureLayout() const;
+  // Makes figure_ for this grid, with no panel drawn (options_.makeFigure may throw).
+  void startFigure(const StudyFigureLayout& layout);
   std::unique_ptr<StudyFigure> figure_;  // being drawn (run() with drawWhileRunning)
   StudyFigureLayout figureLayout_;       // figure_'s
   std::vector<char> panelDrawn_;         // figure_'s, by panel
