@@ -2,7 +2,7 @@
 // libFuzzer driver for one of the inputs of FuzzInputs.h, chosen at build time by
 // OCEANRL_FUZZ_INPUT. OCEANRL_FUZZ_FORMAT 1 or 2 tries only netCDF-3 ("CDF") or only
 // netCDF-4/HDF5 ("\x89HDF") inputs: the NetCDF targets are built once for each, so that
-// crashes inside the HDF5 library do not stop the search in the rest of the code. The program's own
+// the HDF5 inputs do not crowd out the rest of the code. The program's own
 // refusals (DataError, SettingsError, UsageError) are normal outcomes; any other exception is
 // reported and aborts, so libFuzzer saves the input.
 #include <cstdio>
@@ -11,6 +11,14 @@
 #include <exception>
 
 #include "FuzzInputs.h"
+#include "ocean/IsolatedRead.h"
+
+// Files are read in a child process (ocean/IsolatedRead.h), so a crash or hang inside HDF5 is
+// a clean refusal; the limits are tighter than a user's so a slow input costs little.
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  oceanrl::setReadLimits(oceanrl::ReadLimits{10.0, std::uint64_t(1) << 30});
+  return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
 #if OCEANRL_FUZZ_FORMAT == 1 || OCEANRL_FUZZ_FORMAT == 2

@@ -16,10 +16,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:?usage: packaging/fuzz.sh SECONDS [EXTRA_CORPUS_DIR]}
 extra=${2:-}
-# netcdf and policy take netCDF-3 inputs; netcdf_hdf5 and policy_hdf5 (FUZZ_TARGETS="...")
-# take netCDF-4/HDF5 ones and soon find crashes inside Debian's HDF5 1.10.8, which this
-# project cannot fix, so they are not run by default.
-read -r -a targets <<<"${FUZZ_TARGETS:-netcdf policy config study cli}"
+# netcdf and policy take netCDF-3 inputs; netcdf_hdf5 and policy_hdf5 take netCDF-4/HDF5
+# ones. Files are read in a child process (core/ocean/IsolatedRead), so the crashes they find
+# inside Debian's HDF5 1.10.8 are clean refusals and they are in the gate too.
+read -r -a targets <<<"${FUZZ_TARGETS:-netcdf netcdf_hdf5 policy policy_hdf5 config study cli}"
 jobs=${FUZZ_JOBS:-$(nproc 2>/dev/null || echo 2)}
 
 # Optional dependencies: clang and libFuzzer (Debian 12).

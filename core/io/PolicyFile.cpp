@@ -388,7 +388,7 @@ NcVar requireVariable(const NcFile& nc, const std::string& name, const std::stri
 
 }  // namespace
 
-PolicyData readPolicyFile(const std::string& path) {
+PolicyData readPolicyFileHere(const std::string& path) {
   const auto netcdfLock = lockNetcdf();
   std::unique_ptr<NcFile> nc = openNetcdf(path);
   PolicyData p;

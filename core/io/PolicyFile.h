@@ -46,8 +46,12 @@ void writePolicyFile(const std::filesystem::path& file, const Trainer& trainer,
                      const std::string& history, std::string sourceSha256 = "");
 
 // Reads a policy file; throws DataError naming the file for a missing, non-NetCDF, damaged
-// or incomplete file, or one of another oceanrl_policy_version.
+// or incomplete file, or one of another oceanrl_policy_version. The file is opened and
+// decoded in a child process (ocean/IsolatedRead.h, io/PolicyFileRead.cpp), so a hostile
+// file that crashes or hangs netCDF-C/HDF5 is one DataError too.
 PolicyData readPolicyFile(const std::string& path);
+// The same read in this process (what the child runs).
+PolicyData readPolicyFileHere(const std::string& path);
 
 // Throws SettingsError naming `path` unless the policy's tile coder has the shape of `coder`
 // (tilings, dimensions, tiles per dimension, wrapping) and action count `numActions`, so its

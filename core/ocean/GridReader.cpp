@@ -275,6 +275,7 @@ NativeSlice GridReader::readNative(const SliceRequest& request) const {
     throw DataError(path_ + ": depth " + detail::verticalLabel(request) +
                     " is below the deepest level (" + std::to_string(depths_.back()) + " m)");
   const auto timeIndices = detail::selectTimes(request, nt_, path_);
+  detail::requireSliceMemory(path_, timeIndices.size(), nx_, ny_);
   const auto netcdfLock = lockNetcdf();
   auto file = openNetcdf(path_);
   try {

@@ -11,15 +11,18 @@
 #include <fstream>
 #include <map>
 
+#include "ocean/IsolatedRead.h"
+#include "ocean/NetcdfErrors.h"
 #include "ocean/OceanReader.h"
 
 namespace oceanrl {
 namespace {
 
-[[noreturn]] void rethrow(const std::string& path, const std::string& variable,
+[[noreturn]] void rethrow(const std::string& path, const netCDF::NcVar& var,
                           const std::exception& e) {
-  throw DataError(path + ": cannot read variable '" + variable + "': " + e.what() +
-                  " (file truncated or damaged?)");
+  std::string problem = netcdfProblemOf(e, var);
+  if (problem.empty()) problem = std::string(e.what()) + " (file truncated or damaged?)";
+  throw DataError(path + ": cannot read variable '" + var.getName() + "': " + problem);
 }
 
 std::vector<size_t> fullCount(const netCDF::NcVar& var) { return dimensionSizes(var); }
@@ -161,7 +164,10 @@ class ClassicHeaderCheck {
 void requireNetcdfSignature(const char* magic, std::size_t size, const std::string& path) {
   const bool classic = size >= 4 && magic[0] == 'C' && magic[1] == 'D' && magic[2] == 'F' &&
                        (magic[3] == 1 || magic[3] == 2 || magic[3] == 5);
-  const bool hdf5 = size >= 8 && std::string(magic + 1, 3) == "HDF";
+  // HDF5's signature sits at 0 or, after a user block, at 512, 1024, 2048, ... bytes.
+  bool hdf5 = false;
+  for (std::size_t at = 0; !hdf5 && at + 8 <= size; at = at == 0 ? 512 : 2 * at)
+    hdf5 = std::string_view(magic + at, 8) == std::string_view("\x89HDF\r\n\x1a\n", 8);
   if (!classic && !hdf5)
     throw DataError(path +
                     ": not a NetCDF file (no netCDF-3 'CDF' or netCDF-4/HDF5 signature at the "
@@ -223,9 +229,19 @@ InMemoryNetcdfFile::~InMemoryNetcdfFile() {
   memoryFiles().erase(name_);
 }
 
-std::unique_lock<std::recursive_mutex> lockNetcdf() {
+std::recursive_mutex& netcdfMutex() {
   static std::recursive_mutex mutex;
-  std::unique_lock<std::recursive_mutex> lock(mutex);
+  return mutex;
+}
+
+void resetNetcdfLockAfterFork() {
+  // The copy of the mutex is held by the thread that forked, which in the child has another
+  // id: make it new (an unlocked mutex of this one thread).
+  new (&netcdfMutex()) std::recursive_mutex();
+}
+
+std::unique_lock<std::recursive_mutex> lockNetcdf() {
+  std::unique_lock<std::recursive_mutex> lock(netcdfMutex());
   // HDF5 prints its error stack ("HDF5-DIAG ...") to stderr unless told not to, and that
   // setting is per thread: netCDF turns it off only in the thread that first opens a file.
   // oceanrl reports every failure itself, so it is off in every thread that uses NetCDF.
@@ -377,15 +393,13 @@ Packing packingOf(const netCDF::NcVar& var) {
 std::vector<double> readUnpacked(const netCDF::NcVar& var, const std::string& path,
                                  const std::vector<size_t>& startIn,
                                  const std::vector<size_t>& countIn) {
-  const std::string name = var.getName();
   try {
     std::vector<size_t> start = startIn, count = countIn;
     if (count.empty()) {
       count = fullCount(var);
       start.assign(count.size(), 0);
     }
-    size_t total = 1;
-    for (size_t c : count) total *= c;
+    const size_t total = requireReadable(var, path, count, sizeof(double));
     std::vector<double> values(total);
     if (total == 0) return values;
     if (count.empty())
@@ -402,20 +416,25 @@ std::vector<double> readUnpacked(const netCDF::NcVar& var, const std::string& pa
     return values;
   } catch (const DataError&) {
     throw;
+  } catch (const std::bad_alloc&) {
+    throw;  // the memory limit's message (ocean/IsolatedRead)
   } catch (const std::exception& e) {
-    rethrow(path, name, e);
+    rethrow(path, var, e);
   }
 }
 
 std::vector<long long> readInt64(const netCDF::NcVar& var, const std::string& path) {
   try {
-    size_t total = 1;
-    for (size_t c : dimensionSizes(var)) total *= c;
+    const size_t total = requireReadable(var, path, dimensionSizes(var), sizeof(long long));
     std::vector<long long> values(total);
     if (total > 0) var.getVar(values.data());
     return values;
+  } catch (const DataError&) {
+    throw;
+  } catch (const std::bad_alloc&) {
+    throw;  // the memory limit's message (ocean/IsolatedRead)
   } catch (const std::exception& e) {
-    rethrow(path, var.getName(), e);
+    rethrow(path, var, e);
   }
 }
 

@@ -40,6 +40,9 @@ class InMemoryNetcdfFile {
 // file closes under it. It also turns off HDF5's automatic error printing in the calling
 // thread (once per thread).
 std::unique_lock<std::recursive_mutex> lockNetcdf();
+// In a child process made by fork() (ocean/IsolatedRead): the lock made anew, since the
+// copy is held by the thread that forked, which has another id in the child.
+void resetNetcdfLockAfterFork();
 
 // The variable with the first matching name, else the first whose standard_name matches.
 std::optional<netCDF::NcVar> findVariable(const netCDF::NcFile& file,

@@ -8,7 +8,9 @@
 #include <type_traits>
 
 #include "ocean/CfTime.h"
+#include "ocean/IsolatedRead.h"
 #include "ocean/NcVariable.h"
+#include "ocean/NetcdfErrors.h"
 
 namespace oceanrl::detail {
 
@@ -123,9 +125,19 @@ void rethrowNamingFile(const std::string& path) {
     throw;
   } catch (const DataError&) {
     throw;
+  } catch (const std::bad_alloc&) {
+    throw;  // the memory limit's message (ocean/IsolatedRead)
   } catch (const std::exception& e) {
-    throw DataError(path + ": " + e.what());
+    const std::string problem = netcdfProblemOf(e);
+    throw DataError(path + ": " + (problem.empty() ? std::string(e.what()) : problem));
   }
+}
+
+void requireSliceMemory(const std::string& path, std::size_t times, int nx, int ny) {
+  const double bytes = double(times) * double(nx) * double(ny) * (2 * 8 + 2 * 4);
+  requireReadMemory(path, bytes,
+                    "the slice (" + std::to_string(times) + (times == 1 ? " time" : " times") +
+                        " of " + std::to_string(nx) + " x " + std::to_string(ny) + " points)");
 }
 
 FieldOrigin makeOrigin(const DatasetInfo& info, const SliceRequest& request) {

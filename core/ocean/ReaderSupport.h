@@ -19,6 +19,10 @@ std::vector<double> readTimeAxis(const netCDF::NcVar& timeVar, const std::string
 
 // Time indices a request asks for; DataError when out of range.
 std::vector<int> selectTimes(const SliceRequest& request, int timeCount, const std::string& path);
+// Before a slice is read: DataError naming `path` when `times` hours of nx x ny points
+// (east and north as double, then the field's float pairs) would need more than the read
+// memory limit (ocean/IsolatedRead.h), with the size they would need.
+void requireSliceMemory(const std::string& path, std::size_t times, int nx, int ny);
 
 // Throws DataError unless times are strictly increasing (FlowField's contract).
 void checkIncreasing(const std::vector<double>& times, const std::string& path);

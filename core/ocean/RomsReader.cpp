@@ -310,6 +310,7 @@ NativeSlice RomsReader::readNative(const SliceRequest& request) const {
       throw DataError(path_ + ": depth must be positive down (metres)");
   }
   const auto timeIndices = detail::selectTimes(request, nt_, path_);
+  detail::requireSliceMemory(path_, timeIndices.size(), nx_, ny_);
   const auto netcdfLock = lockNetcdf();
   auto file = openNetcdf(path_);
   try {
