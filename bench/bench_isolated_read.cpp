@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "ocean/IsolatedOceanReader.h"
+#include "ocean/IsolatedRead.h"
 #include "ocean/OceanReader.h"
 
 namespace fs = std::filesystem;
@@ -91,6 +92,19 @@ int main(int argc, char** argv) {
              (data / "roms_arctic20km_zlevels_polarstereo_20160201.nc").string()};
   }
   std::printf("bench_isolated_read: %d runs each\n", runs);
+  {
+    // The round trip alone: a child that reads nothing and returns one value.
+    std::vector<double> empty;
+    for (int k = 0; k < runs + 1; ++k) {
+      const double ms = millisecondsOf([] {
+        (void)isolatedRead<int>(
+            "none", [] { return 1; }, [](ResultWriter& out, int v) { out.value(v); },
+            [](ResultReader& in) { return in.value<int>(); });
+      });
+      if (k > 0) empty.push_back(ms);
+    }
+    report("a child reading nothing", spreadOf(empty));
+  }
   for (const auto& f : files) bench(f, runs);
   return 0;
 }
