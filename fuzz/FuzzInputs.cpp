@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -77,11 +78,20 @@ class ScratchFile {
 
 }  // namespace
 
+bool netcdfHeaderOnly() {
+  static const bool only = [] {
+    const char* mode = std::getenv("OCEANRL_FUZZ_NETCDF_MODE");
+    return mode != nullptr && std::string_view(mode) == "header";
+  }();
+  return only;
+}
+
 void netcdfInput(const std::uint8_t* data, std::size_t size) {
   const std::string name = "fuzz-input.nc";
   const InMemoryNetcdfFile memory(name, bytesOf(data, size));
   const auto reader = openOceanFile(name);
   const DatasetInfo info = reader->info();
+  if (netcdfHeaderOnly()) return;
   SliceRequest first;
   first.timeIndex = 0;
   std::optional<FlowField> field;

@@ -15,7 +15,11 @@ namespace oceanrl::fuzz {
 // A NetCDF current file held in memory: opened and described as `oceanrl info` does, then
 // read at the surface for the first time, for every time (up to 4 times), and at 5 m when
 // the file has depths.
+// With OCEANRL_FUZZ_NETCDF_MODE=header in the environment it stops after the header and the
+// reader's checks of variables, axes and times (openOceanFile and info()), before any field is
+// read or regridded: hundreds of times more inputs a second on valid files.
 void netcdfInput(const std::uint8_t* data, std::size_t size);
+bool netcdfHeaderOnly();
 
 // A policy.nc held in memory: read as `oceanrl evaluate --policy` does, then its tile coder
 // and weights looked up at the middle of the coded region.

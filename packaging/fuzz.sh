@@ -37,8 +37,12 @@ launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="-O1 -g1" \
   -DOCEANRL_FUZZ=ON -DOCEANRL_BUILD_TESTS=OFF -DOCEANRL_BUILD_BENCH=OFF "${launcher[@]}" >/dev/null
+# netcdf_header is the netcdf target in its header-only mode (OCEANRL_FUZZ_NETCDF_MODE=header:
+# it stops after the header and variable checks, before any regridding).
+binaries=()
+for t in "${targets[@]}"; do binaries+=("fuzz_${t%_header}"); done
 cmake --build build-fuzz -j"$(nproc 2>/dev/null || echo 2)" \
-  --target "${targets[@]/#/fuzz_}"
+  --target $(printf '%s\n' "${binaries[@]}" | sort -u)
 
 bash fuzz/make_seeds.sh build-fuzz/seeds
 
@@ -49,7 +53,9 @@ export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/packaging/sanitizers/lsan.
 run_target() {
   local t=$1 dirs=()
   mkdir -p "build-fuzz/corpus/$t" "build-fuzz/findings/$t"
-  local kind=${t%_hdf5}  # netcdf_hdf5 takes the netcdf seeds
+  local kind=${t%_hdf5} bin=${t%_header} mode=full  # netcdf_hdf5 takes the netcdf seeds
+  kind=${kind%_header}
+  [ "$bin" != "$t" ] && mode=header
   for d in "fuzz/corpus/$kind" "build-fuzz/seeds/$kind" ${extra:+"$extra/$t"}; do
     [ -d "$d" ] && dirs+=("$d")
   done
@@ -65,11 +71,12 @@ run_target() {
   local runs=${FUZZ_RUNS_TEXT:-}
   case $t in netcdf* | policy*) runs=${FUZZ_RUNS_NETCDF:-} ;; esac
   if [ -n "$runs" ]; then options+=(-runs="$runs"); fi
-  local dict=fuzz/$t.dict
+  local dict=fuzz/$kind.dict
   [ "$t" = study ] && dict=fuzz/config.dict
   if [ -f "$dict" ]; then options+=(-dict="$dict"); fi
   echo "fuzz: $t for ${seconds}s (seeds: ${dirs[*]})"
-  if "build-fuzz/fuzz/fuzz_$t" "${options[@]}" "build-fuzz/corpus/$t" "${dirs[@]}" \
+  if OCEANRL_FUZZ_NETCDF_MODE=$mode "build-fuzz/fuzz/fuzz_$bin" "${options[@]}" \
+      "build-fuzz/corpus/$t" "${dirs[@]}" \
       >"build-fuzz/fuzz_$t.log" 2>&1; then
     echo "fuzz: $t clean: $(grep -E 'stat::number_of_executed_units' "build-fuzz/fuzz_$t.log" |
       awk '{print $2}') executions, $(ls "build-fuzz/corpus/$t" | wc -l) corpus inputs"

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <map>
 
+#include "ocean/ClassicHeader.h"
 #include "ocean/OceanReader.h"
 
 namespace oceanrl {
@@ -23,138 +24,6 @@ namespace {
 }
 
 std::vector<size_t> fullCount(const netCDF::NcVar& var) { return dimensionSizes(var); }
-
-// netCDF-3 files cut short still open, and reads past the end silently return fill values.
-// The data of every variable must fit in the file, so a file smaller than the sum of all
-// variable sizes is truncated. (netCDF-4/HDF5 files fail on open or read instead.)
-void checkClassicFileComplete(const netCDF::NcFile& file, const std::string& path,
-                              std::uintmax_t actual) {
-  int format = 0;
-  if (nc_inq_format(file.getId(), &format) != NC_NOERR) return;
-  if (format != NC_FORMAT_CLASSIC && format != NC_FORMAT_64BIT_OFFSET && format != NC_FORMAT_CDF5)
-    return;
-  std::uintmax_t needed = 0;
-  try {
-    for (const auto& [name, var] : file.getVars()) {
-      std::uintmax_t bytes = var.getType().getSize();
-      for (const auto& dim : var.getDims()) bytes *= dim.getSize();
-      needed += bytes;
-    }
-  } catch (const std::exception&) {
-    return;
-  }
-  if (actual < needed)
-    throw DataError(path + ": file truncated or damaged: " + std::to_string(actual) +
-                    " bytes, but its variables need at least " + std::to_string(needed));
-}
-
-// A classic (CDF-1, CDF-2, CDF-5) header's counts checked against the bytes the file has,
-// before netCDF-C reads it: netCDF-C allocates what a count says (a name's length, an
-// attribute's values, a variable's dimension ids) before it finds the file too short, so a
-// damaged count could make it ask for gigabytes. Only counts that cannot fit are refused;
-// where the header runs past the `prefix` bytes given, or holds a tag or type this walk does
-// not know, it stops and leaves the file to netCDF-C.
-class ClassicHeaderCheck {
- public:
-  ClassicHeaderCheck(const char* prefix, std::size_t available, std::uintmax_t fileSize,
-                     const std::string& path)
-      : p_(reinterpret_cast<const unsigned char*>(prefix)),
-        available_(available),
-        size_(fileSize),
-        path_(path) {}
-
-  void run() {
-    if (available_ < 4 || p_[0] != 'C' || p_[1] != 'D' || p_[2] != 'F') return;
-    version_ = p_[3];
-    if (version_ != 1 && version_ != 2 && version_ != 5) return;
-    pos_ = 4;
-    std::uint64_t v = 0;
-    if (!count(&v)) return;  // numrecs
-    // Dimensions: a name and a length each (8 bytes at the least).
-    if (!list(0x0A, "dimensions", 8, [&] { return name() && count(&v); })) return;
-    if (!list(0x0C, "global attributes", 12, [&] { return attribute(); })) return;
-    list(0x0B, "variables", 24, [&] {
-      std::uint64_t dims = 0, unused = 0;
-      if (!name() || !count(&dims)) return false;
-      if (!fits(dims, version_ == 5 ? 8 : 4, "dimension ids of a variable")) return false;
-      if (!skip(dims * (version_ == 5 ? 8 : 4))) return false;
-      if (!list(0x0C, "attributes of a variable", 12, [&] { return attribute(); })) return false;
-      std::uint32_t type = 0;
-      return word(&type) && count(&unused) && skip(version_ == 1 ? 4 : 8);  // vsize, begin
-    });
-  }
-
- private:
-  [[noreturn]] void refuse(const std::string& what, std::uint64_t n) const {
-    throw DataError(path_ + ": damaged NetCDF header: " + std::to_string(n) + " " + what +
-                    " cannot fit in a file of " + std::to_string(size_) + " bytes");
-  }
-  bool word(std::uint32_t* out) {
-    if (pos_ + 4 > available_) return false;
-    *out = (std::uint32_t(p_[pos_]) << 24) | (std::uint32_t(p_[pos_ + 1]) << 16) |
-           (std::uint32_t(p_[pos_ + 2]) << 8) | std::uint32_t(p_[pos_ + 3]);
-    pos_ += 4;
-    return true;
-  }
-  // A count: 4 bytes, 8 in CDF-5.
-  bool count(std::uint64_t* out) {
-    std::uint32_t hi = 0, lo = 0;
-    if (version_ != 5) {
-      if (!word(&lo)) return false;
-      *out = lo;
-      return true;
-    }
-    if (!word(&hi) || !word(&lo)) return false;
-    *out = (std::uint64_t(hi) << 32) | lo;
-    return true;
-  }
-  // n items of at least `bytes` each in what is left of the file, or refuse.
-  bool fits(std::uint64_t n, std::uint64_t bytes, const char* what) const {
-    const std::uint64_t left = size_ > pos_ ? size_ - pos_ : 0;
-    if (n > left / bytes) refuse(what, n);
-    return true;
-  }
-  bool skip(std::uint64_t n) {
-    if (n > available_ - pos_) return false;  // past the bytes at hand: stop checking
-    pos_ += static_cast<std::size_t>(n);
-    return true;
-  }
-  bool name() {
-    std::uint64_t n = 0;
-    if (!count(&n)) return false;
-    fits(n, 1, "bytes of a name");
-    return skip((n + 3) / 4 * 4);
-  }
-  bool attribute() {
-    std::uint32_t type = 0;
-    std::uint64_t n = 0;
-    if (!name() || !word(&type) || !count(&n)) return false;
-    static constexpr int kSize[] = {0, 1, 1, 2, 4, 4, 8, 1, 2, 4, 8, 8};
-    if (type < 1 || type > (version_ == 5 ? 11u : 6u)) return false;  // unknown: netCDF-C's
-    fits(n, kSize[type], "attribute values");
-    return skip((n * kSize[type] + 3) / 4 * 4);
-  }
-  // ABSENT (two zero words) or `tag`, a count and that many items of at least `least` bytes.
-  template <class Item>
-  bool list(std::uint32_t tag, const char* what, std::uint64_t least, Item item) {
-    std::uint32_t t = 0;
-    std::uint64_t n = 0;
-    if (!word(&t) || !count(&n)) return false;
-    if (t == 0) return n == 0;
-    if (t != tag) return false;
-    fits(n, least, what);
-    for (std::uint64_t k = 0; k < n; ++k)
-      if (!item()) return false;
-    return true;
-  }
-
-  const unsigned char* p_;
-  std::size_t available_;
-  std::uintmax_t size_;
-  const std::string& path_;
-  std::size_t pos_ = 0;
-  int version_ = 0;
-};
 
 // Recognise the format by its magic bytes first: netCDF-C's own message for a text file
 // ("NetCDF: Unknown file format") is less helpful than naming what was expected.
@@ -196,7 +65,7 @@ class NcFileOfId : public netCDF::NcFile {
 std::unique_ptr<netCDF::NcFile> openNetcdfInMemory(const std::string& path,
                                                    std::string_view bytes) {
   requireNetcdfSignature(bytes.data(), bytes.size(), path);
-  ClassicHeaderCheck(bytes.data(), bytes.size(), bytes.size(), path).run();
+  checkClassicHeader(bytes, path);
   int ncid = -1;
   // NC_NOWRITE: netCDF-C only reads the buffer (the cast is its API's, not a write).
   const int status =
@@ -244,15 +113,13 @@ std::unique_ptr<netCDF::NcFile> openNetcdf(const std::string& path) {
   if (!fs::exists(path, ec)) throw DataError(path + ": file not found");
   if (fs::is_directory(path, ec)) throw DataError(path + ": is a directory, not a NetCDF file");
   {
-    // The first MiB holds the header of any file oceanrl reads; a longer header is checked
-    // as far as it goes.
-    std::ifstream in(path, std::ios::binary);
-    std::string head(std::size_t(1) << 20, '\0');
-    in.read(head.data(), static_cast<std::streamsize>(head.size()));
-    head.resize(static_cast<std::size_t>(in.gcount()));
-    requireNetcdfSignature(head.data(), head.size(), path);
+    const std::unique_ptr<std::FILE, int (*)(std::FILE*)> in(std::fopen(path.c_str(), "rb"),
+                                                             &std::fclose);
+    char magic[8] = {};
+    const std::size_t got = in ? std::fread(magic, 1, sizeof magic, in.get()) : 0;
+    requireNetcdfSignature(magic, got, path);
     const std::uintmax_t size = fs::file_size(path, ec);
-    if (!ec) ClassicHeaderCheck(head.data(), head.size(), size, path).run();
+    if (!ec) checkClassicHeader(in.get(), size, path);
   }
   std::unique_ptr<netCDF::NcFile> file;
   try {
