@@ -17,7 +17,7 @@ namespace oceanrl::fuzz {
 // the file has depths.
 // With OCEANRL_FUZZ_NETCDF_MODE=header in the environment it stops after the header and the
 // reader's checks of variables, axes and times (openOceanFile and info()), before any field is
-// read or regridded: hundreds of times more inputs a second on valid files.
+// read or regridded, so it tries several times more inputs a second.
 void netcdfInput(const std::uint8_t* data, std::size_t size);
 bool netcdfHeaderOnly();
 

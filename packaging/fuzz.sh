@@ -19,7 +19,7 @@ extra=${2:-}
 # netcdf and policy take netCDF-3 inputs; netcdf_hdf5 and policy_hdf5 (FUZZ_TARGETS="...")
 # take netCDF-4/HDF5 ones and soon find crashes inside Debian's HDF5 1.10.8, which this
 # project cannot fix, so they are not run by default.
-read -r -a targets <<<"${FUZZ_TARGETS:-netcdf policy config study cli}"
+read -r -a targets <<<"${FUZZ_TARGETS:-netcdf netcdf_header policy config study cli}"
 jobs=${FUZZ_JOBS:-$(nproc 2>/dev/null || echo 2)}
 
 # Optional dependencies: clang and libFuzzer (Debian 12).
@@ -70,6 +70,8 @@ run_target() {
   if [ -n "${FUZZ_SEED:-}" ]; then options+=(-seed="$FUZZ_SEED"); fi
   local runs=${FUZZ_RUNS_TEXT:-}
   case $t in netcdf* | policy*) runs=${FUZZ_RUNS_NETCDF:-} ;; esac
+  # The header-only mode tries inputs several times faster: ten times the full target's runs.
+  if [ "$mode" = header ] && [ -n "$runs" ]; then runs=${FUZZ_RUNS_HEADER:-$((runs * 10))}; fi
   if [ -n "$runs" ]; then options+=(-runs="$runs"); fi
   local dict=fuzz/$kind.dict
   [ "$t" = study ] && dict=fuzz/config.dict
