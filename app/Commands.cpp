@@ -31,6 +31,8 @@ void printUsage(std::FILE* out) {
   std::fprintf(out, "oceanrl " OCEANRL_VERSION
                     ": learn to navigate an AUV on real ocean currents\n\n"
                     "usage: oceanrl                 open the desktop app\n"
+                    "       oceanrl --clean-start   open it with the defaults (also --reset);\n"
+                    "                               the saved state is kept in a backup file\n"
                     "       oceanrl COMMAND [OPTIONS]\n\ncommands:\n");
   for (const Command& c : kCommands) std::fprintf(out, "  %-10s %s\n", c.name, c.summary);
   std::fprintf(out, "\n`oceanrl COMMAND --help` lists a command's options.\n");

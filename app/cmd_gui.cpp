@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // `oceanrl` with no arguments: the desktop window on the bundled Southern California Bight
-// field (or the last file opened).
+// field (or the last file opened). `oceanrl --clean-start` (or --reset) opens it with the
+// defaults, the saved state moved aside to a backup file.
 #include <sys/socket.h>
 #include <sys/un.h>
 #include <unistd.h>
@@ -10,11 +11,16 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
 #include <set>
 #include <string>
+#include <vector>
 
+#include "AppStart.h"
 #include "Commands.h"
+#include "FieldLoader.h"
 #include "MainWindow.h"
+#include "StartupGuard.h"
 
 // Resources of the static oceanrl_ui library must be registered by the program.
 static void initResources() { Q_INIT_RESOURCE(resources); }
@@ -97,8 +103,15 @@ std::string missingDisplay(const std::string& platformOption) {
 
 int runDesktop(int argc, char** argv) {
   std::string platformOption;
+  bool clean = false;
+  std::vector<char*> qtArgs{argv[0]};  // what QApplication sees: the Qt options alone
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
+    if (a == "--clean-start" || a == "--reset") {
+      clean = true;
+      continue;
+    }
+    qtArgs.push_back(argv[i]);
     // Qt spells its options with one dash or two.
     const std::string name = a.rfind("--", 0) == 0  ? a.substr(2)
                              : a.rfind("-", 0) == 0 ? a.substr(1)
@@ -110,7 +123,7 @@ int runDesktop(int argc, char** argv) {
         return 2;
       }
       if (name == "platform") platformOption = argv[i + 1];
-      ++i;
+      qtArgs.push_back(argv[++i]);
       continue;
     }
     std::fprintf(stderr, "oceanrl: unknown option '%s'\n\n", a.c_str());
@@ -125,17 +138,26 @@ int runDesktop(int argc, char** argv) {
     printUsage(stderr);
     return 2;
   }
-  QApplication app(argc, argv);
+  int qtArgc = static_cast<int>(qtArgs.size());
+  qtArgs.push_back(nullptr);
+  QApplication app(qtArgc, qtArgs.data());
   initResources();
   QApplication::setOrganizationName("oceanrl");
   QApplication::setApplicationName("oceanrl");
   QApplication::setApplicationDisplayName("oceanrl");
   QApplication::setApplicationVersion(OCEANRL_VERSION);
   QApplication::setWindowIcon(QIcon(":/icons/oceanrl.svg"));
-  oceanrl::ui::MainWindow window;
-  window.loadSettings();
-  window.show();
-  return app.exec();
+  std::unique_ptr<oceanrl::ui::MainWindow> window = oceanrl::ui::openAppWindow({clean});
+  const int rc = app.exec();
+  oceanrl::ui::StartupGuard::finish();  // a clean exit, even while the last file still loads
+  window.reset();
+  if (oceanrl::ui::FieldLoader::abandonedLoads() > 0) {
+    // A file read stuck inside the netCDF library: its thread cannot be joined, and the
+    // library's exit handlers must not run beside it. The settings are written already.
+    std::fflush(nullptr);
+    std::_Exit(rc);
+  }
+  return rc;
 }
 
 }  // namespace oceanrl::cli

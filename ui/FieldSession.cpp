@@ -19,55 +19,13 @@ FieldSession::FieldSession(QObject* parent) : QObject(parent) {}
 
 FieldSession::~FieldSession() = default;
 
-bool FieldSession::open(const QString& path, QString* error) {
-  std::unique_ptr<OceanReader> reader;
-  DatasetInfo info;
-  try {
-    reader = openOceanFile(path.toStdString());
-    info = reader->info();
-  } catch (const std::exception& e) {
-    *error = QString::fromStdString(e.what());
-    return false;
-  }
-  std::swap(reader_, reader);
-  std::swap(info_, info);
-  const QString oldPath = path_;
-  path_ = QFileInfo(path).absoluteFilePath();
-  if (!loadSlice(true, 0.0, error)) {
-    std::swap(reader_, reader);
-    std::swap(info_, info);
-    path_ = oldPath;
-    return false;
-  }
-  return true;
-}
-
-bool FieldSession::loadSlice(bool surface, double depthMetres, QString* error) {
-  if (!reader_) return false;
-  if (!surface && !info_.depthInterpolation) {
-    *error = tr("%1 offers the surface only: %2")
-                 .arg(QFileInfo(path_).fileName(), QString::fromStdString(info_.depthNote));
-    return false;
-  }
-  std::shared_ptr<FlowField> field;
-  try {
-    SliceRequest req;
-    req.surface = surface;
-    req.depthMetres = depthMetres;
-    field = std::make_shared<FlowField>(reader_->read(req));
-  } catch (const std::exception& e) {
-    *error = QString::fromStdString(e.what());
-    return false;
-  }
-  if (field->nx() < 2 || field->ny() < 2 || field->nt() < 1) {
-    *error = tr("%1 has no usable grid").arg(path_);
-    return false;
-  }
-  field_ = field;
-  surface_ = surface;
-  depthMetres_ = depthMetres;
+void FieldSession::apply(const LoadedField& loaded) {
+  info_ = loaded.info;
+  path_ = loaded.path;
+  surface_ = loaded.surface;
+  depthMetres_ = loaded.surface ? 0.0 : loaded.depthMetres;
+  field_ = loaded.field;
   setTimeIndex(timeIndex_);
-  return true;
 }
 
 void FieldSession::setTimeIndex(int t) {

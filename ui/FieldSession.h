@@ -6,6 +6,7 @@
 #include <memory>
 #include <vector>
 
+#include "FieldLoader.h"
 #include "ocean/FlowField.h"
 #include "ocean/OceanReader.h"
 #include "sim/Settings.h"
@@ -18,8 +19,9 @@ namespace oceanrl::ui {
 // keeps the mission where it still fits, else the default mission, else start and goal
 // placed automatically in water connected to each other.
 //
-// Threading: GUI thread only. The field is immutable and shared (shared_ptr<const>) with
-// the training worker and the planner threads.
+// Threading: GUI thread only. Files are read by a FieldLoader on its worker thread; the
+// session takes the result (apply). The field is immutable and shared (shared_ptr<const>)
+// with the loader, the training worker and the planner threads.
 class FieldSession : public QObject {
   Q_OBJECT
 
@@ -27,10 +29,8 @@ class FieldSession : public QObject {
   explicit FieldSession(QObject* parent = nullptr);
   ~FieldSession() override;
 
-  // Opens `path` and reads its surface; on failure nothing changes and *error says why.
-  bool open(const QString& path, QString* error);
-  // Reads another slice of the open file; on failure nothing changes.
-  bool loadSlice(bool surface, double depthMetres, QString* error);
+  // Shows `loaded` (a file, or another slice of the open one) from now on.
+  void apply(const LoadedField& loaded);
 
   const std::shared_ptr<const FlowField>& field() const { return field_; }
   const DatasetInfo& info() const { return info_; }
@@ -71,7 +71,6 @@ class FieldSession : public QObject {
   int hourAt(int startHour, double elapsed, bool loop) const;
 
  private:
-  std::unique_ptr<OceanReader> reader_;
   DatasetInfo info_;
   QString path_;
   bool surface_ = true;

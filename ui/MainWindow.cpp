@@ -12,6 +12,7 @@
 #include <QMessageBox>
 #include <QMimeData>
 #include <QScreen>
+#include <QSettings>
 #include <QStatusBar>
 #include <QToolBar>
 #include <algorithm>
@@ -19,16 +20,16 @@
 #include "DataPaths.h"
 #include "DataToolBar.h"
 #include "ExperimentsPanel.h"
+#include "LoadIndicator.h"
 #include "MapView.h"
 #include "MissionActions.h"
 #include "RunView.h"
+#include "StartupGuard.h"
 #include "TrainingPanel.h"
 #include "TrainingPlots.h"
 
 namespace oceanrl::ui {
 namespace {
-
-constexpr const char* kBundledFile = "caroms_scb_san_pedro_bay_surface_20220101.nc";
 
 // The local file of a drag and drop, or empty.
 QString droppedFile(const QMimeData* m) {
@@ -44,13 +45,19 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setWindowTitle(QStringLiteral("oceanrl"));
   setAcceptDrops(true);
   session_ = new FieldSession(this);
+  loader_ = new FieldLoader(this);
   training_ = new TrainingController(this);
   policies_ = new PolicyActions(session_, training_, this);
   planner_ = new BaselinePlanner(this);
   map_ = new MapView(this);
   panel_ = new TrainingPanel;
   plots_ = new TrainingPlots;
+  // The Experiments tab reopens the last study as it is made: a start that dies there
+  // names it next time.
+  StartupGuard::restoring(StartupStage::Kind::Study,
+                          QSettings().value("experiments/study").toString());
   experiments_ = new ExperimentsPanel;
+  StartupGuard::restoring(StartupStage::Kind::Settings);
   view_ = new RunView(training_, planner_, panel_, plots_, map_, this);
   missions_ = new MissionActions(this);
   refreshTimer_.setSingleShot(true);
@@ -59,6 +66,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   view_->attachDataBar(data_, session_);  // pace, play and Replay
   buildLayout();
   wireTraining();
+  wireLoading();
   connect(map_, &MapView::startPicked, this, [this](LonLat p) { setStart(p); });
   connect(map_, &MapView::goalPicked, this, [this](LonLat p) { setGoal(p); });
   connect(map_, &MapView::hovered, hoverLabel_, &QLabel::setText);
@@ -89,7 +97,7 @@ void MainWindow::buildActions() {
         this, tr("Open a current field"),
         currentFile().isEmpty() ? QDir::currentPath() : QFileInfo(currentFile()).absolutePath(),
         tr("NetCDF files (*.nc *.nc4 *.cdf);;All files (*)"));
-    if (!p.isEmpty()) openFile(p);
+    if (!p.isEmpty()) requestOpen(p);
   });
   open->setShortcut(QKeySequence::Open);
   recentMenu_ = file->addMenu(tr("Open &recent"));
@@ -128,7 +136,7 @@ void MainWindow::buildActions() {
   addToolBarBreak();
   addToolBar(data_->paceBar());
   data_->insertAction(data_->actions().value(0), open);
-  connect(data_, &DataToolBar::depthChosen, this, &MainWindow::setDepth);
+  connect(data_, &DataToolBar::depthChosen, this, &MainWindow::requestDepth);
   connect(data_, &DataToolBar::timeChosen, this, [this](int v) {
     session_->setTimeIndex(v);
     map_->setTimeIndex(v);
@@ -166,6 +174,8 @@ void MainWindow::buildLayout() {
   hoverLabel_->setMinimumWidth(0);
   hoverLabel_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
   dataLabel_ = new QLabel;
+  loadIndicator_ = new LoadIndicator;
+  statusBar()->addPermanentWidget(loadIndicator_);
   statusBar()->addPermanentWidget(hoverLabel_, 0);
   statusBar()->addPermanentWidget(dataLabel_);
 }
@@ -203,23 +213,7 @@ void MainWindow::setQuietErrors(bool quiet) {
 
 void MainWindow::showStatus(const QString& text) { statusBar()->showMessage(text, 10000); }
 
-bool MainWindow::openFile(const QString& path) {
-  QString error;
-  if (!session_->open(path, &error)) {
-    showError(tr("Cannot open file"), error);
-    return false;
-  }
-  training_->shutdown();
-  policies_->forget();
-  hoverLabel_->clear();  // it spoke of the previous file
-  showSlice();
-  recent_ = SettingsStore::withRecent(recent_, currentFile());
-  rebuildRecentMenu();
-  setWindowTitle(QStringLiteral("oceanrl — %1").arg(QFileInfo(currentFile()).fileName()));
-  showStatus(tr("Opened %1").arg(currentFile()));
-  emit fileLoaded(currentFile());
-  return true;
-}
+void MainWindow::showMessage(const QString& text, int ms) { statusBar()->showMessage(text, ms); }
 
 void MainWindow::showSlice() {
   resetResults();
@@ -236,19 +230,6 @@ void MainWindow::showSlice() {
            "automatically; click the map to change them"));
   applyMission(session_->mission());
   dataLabel_->setText(session_->sliceText());
-}
-
-bool MainWindow::setDepth(bool surface, double depthMetres) {
-  QString error;
-  const bool ok = session_->loadSlice(surface, depthMetres, &error);
-  if (ok) {
-    training_->shutdown();
-    showSlice();
-  } else {
-    showError(tr("Cannot read this slice"), error);
-  }
-  data_->showSession(*session_);
-  return ok;
 }
 
 void MainWindow::applyMission(const MissionSettings& m) {
@@ -402,33 +383,9 @@ bool MainWindow::loadPolicy(const QString& path) {
 void MainWindow::rebuildRecentMenu() {
   recentMenu_->clear();
   for (const QString& p : recent_)
-    recentMenu_->addAction(QFileInfo(p).fileName(), this, [this, p] { openFile(p); })
+    recentMenu_->addAction(QFileInfo(p).fileName(), this, [this, p] { requestOpen(p); })
         ->setToolTip(p);
   recentMenu_->setEnabled(!recent_.isEmpty());
-}
-
-void MainWindow::loadSettings() {
-  const SettingsStore::WindowState w = SettingsStore::loadWindow();
-  restoreGeometry(w.geometry);
-  restoreState(w.dockState);
-  recent_ = w.recent;
-  rebuildRecentMenu();
-  showCurrents_->setChecked(w.currents);
-  showPolicy_->setChecked(w.policy);
-  showValue_->setChecked(w.value);
-  const std::optional<RunSettings> saved = SettingsStore::loadRun();
-  const RunSettings s = saved.value_or(SettingsStore::firstStartSettings());
-  store_.applyToPanel(panel_, s);
-  session_->setMission(s.mission);
-  const QString file = SettingsStore::fileToOpen(saved, bundledDataPath());
-  if (file.isEmpty()) {
-    showStatus(tr("The bundled data file %1 was not found: use File > Open").arg(kBundledFile));
-    return;
-  }
-  if (!openFile(file) && file != bundledDataPath() && !bundledDataPath().isEmpty())
-    openFile(bundledDataPath());
-  if (!s.data.surface && datasetInfo().depthInterpolation) setDepth(false, s.data.depthMetres);
-  if (field()) data_->timeSlider()->setValue(std::clamp(s.data.timeIndex, 0, field()->nt() - 1));
 }
 
 void MainWindow::saveSettings() const {
@@ -453,7 +410,7 @@ void MainWindow::dropEvent(QDropEvent* event) {
   const QString file = droppedFile(event->mimeData());
   if (file.isEmpty()) return;
   event->acceptProposedAction();
-  openFile(file);
+  requestOpen(file);
 }
 
 }  // namespace oceanrl::ui

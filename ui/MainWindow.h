@@ -10,6 +10,7 @@
 
 #include "BaselinePlanner.h"
 #include "DataToolBar.h"
+#include "FieldLoader.h"
 #include "FieldSession.h"
 #include "PolicyActions.h"
 #include "RunView.h"
@@ -25,6 +26,7 @@ class QSlider;
 namespace oceanrl::ui {
 
 class ExperimentsPanel;
+class LoadIndicator;
 class MapView;
 class MissionActions;
 class TrainingPanel;
@@ -38,6 +40,9 @@ class TrainingPlots;
 // applied to the map and the learning curves, redrawn by one coalescing timer at most ~30
 // times a second.
 //
+// Files are read off the GUI thread (FieldLoader), with a busy indicator and Cancel in the
+// status bar (LoadIndicator); the field shown stays until a new one has been read.
+//
 // Threading: GUI thread only; the controllers own their threads and stop and join them
 // before the window closes.
 class MainWindow : public QMainWindow {
@@ -50,12 +55,29 @@ class MainWindow : public QMainWindow {
   // The bundled Southern California Bight file, looked up next to the executable, in the
   // install's share/oceanrl/data, the source tree and the current directory; empty if none.
   static QString bundledDataPath();
+  static constexpr const char* kBundledFile = "caroms_scb_san_pedro_bay_surface_20220101.nc";
 
-  // Opens a file and shows it; on failure keeps the current field and reports the problem
-  // (dialog, or status bar only with setQuietErrors). Returns whether the file was loaded.
+  // Starts reading a file off the GUI thread (File > Open, recent files, drops); once read
+  // it is shown, and on failure the current field stays and the problem is reported
+  // (dialog, or status bar only with setQuietErrors). Returns the load's number.
+  int requestOpen(const QString& path);
+  // Starts reading another slice of the open file: depth in metres (ignored when surface).
+  int requestDepth(bool surface, double depthMetres);
+  // For tests and scripts: requestOpen / requestDepth, then waits (events are processed)
+  // until that load has ended. Returns whether it was read and shown.
   bool openFile(const QString& path);
-  // Chooses the slice shown and trained on: depth in metres (ignored when surface).
   bool setDepth(bool surface, double depthMetres);
+  // Waits until load `number` has ended (read, failed or cancelled); true when it was read.
+  bool waitForLoad(int number);
+  bool isLoading() const { return loader_->busy(); }
+  // Abandons the load in progress (as its Cancel button): the field shown stays.
+  bool cancelLoad() { return loader_->cancel(); }
+  FieldLoader* loader() const { return loader_; }
+  LoadIndicator* loadIndicator() const { return loadIndicator_; }
+  // Whether loadSettings() is still reopening the last state (its data file is being read).
+  bool restoring() const { return restoring_; }
+  // Shows a message in the status bar for `ms` milliseconds.
+  void showMessage(const QString& text, int ms = 15000);
   void setTimeIndex(int index) { data_->setTimeIndex(index); }
 
   // Mission proposals, as from the map; refused (status bar message) on land or outside.
@@ -139,6 +161,10 @@ class MainWindow : public QMainWindow {
   void fileLoaded(const QString& path);
   void baselineReady();  // a time-optimal plan for the mission shown has arrived
   void policyLoaded();   // loadPolicy() shows a policy's greedy path
+  // Load `number` has ended: read and shown (`ok`), failed or cancelled.
+  void loadEnded(int number, bool ok);
+  // loadSettings() has reopened the last state (or given up on its data file).
+  void restoreFinished();
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -147,6 +173,12 @@ class MainWindow : public QMainWindow {
 
  private:
   bool setMissionPoint(bool start, LonLat p);
+  int startLoad(FieldLoadRequest request);
+  void wireLoading();
+  void onLoaded(const FieldLoadRequest& request, const LoadedField& loaded);
+  void onLoadFailed(const FieldLoadRequest& request, const QString& error);
+  void onLoadCancelled(const FieldLoadRequest& request, bool replaced);
+  void endLoad(const FieldLoadRequest& request, bool ok);
   void buildActions();
   void buildLayout();
   void wireTraining();
@@ -166,6 +198,8 @@ class MainWindow : public QMainWindow {
   void rebuildRecentMenu();
 
   FieldSession* session_;
+  FieldLoader* loader_;
+  LoadIndicator* loadIndicator_ = nullptr;
   TrainingController* training_;
   PolicyActions* policies_;
   MissionActions* missions_;
@@ -192,6 +226,9 @@ class MainWindow : public QMainWindow {
   QString resultText_;
   QString lastError_;
   int refreshes_ = 0;
+  int endedLoad_ = 0;  // the newest load that has ended, and whether it was read
+  bool endedLoadOk_ = false;
+  bool restoring_ = false;
   bool quietErrors_ = false;
 };
 

@@ -35,7 +35,7 @@ inline bool waitFor(const std::function<bool()>& done, int timeoutMs = 20000) {
 }
 
 // A window (MainWindow) as on a first start: no saved settings, errors to the status bar
-// only, 1400x900, settings loaded (the bundled field on the best preset).
+// only, 1400x900, settings loaded and the bundled field read (on the best preset).
 template <class Window>
 std::unique_ptr<Window> firstStartWindow() {
   QSettings().clear();
@@ -43,6 +43,7 @@ std::unique_ptr<Window> firstStartWindow() {
   window->setQuietErrors(true);
   window->resize(1400, 900);
   window->loadSettings();
+  waitFor([&] { return !window->restoring(); });
   return window;
 }
 

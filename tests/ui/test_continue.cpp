@@ -39,6 +39,7 @@ class ContinueTest : public ::testing::Test {
     window->setQuietErrors(true);
     window->resize(1400, 900);
     window->loadSettings();
+    ASSERT_TRUE(test::waitFor([&] { return !window->restoring(); }));
     ASSERT_TRUE(window->field()) << window->lastError().toStdString();
   }
   void TearDown() override {

@@ -278,6 +278,7 @@ TEST_F(MainWindowTest, MissionAndSettingsPersistBetweenRuns) {
   MainWindow second;
   second.setQuietErrors(true);
   second.loadSettings();
+  ASSERT_TRUE(test::waitFor([&] { return !second.restoring(); }));
   EXPECT_DOUBLE_EQ(second.mission().start.lon, start.lon);
   EXPECT_DOUBLE_EQ(second.mission().start.lat, start.lat);
   EXPECT_EQ(second.panel()->settings().learner.episodes, 1234);

@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "AppStart.h"
+
+#include <QObject>
+
+#include "MainWindow.h"
+#include "StartupGuard.h"
+
+namespace oceanrl::ui {
+
+std::unique_ptr<MainWindow> openAppWindow(const AppStartOptions& options) {
+  bool clean = options.clean;
+  if (!clean) {
+    if (const std::optional<StartupStage> stage = StartupGuard::unfinishedStart())
+      clean = askStartClean(nullptr, *stage);
+  }
+  QString backup, moveError;
+  if (clean) backup = StartupGuard::moveSavedStateAside(&moveError);
+  StartupGuard::begin();
+  auto window = std::make_unique<MainWindow>();
+  window->loadSettings();
+  window->show();
+  // Said once the restore has finished, so the file's "Opened …" does not hide it.
+  QString note;
+  if (!moveError.isEmpty())
+    note = QObject::tr("Could not start clean: %1").arg(moveError);
+  else if (!backup.isEmpty())
+    note =
+        QObject::tr("Started clean with the defaults: the saved state is kept in %1").arg(backup);
+  MainWindow* w = window.get();
+  auto finished = [w, note] {
+    StartupGuard::finish();
+    if (!note.isEmpty()) w->showMessage(note, 60000);
+  };
+  if (!window->restoring())
+    finished();
+  else
+    QObject::connect(w, &MainWindow::restoreFinished, w, finished, Qt::SingleShotConnection);
+  return window;
+}
+
+}  // namespace oceanrl::ui
