@@ -335,10 +335,10 @@ TEST_F(HostileFile, ADeflateBombIsRefusedAtTheMemoryLimit) {
   const std::string path = file("bomb.nc");
   writeDeflateBomb(path, 16384, 8192);  // 1 GiB of zeros in u and v
   EXPECT_LT(fs::file_size(path), 3u << 20);
-  for (const std::uint64_t mb : {256u, 1536u}) {
-    // 256 MB: refused from the dimensions; 1536 MB: u fits, u and v do not.
+  // Refused from the dimensions, before anything inflates, whatever the limit below 3 GiB.
+  for (const std::uint64_t mb : {256u, 2048u}) {
     SCOPED_TRACE(mb);
-    const Limits limits(60, mb);
+    const Limits limit(60, mb);
     const auto start = std::chrono::steady_clock::now();
     const std::string message = refusalOf([&] { loadFlowField(path, SliceRequest{}); });
     EXPECT_LT(secondsSince(start), 30.0);
