@@ -4,7 +4,7 @@
 #   1. the whole suite under AddressSanitizer + UndefinedBehaviorSanitizer (build-asan/;
 #      UBSan halts on the first report),
 #   2. the tests that start threads (sweep runner, study threads and figure, training worker,
-#      experiments panel, baseline planner, main window) under ThreadSanitizer (build-tsan/,
+#      experiments panel, baseline planner, main window, file loads) under ThreadSanitizer (build-tsan/,
 #      test targets only),
 #   3. a bounded fuzz campaign: packaging/fuzz.sh FUZZ_SECONDS (default 60) per target.
 # Every stage must be clean; each prints its wall time. Suppressions (packaging/sanitizers/)
@@ -19,7 +19,7 @@ supp=$PWD/packaging/sanitizers
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 # Threaded tests: every test of these suites runs under ThreadSanitizer.
-tsan_tests='^(SweepRunner|Study|StudyThreads|SweepFigure|SweepPlan|TrainingWorker|ExperimentsPanel|AppBaselineTest|MainWindowTest)\.'
+tsan_tests='^(SweepRunner|Study|StudyThreads|SweepFigure|SweepPlan|TrainingWorker|ExperimentsPanel|AppBaselineTest|MainWindowTest|FieldLoading|StartClean)\.'
 summary=()
 
 stage() {  # stage NAME COMMAND...: runs, times and records one stage
