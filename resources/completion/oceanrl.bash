@@ -44,7 +44,7 @@ _oceanrl() {
   local commands='info train bench render optimal evaluate sweep merge'
   COMPREPLY=()
   if [[ $COMP_CWORD -eq 1 ]]; then
-    COMPREPLY=($(compgen -W "$commands --help --version" -- "$cur"))
+    COMPREPLY=($(compgen -W "$commands --help --version --clean-start --reset" -- "$cur"))
     return
   fi
   local cmd=${COMP_WORDS[1]}
