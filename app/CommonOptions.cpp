@@ -3,7 +3,10 @@
 
 #include <unistd.h>
 
+#include <cerrno>
+#include <climits>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <ios>
@@ -36,6 +39,33 @@ std::string joinedNames(const SettingDescriptor& d) {
   return s;
 }
 
+// "FIRST,LAST" model time indices, each read as a whole number and checked against int
+// before narrowing, so 4294967296 is refused as typed and never runs as hour 0.
+std::pair<int, int> timeRangeOf(const std::string& flag, const std::string& text) {
+  const auto comma = text.find(',');
+  long long n[2] = {-1, -1};
+  bool beyond = false;
+  for (int k = 0; k < 2; ++k) {
+    const std::string part = comma == std::string::npos
+                                 ? std::string()
+                                 : (k == 0 ? text.substr(0, comma) : text.substr(comma + 1));
+    const bool digits = !part.empty() && part.find_first_not_of("0123456789") == std::string::npos;
+    if (!digits)
+      throw UsageError("--" + flag + " expects FIRST,LAST model time indices (0 <= FIRST <= " +
+                       "LAST), got '" + text + "'");
+    errno = 0;
+    n[k] = std::strtoll(part.c_str(), nullptr, 10);
+    beyond = beyond || errno == ERANGE || n[k] > INT_MAX;
+  }
+  if (beyond)
+    throw SettingsError("--" + flag + " " + text +
+                        " is out of range: model time indices are 0 to " + std::to_string(INT_MAX));
+  if (n[1] < n[0])
+    throw UsageError("--" + flag + " expects FIRST,LAST model time indices (0 <= FIRST <= " +
+                     "LAST), got '" + text + "'");
+  return {static_cast<int>(n[0]), static_cast<int>(n[1])};
+}
+
 // The value of option --FLAG for setting `d`, read by the setting's type.
 SettingValue optionValue(const Args& a, const SettingDescriptor& d) {
   const std::string& flag = d.flag;
@@ -58,15 +88,8 @@ SettingValue optionValue(const Args& a, const SettingDescriptor& d) {
       for (size_t i = 0; i < d.names.size(); ++i)
         if (d.names[i] == text) return static_cast<int>(i);
       throw UsageError("--" + flag + " must be " + joinedNames(d) + ", got '" + text + "'");
-    case SettingType::IntRange: {
-      int first = -1, last = -1;
-      char tail = 0;
-      if (std::sscanf(text.c_str(), "%d,%d%c", &first, &last, &tail) != 2 || first < 0 ||
-          last < first)
-        throw UsageError("--" + flag + " expects FIRST,LAST model time indices (0 <= FIRST <= " +
-                         "LAST), got '" + text + "'");
-      return std::pair<int, int>{first, last};
-    }
+    case SettingType::IntRange:
+      return timeRangeOf(flag, text);
     case SettingType::String:
       try {
         (void)nlohmann::json(text).dump();  // config.json records the file name, as UTF-8 text

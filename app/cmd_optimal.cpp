@@ -74,20 +74,15 @@ int runOptimal(int argc, char** argv) {
     settings.data.path = resolveDataPath(settings.data.path);
     const auto field = loadField(settings);
     const Environment env(field, settings);
+    requireConnectedThroughWater(*field, settings.mission);
 
     const auto began = std::chrono::steady_clock::now();
     const OptimalPath plan = planTimeOptimal(env, options);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
-    if (!plan.reachable) {
-      char vmax[32];
-      std::snprintf(vmax, sizeof vmax, "%g", settings.vehicle.vmax);
-      throw SettingsError(std::string("the goal cannot be reached from the start at vmax ") + vmax +
-                          " m/s: land, the region's edge or currents stronger than the vehicle "
-                          "cut it off");
-    }
+    if (!plan.reachable) throw SettingsError(unreachableGoalMessage(settings.vehicle.vmax));
 
-    const int steps = optimalSteps(plan.travelTime, settings.vehicle.dt);
+    const int steps = requireOptimalSteps(plan.travelTime, settings.vehicle.dt);
     writePlanCsv(out.file("optimal_path.csv"), plan.path);
     const std::vector<PathPoint> line = pathOfPlan(plan.path, settings.vehicle.vmax);
     writePathGeoJson(out.file("optimal_path.geojson"), line, settings.mission,

@@ -13,6 +13,7 @@
 #include "Pictures.h"
 #include "experiments/JobArray.h"
 #include "io/ConfigJson.h"
+#include "io/DataChecksums.h"
 #include "io/PolicyFile.h"
 #include "io/RunFolder.h"
 #include "ocean/CfTime.h"
@@ -38,6 +39,8 @@ void printHelp() {
       "  --overwrite             replace the files of an existing output folder\n"
       "  --quiet                 no progress lines\n"
       "  --init-policy P.nc      start from a saved policy's weights (same tile coder shape)\n"
+      "  --allow-changed-data    with --config, train even when a data file changed since that\n"
+      "                          config was written (config.json records each file's SHA-256)\n"
       "  --waypoint-spacing M    metres between the points of waypoints.csv (default 1000)\n"
       "  --plots                 also draw steps.png and return.png (and .svg, .pdf)\n"
       "  --json                  print summary.json on stdout (progress goes to stderr)\n"
@@ -46,6 +49,32 @@ void printHelp() {
       "                          DIR/seed-N, plus DIR/seeds.csv: success and gap across seeds\n"
       "%s",
       runOptionsHelp().c_str());
+}
+
+// The checksums of the files the run reads (config.json records them). With --config, a
+// file that changed since that config was written is refused unless --allow-changed-data;
+// with --init-policy, one line says when the policy was trained on other data, as
+// `evaluate` does.
+nlohmann::json checkDataFiles(const Args& args, const nlohmann::json& config,
+                              const RunSettings& settings,
+                              const std::optional<PolicyData>& initPolicy) {
+  const nlohmann::json now =
+      dataFileChecksums(dataFilesOfRun(settings.data.path, settings.data.grid));
+  if (const auto recorded = config.find(kDataChecksumsKey);
+      recorded != config.end() && !args.has("allow-changed-data"))
+    requireUnchangedData(*recorded, now, *args.value("config"));
+  if (initPolicy && !initPolicy->sourceSha256.empty()) {
+    const bool oneFile = now.size() == 1 && settings.data.grid.empty();
+    const std::string sha = oneFile ? now.begin()->get<std::string>() : "";
+    if (sha != initPolicy->sourceSha256)
+      std::fprintf(stderr,
+                   "oceanrl train: warning: %s was trained on %s (SHA-256 %s), not on the data "
+                   "used now, %s (SHA-256 %s)\n",
+                   args.value("init-policy")->c_str(), initPolicy->sourceFile.c_str(),
+                   initPolicy->sourceSha256.c_str(), settings.data.path.c_str(),
+                   sha.empty() ? "unknown" : sha.c_str());
+  }
+  return now;
 }
 
 constexpr int kMaxSeeds = 1000;
@@ -79,8 +108,12 @@ int trainSeeds(const Args& args, const RunSettings& settings, const RunExportOpt
   if (initPolicy)
     requireSameLayout(*initPolicy, makeTileCoder(*field, settings), field->projection(),
                       kNumActions, *args.value("init-policy"));
-  // The mission is the same for every seed: one time-optimal plan (Environment checks it).
-  const OptimalPath plan = planTimeOptimal(Environment(field, settings));
+  // The mission is the same for every seed: one time-optimal plan (Environment checks it),
+  // and no seed trains on a mission no path can fly.
+  const Environment environment(field, settings);
+  requireConnectedThroughWater(*field, settings.mission);
+  const OptimalPath plan = planTimeOptimal(environment);
+  if (!plan.reachable) throw SettingsError(unreachableGoalMessage(settings.vehicle.vmax));
 
   struct Row {
     std::uint64_t seed = 0;
@@ -199,7 +232,8 @@ int runTrain(int argc, char** argv) {
     std::set<std::string> values = runValueOptions();
     values.insert({"out", "init-policy", "waypoint-spacing", "seeds"});
     std::set<std::string> switches = runSwitches();
-    switches.insert({"overwrite", "quiet", "help", "plots", "json", "timings"});
+    switches.insert(
+        {"overwrite", "quiet", "help", "plots", "json", "timings", "allow-changed-data"});
     const Args args(argc, argv, 2, values, switches);
     if (args.has("help")) {
       printHelp();
@@ -211,7 +245,8 @@ int runTrain(int argc, char** argv) {
       throw SettingsError(withoutPicturesMessage("drop --plots (the curves are in episodes.csv)"));
 
     RunSettings settings;
-    if (auto config = args.value("config")) settings = settingsFromJson(readJsonFile(*config));
+    nlohmann::json config;
+    if (auto file = args.value("config")) settings = settingsFromJson(config = readJsonFile(*file));
     applyDataOptions(args, &settings);
     applyRunOptions(args, &settings);
     const auto problems = settings.validate();
@@ -226,20 +261,21 @@ int runTrain(int argc, char** argv) {
                           *args.value("waypoint-spacing"));
     std::optional<PolicyData> initPolicy;
     if (auto p = args.value("init-policy")) initPolicy = readPolicyFile(*p);
-    if (args.has("seeds")) {
-      settings.data.path = resolveDataPath(settings.data.path);
-      return trainSeeds(args, settings, exportOptions, initPolicy);
-    }
+    settings.data.path = resolveDataPath(settings.data.path);
+    exportOptions.dataSha256 = checkDataFiles(args, config, settings, initPolicy);
+    if (exportOptions.dataSha256.size() == 1 && settings.data.grid.empty())
+      exportOptions.sourceSha256 = exportOptions.dataSha256.begin()->get<std::string>();
+    if (args.has("seeds")) return trainSeeds(args, settings, exportOptions, initPolicy);
     const auto tStart = std::chrono::steady_clock::now();
     auto secondsSince = [](std::chrono::steady_clock::time_point t) {
       return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
     };
     OutputFolder out(args.require("out"), args.has("overwrite"));
-    settings.data.path = resolveDataPath(settings.data.path);
     const auto field = loadField(settings);
     const double loadSeconds = secondsSince(tStart);
 
-    TrainingRun run(field, settings);
+    TrainingRun run(field, settings);  // Environment checks start, goal and hour
+    requireConnectedThroughWater(*field, settings.mission);
     if (initPolicy) {
       const std::string path = *args.value("init-policy");
       requireSameLayout(*initPolicy, run.trainer().tileCoder(), field->projection(), kNumActions,

@@ -3,10 +3,13 @@
 
 #include <QFileInfo>
 #include <QSettings>
+#include <cstdio>
 #include <exception>
 
+#include "Errors.h"
 #include "TrainingPanel.h"
 #include "io/ConfigJson.h"
+#include "io/JsonText.h"
 #include "sim/Presets.h"
 
 namespace oceanrl::ui {
@@ -31,14 +34,30 @@ void restoreHidden(const json& full, const json& shown, json* now) {
 
 }  // namespace
 
-std::optional<RunSettings> SettingsStore::loadRun() {
-  const QByteArray text = QSettings().value(kRunKey).toByteArray();
+std::optional<RunSettings> SettingsStore::loadRun(QString* problem) {
+  QSettings q;
+  const QByteArray text = q.value(kRunKey).toByteArray();
   if (text.isEmpty()) return std::nullopt;
+  // Through the one JSON reader (depth limit, no repeated keys): a damaged or hostile saved
+  // value is dropped with a message, and the app starts as on a first start.
+  const std::string name =
+      "the saved settings (" + std::string(kRunKey) + " in " + q.fileName().toStdString() + ")";
+  std::string why;
   try {
-    return settingsFromJson(json::parse(text.toStdString()));
+    return settingsFromJson(parseJsonText(std::string_view(text.constData(), text.size()), name));
+  } catch (const SettingsError& e) {
+    why = e.what();
+    if (why.rfind(name, 0) != 0) why = name + ": " + why;
   } catch (const std::exception&) {
-    return std::nullopt;  // settings of another version: start as on a first start
+    why = name + " could not be read";
   }
+  q.remove(kRunKey);
+  const QString message = QString::fromStdString(why) + "; they were dropped";
+  if (problem)
+    *problem = message;
+  else
+    std::fprintf(stderr, "oceanrl: %s\n", message.toLocal8Bit().constData());
+  return std::nullopt;
 }
 
 void SettingsStore::saveRun(const RunSettings& s) {

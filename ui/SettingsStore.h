@@ -30,8 +30,10 @@ class SettingsStore {
     bool currents = true, policy = false, value = false;
   };
 
-  // The saved run settings; nullopt on a first start (or unreadable settings).
-  static std::optional<RunSettings> loadRun();
+  // The saved run settings; nullopt on a first start. A saved value that cannot be read
+  // (not JSON, nested too deep, settings of another version) is removed and nullopt
+  // returned, with the reason in *problem, or on stderr when problem is null.
+  static std::optional<RunSettings> loadRun(QString* problem = nullptr);
   static void saveRun(const RunSettings& s);
   static WindowState loadWindow();
   static void saveWindow(const WindowState& w);

@@ -16,8 +16,10 @@
 
 #include "experiments/JobArray.h"
 #include "io/ConfigJson.h"
+#include "io/DataChecksums.h"
 #include "io/RunFolder.h"
 #include "io/Sha256.h"
+#include "ocean/FileSeries.h"
 #include "ocean/OceanReader.h"
 #include "run/TrainingRun.h"
 #include "sim/Environment.h"
@@ -263,6 +265,7 @@ void Study::prepare() {
     }
     try {
       Environment check(fields_[key], p.settings);  // start/goal in water, time index in range
+      requireConnectedThroughWater(*fields_[key], p.settings.mission);
     } catch (const SettingsError& e) {
       throw SettingsError("sweep point " + p.name + ": " + e.what());
     }
@@ -348,7 +351,10 @@ SweepRunResult Study::complete(Trained& t) {
   if (t.out) {
     RunExportOptions exports;
     const auto sha = sourceSha256_.find(run.field().origin().path);
-    if (sha != sourceSha256_.end()) exports.sourceSha256 = sha->second;
+    if (sha != sourceSha256_.end()) {
+      exports.sourceSha256 = sha->second;
+      if (!isFileSeries(sha->first)) exports.dataSha256 = dataFileChecksum(sha->first, sha->second);
+    }
     run.writeRunFolder(*t.out, exports);
     writeJson(t.out->file("sweep_run.json"), {{"study", plan_.name()},
                                               {"run", spec.index},

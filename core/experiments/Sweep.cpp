@@ -8,6 +8,7 @@
 #include <set>
 
 #include "io/ConfigJson.h"
+#include "io/JsonText.h"
 #include "sim/Environment.h"
 
 namespace oceanrl {
@@ -69,6 +70,8 @@ SweepPlan SweepPlan::fromJson(const json& config) {
   for (const char* key : {"name", "title", "description", "caption"})
     if (config.contains(key) && !config[key].is_string())
       throw SettingsError(std::string("sweep: ") + key + " must be a string");
+  if (config.contains("name"))
+    requireNoNulCharacter(config["name"].get<std::string>(), "sweep: name");
   SweepPlan plan;
   plan.config_ = config;
   plan.name_ = config.value("name", std::string("sweep"));
@@ -128,6 +131,7 @@ SweepPlan SweepPlan::fromJson(const json& config) {
     for (const json& c : config["conditions"]) {
       if (!c.is_object() || !c.contains("label") || !c["label"].is_string())
         throw SettingsError("sweep: every condition needs a \"label\" string");
+      requireNoNulCharacter(c["label"].get<std::string>(), "sweep: a condition's label");
       for (const auto& item : c.items())
         if (item.key() != "label" && item.key() != "settings")
           throw SettingsError("sweep: unknown key '" + item.key() + "' in condition " +
@@ -150,6 +154,7 @@ SweepPlan SweepPlan::fromJson(const json& config) {
           !p.contains("values") || !p["values"].is_array() || p["values"].empty())
         throw SettingsError(
             "sweep: every parameter needs a \"name\" and a non-empty \"values\" list");
+      requireNoNulCharacter(p["name"].get<std::string>(), "sweep: a parameter's name");
       parameters.push_back({p["name"], std::vector<json>(p["values"].begin(), p["values"].end())});
     }
   }

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <climits>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -10,6 +11,7 @@
 #include <sstream>
 
 #include "io/ConfigJson.h"
+#include "io/JsonText.h"
 #include "io/RunFolder.h"
 #include "ocean/OceanReader.h"
 
@@ -55,7 +57,7 @@ namespace {
 
 int optimalStepsOf(const nlohmann::json& summary) {
   const auto it = summary.find("optimal_steps");
-  return it != summary.end() && it->is_number_integer() ? it->get<int>() : -1;
+  return it != summary.end() ? intOfJson(*it).value_or(-1) : -1;
 }
 
 }  // namespace
@@ -112,11 +114,12 @@ SweepRecord readSweepRecord(const fs::path& dir, const SweepPlan& plan, const Sw
   const nlohmann::json time = entry(g, "travel_time_s", "greedy.travel_time_s");
   if (!reached.is_boolean())
     throw DataError(file.string() + ": greedy.reached_goal is not true or false");
-  if (!steps.is_number_integer())
-    throw DataError(file.string() + ": greedy.steps is not a whole number");
+  if (!intOfJson(steps) || *intOfJson(steps) < 0)
+    throw DataError(file.string() + ": greedy.steps " + steps.dump() +
+                    " is not a whole number from 0 to " + std::to_string(INT_MAX));
   if (!time.is_number()) throw DataError(file.string() + ": greedy.travel_time_s is not a number");
   r.greedyReached = reached.get<bool>();
-  r.greedySteps = steps.get<int>();
+  r.greedySteps = *intOfJson(steps);
   r.greedyTravelTime = time.get<double>();
   r.optimalSteps = optimalStepsOf(summary);
   return r;

@@ -9,6 +9,8 @@
 #include <set>
 #include <sstream>
 
+#include "io/DataChecksums.h"
+#include "io/JsonText.h"
 #include "sim/Environment.h"
 #include "sim/SettingsSchema.h"
 
@@ -63,21 +65,26 @@ std::string quotedNames(const SettingDescriptor& d) {
   return s;
 }
 
+// The int in `v` (an integer of setting `d`; `whole` is the setting's value, for the
+// message). Unsigned values above INT64_MAX and signed ones outside int: named as written,
+// never wrapped.
+int wholeNumber(const SettingDescriptor& d, const json& v, const json& whole) {
+  const bool fits = v.is_number_unsigned()
+                        ? v.get<std::uint64_t>() <= std::uint64_t(INT_MAX)
+                        : v.get<std::int64_t>() >= INT_MIN && v.get<std::int64_t>() <= INT_MAX;
+  if (!fits)
+    throw SettingsError("config: " + d.path() + " " + whole.dump() + " is out of range (" +
+                        std::to_string(INT_MIN) + " to " + std::to_string(INT_MAX) + ")");
+  return static_cast<int>(v.get<std::int64_t>());
+}
+
 // The value `v` gives setting `d`; nullopt keeps the current one (an empty enum name).
 // Throws SettingsError naming the key for a value of the wrong type.
 std::optional<SettingValue> fromJson(const SettingDescriptor& d, const json& v) {
   switch (d.type) {
-    case T::Int: {
+    case T::Int:
       if (!v.is_number_integer()) fail(d, "a whole number");
-      // Unsigned values above INT64_MAX and signed ones outside int: named, never wrapped.
-      const bool fits = v.is_number_unsigned()
-                            ? v.get<std::uint64_t>() <= std::uint64_t(INT_MAX)
-                            : v.get<std::int64_t>() >= INT_MIN && v.get<std::int64_t>() <= INT_MAX;
-      if (!fits)
-        throw SettingsError("config: " + d.path() + " " + v.dump() + " is out of range (at most " +
-                            std::to_string(INT_MAX) + ")");
-      return static_cast<int>(v.get<std::int64_t>());
-    }
+      return wholeNumber(d, v, v);
     case T::UInt64:
       // nlohmann keeps integers above INT64_MAX as uint64: every seed reads back exactly.
       if (!v.is_number_unsigned() && !(v.is_number_integer() && v.get<std::int64_t>() >= 0))
@@ -110,9 +117,10 @@ std::optional<SettingValue> fromJson(const SettingDescriptor& d, const json& v) 
     case T::IntRange:
       if (!v.is_array() || v.size() != 2 || !v[0].is_number_integer() || !v[1].is_number_integer())
         fail(d, "[first, last] model time indices");
-      return std::pair<int, int>{v[0].get<int>(), v[1].get<int>()};
+      return std::pair<int, int>{wholeNumber(d, v[0], v), wholeNumber(d, v[1], v)};
     case T::String:
       if (!v.is_string()) fail(d, "a string");
+      requireNoNulCharacter(v.get<std::string>(), "config: " + d.path());
       return v.get<std::string>();
   }
   return std::nullopt;
@@ -169,7 +177,7 @@ RunSettings settingsFromJson(const json& j, const RunSettings& base) {
         throw SettingsError("config: unknown setting '" + name + "." + item.key() + "'");
   }
   for (const auto& item : j.items())
-    if (item.key() != "version" && item.key() != "program" &&
+    if (item.key() != "version" && item.key() != "program" && item.key() != kDataChecksumsKey &&
         std::find(sections.begin(), sections.end(), item.key()) == sections.end())
       throw SettingsError("config: unknown setting '" + item.key() + "'");
   return s;
@@ -195,24 +203,7 @@ json readJsonFile(const std::string& path) {
     if (in.bad()) throw SettingsError("cannot read config file " + path);
     text = buf.str();
   }
-  try {
-    return json::parse(text);
-  } catch (const json::parse_error& e) {
-    // e.byte is 1-based; name the line and column rather than nlohmann's own text.
-    size_t line = 1, column = 1;
-    for (size_t k = 0; k + 1 < e.byte && k < text.size(); ++k) {
-      if (text[k] == '\n') {
-        ++line;
-        column = 1;
-      } else {
-        ++column;
-      }
-    }
-    throw SettingsError("config file " + path + " is not valid JSON (line " + std::to_string(line) +
-                        ", column " + std::to_string(column) + ")");
-  } catch (const json::exception&) {
-    throw SettingsError("config file " + path + " is not valid JSON");
-  }
+  return parseJsonText(text, path);
 }
 
 }  // namespace oceanrl

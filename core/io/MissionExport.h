@@ -21,6 +21,9 @@ struct RunExportOptions {
   // SHA-256 of the field's data file for policy.nc, when the caller has it (a study hashes
   // each file once); empty: policy.nc hashes the file itself.
   std::string sourceSha256;
+  // config.json's data_sha256 (io/DataChecksums.h), when the caller has it; null: the run
+  // folder hashes its data files itself.
+  nlohmann::json dataSha256;
 };
 
 // Compass bearing in degrees, clockwise from north in [0, 360), of a mathematical angle in

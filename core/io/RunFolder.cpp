@@ -18,6 +18,7 @@
 #include <set>
 
 #include "Errors.h"
+#include "io/JsonText.h"
 #include "io/MissionExport.h"
 
 namespace oceanrl {
@@ -38,7 +39,8 @@ std::optional<nlohmann::json> readMarker(const fs::path& folder) {
   std::ifstream in(folder / kFolderMarker, std::ios::binary);
   if (!in) return std::nullopt;
   try {
-    nlohmann::json j = nlohmann::json::parse(in);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    nlohmann::json j = parseJsonText(text, (folder / kFolderMarker).string());
     if (j.is_object()) return j;
   } catch (const std::exception&) {
   }

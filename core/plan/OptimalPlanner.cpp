@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <numeric>
 #include <queue>
 #include <utility>
@@ -445,9 +446,38 @@ OptimalPath planTimeOptimal(const Environment& environment, const PlannerOptions
                          options, fromEnvironment);
 }
 
+namespace {
+
+// The step count as a double: every dt > 0 gives a finite or infinite number, never a
+// wrapped int.
+double stepCount(double travelTime, double dt) { return std::ceil(travelTime / dt - 1e-9); }
+
+}  // namespace
+
 int optimalSteps(double travelTime, double dt) {
   if (!std::isfinite(travelTime) || !(dt > 0.0)) return -1;
-  return static_cast<int>(std::ceil(travelTime / dt - 1e-9));
+  const double steps = stepCount(travelTime, dt);
+  return steps <= kMaxOptimalSteps ? static_cast<int>(steps) : -1;
+}
+
+std::string unreachableGoalMessage(double vmax) {
+  char text[48];
+  std::snprintf(text, sizeof text, "%g", vmax);
+  return std::string("the goal cannot be reached from the start at vmax ") + text +
+         " m/s: land, the region's edge or currents stronger than the vehicle cut it off";
+}
+
+int requireOptimalSteps(double travelTime, double dt) {
+  if (std::isfinite(travelTime) && dt > 0.0 && !(stepCount(travelTime, dt) <= kMaxOptimalSteps)) {
+    char text[320];
+    std::snprintf(text, sizeof text,
+                  "dt %g s cuts the optimal travel time of %.1f s into %.4g decision steps; at "
+                  "most %d steps can be counted: give a dt of at least %.3g s",
+                  dt, travelTime, stepCount(travelTime, dt), kMaxOptimalSteps,
+                  travelTime / kMaxOptimalSteps * 1.001);
+    throw SettingsError(text);
+  }
+  return optimalSteps(travelTime, dt);
 }
 
 }  // namespace oceanrl

@@ -3,6 +3,7 @@
 
 #include <functional>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "ocean/FlowField.h"
@@ -72,9 +73,21 @@ OptimalPath planTimeOptimal(const FlowField& field, const MissionXY& mission, do
 // The environment's mission, vmax and currents (its fixed hour or time-varying rule).
 OptimalPath planTimeOptimal(const Environment& environment, const PlannerOptions& options = {});
 
+// What `optimal` and `train` say when the planner finds no path: "the goal cannot be reached
+// from the start at vmax 1 m/s: ...".
+std::string unreachableGoalMessage(double vmax);
+
+// The most decision steps a time-optimal path is counted in (the count is an int in every
+// file and table).
+inline constexpr int kMaxOptimalSteps = std::numeric_limits<int>::max();
+
 // Decision steps of length dt needed to cover travelTime (rounded up; a step that only
-// misses by rounding noise is not counted). -1 when travelTime is not finite.
+// misses by rounding noise is not counted). -1 when travelTime is not finite, or when the
+// count would be above kMaxOptimalSteps (it is checked as a double, never wrapped).
 int optimalSteps(double travelTime, double dt);
+// optimalSteps, but a count above kMaxOptimalSteps is a SettingsError naming dt, the count
+// and the smallest dt that fits.
+int requireOptimalSteps(double travelTime, double dt);
 
 // Ground speed along unit direction (ex, ey) for a vehicle at vmax in current c, or 0 when
 // that direction cannot be made good.

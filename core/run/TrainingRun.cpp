@@ -6,6 +6,7 @@
 #include <future>
 
 #include "io/ConfigJson.h"
+#include "io/DataChecksums.h"
 #include "io/PolicyFile.h"
 #include "ocean/CfTime.h"
 
@@ -39,6 +40,12 @@ void TrainingRun::train(const std::function<void(const TrainingRun&)>& progress,
   while (trainer_.episodesDone() < total) {
     if (cancel && cancel->load(std::memory_order_relaxed)) break;
     episodes_.push_back(trainer_.runEpisode());
+    // A mission the planner finds no path for is refused as soon as the plan says so, as
+    // `optimal` refuses it, rather than trained to the end.
+    if (planned.valid() && planned.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
+      setOptimal(planned.get());
+      if (!optimal_.reachable) throw SettingsError(unreachableGoalMessage(settings().vehicle.vmax));
+    }
     if (progress) {
       seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       progress(*this);
@@ -53,6 +60,7 @@ void TrainingRun::train(const std::function<void(const TrainingRun&)>& progress,
   if (planned.valid()) {
     setOptimal(planned.get());
     planWaitSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t2).count();
+    if (!optimal_.reachable) throw SettingsError(unreachableGoalMessage(settings().vehicle.vmax));
   }
 }
 
@@ -128,7 +136,7 @@ nlohmann::json TrainingRun::summary() const {
   if (haveOptimal_) {
     j["optimal_reachable"] = optimal_.reachable;
     j["optimal_travel_time_s"] = optimal_.reachable ? nlohmann::json(optimal_.travelTime) : nullptr;
-    j["optimal_steps"] = optimal_.reachable ? nlohmann::json(optimalSteps()) : nullptr;
+    j["optimal_steps"] = optimalSteps() > 0 ? nlohmann::json(optimalSteps()) : nullptr;
     // Greedy steps / optimal steps; null when the greedy policy does not reach the goal.
     j["optimality_gap"] = optimalityGap() > 0 ? nlohmann::json(optimalityGap()) : nullptr;
   }
@@ -154,6 +162,16 @@ void TrainingRun::writeRunFolder(const OutputFolder& out, const RunExportOptions
                     options.sourceSha256);
   nlohmann::json config = settingsToJson(s);
   config["version"] = 1;
+  // The checksum of every file read, so `train --config` can tell when one changed.
+  if (!options.dataSha256.is_null()) {
+    config[kDataChecksumsKey] = options.dataSha256;
+  } else {
+    try {
+      config[kDataChecksumsKey] = dataFileChecksums(dataFilesOfRun(s.data.path, s.data.grid));
+    } catch (const DataError&) {
+      // a series whose glob no longer matches: no checksums, nothing to check later
+    }
+  }
   writeJson(out.file("config.json"), config);
   writeJson(out.file("summary.json"), summary());
 }

@@ -25,7 +25,9 @@ class TrainingRun {
 
   // Runs the remaining episodes (progress after each), then the greedy rollout and, unless
   // given by setOptimal(), the time-optimal plan for the same mission. Returns early,
-  // without the rollout, when `cancel` becomes true.
+  // without the rollout, when `cancel` becomes true. A plan of its own (not given by
+  // setOptimal) that finds no path ends the training with a SettingsError
+  // (unreachableGoalMessage), as soon as the plan is known.
   void train(const std::function<void(const TrainingRun&)>& progress = {},
              const std::atomic<bool>* cancel = nullptr);
 

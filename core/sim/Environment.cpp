@@ -48,6 +48,15 @@ MissionXY resolveMission(const FlowField& field, const MissionSettings& mission)
   return m;
 }
 
+void requireConnectedThroughWater(const FlowField& field, const MissionSettings& mission) {
+  if (!field.connectedThroughWater(mission.start, mission.goal))
+    throw SettingsError(
+        "start and goal are not connected through water: land or the edge of the "
+        "data cuts the goal " +
+        formatLonLat(mission.goal) + " off from the start " + formatLonLat(mission.start) +
+        ", so no path can reach it; choose both in the same body of water");
+}
+
 Environment::Environment(std::shared_ptr<const FlowField> field, const RunSettings& settings)
     : field_(std::move(field)), vehicle_(settings.vehicle) {
   if (!field_) throw SettingsError("no current field loaded");

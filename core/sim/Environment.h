@@ -26,6 +26,12 @@ struct MissionXY {
 // region and that the goal radius is positive. Throws SettingsError.
 MissionXY resolveMission(const FlowField& field, const MissionSettings& mission);
 
+// Refuses, before any planning or training, a mission whose start and goal lie in different
+// bodies of water (FlowField::connectedThroughWater): `optimal`, `train`, `train --seeds` and
+// `sweep` give this one message. Throws SettingsError "start and goal are not connected
+// through water: ...".
+void requireConnectedThroughWater(const FlowField& field, const MissionSettings& mission);
+
 struct AgentState {
   double x = 0.0, y = 0.0;  // metres, local plane
   double heading = 0.0;     // radians, counter-clockwise from east
