@@ -52,29 +52,31 @@ void printHelp() {
 }
 
 // The checksums of the files the run reads (config.json records them). With --config, a
-// file that changed since that config was written is refused unless --allow-changed-data;
-// with --init-policy, one line says when the policy was trained on other data, as
-// `evaluate` does.
+// file that changed since that config was written is refused unless --allow-changed-data.
 nlohmann::json checkDataFiles(const Args& args, const nlohmann::json& config,
-                              const RunSettings& settings,
-                              const std::optional<PolicyData>& initPolicy) {
+                              const RunSettings& settings) {
   const nlohmann::json now =
       dataFileChecksums(dataFilesOfRun(settings.data.path, settings.data.grid));
   if (const auto recorded = config.find(kDataChecksumsKey);
       recorded != config.end() && !args.has("allow-changed-data"))
     requireUnchangedData(*recorded, now, *args.value("config"));
-  if (initPolicy && !initPolicy->sourceSha256.empty()) {
-    const bool oneFile = now.size() == 1 && settings.data.grid.empty();
-    const std::string sha = oneFile ? now.begin()->get<std::string>() : "";
-    if (sha != initPolicy->sourceSha256)
-      std::fprintf(stderr,
-                   "oceanrl train: warning: %s was trained on %s (SHA-256 %s), not on the data "
-                   "used now, %s (SHA-256 %s)\n",
-                   args.value("init-policy")->c_str(), initPolicy->sourceFile.c_str(),
-                   initPolicy->sourceSha256.c_str(), settings.data.path.c_str(),
-                   sha.empty() ? "unknown" : sha.c_str());
-  }
   return now;
+}
+
+// With --init-policy, once the policy is known to fit: one line when it was trained on other
+// data than the run's (`checksums`, from checkDataFiles), as `evaluate` says.
+void warnOfOtherData(const Args& args, const PolicyData& policy, const nlohmann::json& checksums,
+                     const RunSettings& settings) {
+  if (policy.sourceSha256.empty()) return;
+  const bool oneFile = checksums.size() == 1 && settings.data.grid.empty();
+  const std::string sha = oneFile ? checksums.begin()->get<std::string>() : "";
+  if (sha != policy.sourceSha256)
+    std::fprintf(stderr,
+                 "oceanrl train: warning: %s was trained on %s (SHA-256 %s), not on the data "
+                 "used now, %s (SHA-256 %s)\n",
+                 args.value("init-policy")->c_str(), policy.sourceFile.c_str(),
+                 policy.sourceSha256.c_str(), settings.data.path.c_str(),
+                 sha.empty() ? "unknown" : sha.c_str());
 }
 
 constexpr int kMaxSeeds = 1000;
@@ -105,9 +107,11 @@ int trainSeeds(const Args& args, const RunSettings& settings, const RunExportOpt
         "curves are in DIR/seed-N/episodes.csv)");
   OutputFolder out(args.require("out"), args.has("overwrite"));
   const auto field = loadField(settings);
-  if (initPolicy)
+  if (initPolicy) {
     requireSameLayout(*initPolicy, makeTileCoder(*field, settings), field->projection(),
                       kNumActions, *args.value("init-policy"));
+    warnOfOtherData(args, *initPolicy, options.dataSha256, settings);
+  }
   // The mission is the same for every seed: one time-optimal plan (Environment checks it),
   // and no seed trains on a mission no path can fly.
   const Environment environment(field, settings);
@@ -262,7 +266,7 @@ int runTrain(int argc, char** argv) {
     std::optional<PolicyData> initPolicy;
     if (auto p = args.value("init-policy")) initPolicy = readPolicyFile(*p);
     settings.data.path = resolveDataPath(settings.data.path);
-    exportOptions.dataSha256 = checkDataFiles(args, config, settings, initPolicy);
+    exportOptions.dataSha256 = checkDataFiles(args, config, settings);
     if (exportOptions.dataSha256.size() == 1 && settings.data.grid.empty())
       exportOptions.sourceSha256 = exportOptions.dataSha256.begin()->get<std::string>();
     if (args.has("seeds")) return trainSeeds(args, settings, exportOptions, initPolicy);
@@ -280,6 +284,7 @@ int runTrain(int argc, char** argv) {
       const std::string path = *args.value("init-policy");
       requireSameLayout(*initPolicy, run.trainer().tileCoder(), field->projection(), kNumActions,
                         path);
+      warnOfOtherData(args, *initPolicy, exportOptions.dataSha256, settings);
       run.trainer().learner().setWeights(initPolicy->weights);
       run.trainer().setEpisodesBefore(initPolicy->episodesTrained);
     }
