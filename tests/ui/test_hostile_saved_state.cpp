@@ -45,7 +45,8 @@ TEST(HostileSavedState, TheWindowStartsOnADeepSavedValue) {
   {
     MainWindow window;
     window.setQuietErrors(true);
-    window.loadSettings();        // as the app starts
+    window.loadSettings();  // as the app starts
+    ASSERT_TRUE(test::waitFor([&] { return !window.restoring(); }));
     EXPECT_TRUE(window.field());  // on the bundled file, as on a first start
   }
   EXPECT_FALSE(QSettings().contains("run/settings"));
