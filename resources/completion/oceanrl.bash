@@ -14,7 +14,8 @@ _oceanrl_options() {
   case $1 in
     info) echo --at --depth --time-index --surface --json --help ;;
     train) echo "$_oceanrl_run_values $_oceanrl_run_switches" --out --init-policy \
-      --waypoint-spacing --seeds --overwrite --quiet --plots --json --timings --help ;;
+      --waypoint-spacing --seeds --overwrite --quiet --plots --json --timings \
+      --allow-changed-data --help ;;
     bench) echo "$_oceanrl_run_values $_oceanrl_run_switches" --repeat --help ;;
     render) echo --data --out --run --depth --time-index --width --height --surface \
       --overwrite --help ;;
