@@ -45,7 +45,7 @@ TEST(HostileSavedState, TheWindowStartsOnADeepSavedValue) {
   {
     MainWindow window;
     window.setQuietErrors(true);
-    window.loadSettings();  // as the app starts
+    window.loadSettings();  // as the app starts: the file is read off the GUI thread
     ASSERT_TRUE(test::waitFor([&] { return !window.restoring(); }));
     EXPECT_TRUE(window.field());  // on the bundled file, as on a first start
   }
