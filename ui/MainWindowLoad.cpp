@@ -145,8 +145,10 @@ void MainWindow::loadSettings() {
   showCurrents_->setChecked(w.currents);
   showPolicy_->setChecked(w.policy);
   showValue_->setChecked(w.value);
-  const std::optional<RunSettings> saved = SettingsStore::loadRun();
+  QString problem;
+  const std::optional<RunSettings> saved = SettingsStore::loadRun(&problem);
   const RunSettings s = saved.value_or(SettingsStore::firstStartSettings());
+  if (!problem.isEmpty()) showError(tr("The saved settings were not used"), problem);
   store_.applyToPanel(panel_, s);
   session_->setMission(s.mission);
   const QString file = SettingsStore::fileToOpen(saved, bundledDataPath());
