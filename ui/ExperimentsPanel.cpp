@@ -299,6 +299,7 @@ void ExperimentsPanel::fillTable() {
     table_->item(row, kPoint)->setToolTip(text(spec.name));
     setRow(row);
   }
+  sizeColumns();
 }
 
 void ExperimentsPanel::fillPanels() {
@@ -321,18 +322,16 @@ void ExperimentsPanel::fillPanels() {
 
 void ExperimentsPanel::setRow(int run) {
   const RunView& v = runs_[run];
-  table_->item(run, kStatus)->setText(stateText(v.state));
-  table_->item(run, kEpisodes)
-      ->setText(v.episodesDone > 0
-                    ? QStringLiteral("%1 / %2").arg(v.episodesDone).arg(v.episodesTotal)
-                    : QString());
-  table_->item(run, kFinalSteps)
-      ->setText(v.episodesDone > 0 ? QString::number(v.meanStepsLast100, 'f', 1) : QString());
-  table_->item(run, kGreedySteps)
-      ->setText(v.greedySteps ? QString::number(*v.greedySteps) : QString());
-  table_->item(run, kGap)->setText(!v.gap               ? QString()
-                                   : std::isnan(*v.gap) ? tr("n/a")
-                                                        : QString::number(*v.gap, 'f', 3));
+  auto put = [&](int column, const QString& t) {  // only a changed text repaints its cell
+    if (QTableWidgetItem* item = table_->item(run, column); item->text() != t) item->setText(t);
+  };
+  put(kStatus, stateText(v.state));
+  put(kEpisodes, v.episodesDone > 0
+                     ? QStringLiteral("%1 / %2").arg(v.episodesDone).arg(v.episodesTotal)
+                     : QString());
+  put(kFinalSteps, v.episodesDone > 0 ? QString::number(v.meanStepsLast100, 'f', 1) : QString());
+  put(kGreedySteps, v.greedySteps ? QString::number(*v.greedySteps) : QString());
+  put(kGap, !v.gap ? QString() : std::isnan(*v.gap) ? tr("n/a") : QString::number(*v.gap, 'f', 3));
 }
 
 void ExperimentsPanel::showRecord(const SweepRecord& r) {

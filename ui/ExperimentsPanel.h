@@ -101,6 +101,7 @@ class ExperimentsPanel : public QWidget {
 
   QWidget* buildControls();  // ExperimentsPanelLayout.cpp
   void buildTable();
+  void sizeColumns();  // once per plan, from the columns' texts and formats
   void choosePreset(int index);
   void openStudyDialog();
   void chooseFolderDialog();

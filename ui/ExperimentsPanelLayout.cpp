@@ -36,7 +36,9 @@ void ExperimentsPanel::buildTable() {
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->verticalHeader()->setVisible(false);
   table_->verticalHeader()->setDefaultSectionSize(table_->fontMetrics().height() + 6);
-  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  // Fixed widths, set by sizeColumns when the table is filled: ResizeToContents measured
+  // every cell of the table on each progress update, seconds of GUI time during a study.
+  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Fixed);
   // The point name takes the width that is left (elided, whole in its tooltip): every other
   // column is shown whole, even in a narrow window.
   table_->horizontalHeader()->setSectionResizeMode(kPoint, QHeaderView::Stretch);
@@ -50,6 +52,33 @@ void ExperimentsPanel::buildTable() {
   table_->horizontalHeaderItem(kGap)->setToolTip(
       tr("Optimality gap: greedy steps / time-optimal steps (n/a when the greedy path misses the "
          "goal)"));
+}
+
+void ExperimentsPanel::sizeColumns() {
+  const QFontMetrics fm(table_->font());
+  QHeaderView* header = table_->horizontalHeader();
+  auto width = [&](int column, const QStringList& widest) {
+    int w = header->sectionSizeHint(column);
+    for (const QString& t : widest)
+      w = std::max(w, fm.horizontalAdvance(t) + 3 * fm.averageCharWidth());
+    header->resizeSection(column, w);
+  };
+  // Value and seed are set once per plan: their texts; the others: their formats' widest.
+  QStringList values, seeds;
+  for (int r = 0; r < table_->rowCount(); ++r) {
+    values << table_->item(r, kValue)->text();
+    seeds << table_->item(r, kSeed)->text();
+  }
+  int episodes = 1;
+  for (const RunView& v : runs_) episodes = std::max(episodes, v.episodesTotal);
+  const QString nines = QString(QString::number(episodes).size(), QChar('9'));
+  width(kValue, values);
+  width(kSeed, seeds);
+  width(kStatus, {tr("waiting"), tr("training"), tr("done"), tr("cancelled")});
+  width(kEpisodes, {nines + " / " + nines});
+  width(kFinalSteps, {"99999.9"});
+  width(kGreedySteps, {"99999"});
+  width(kGap, {"999.999", tr("n/a")});
 }
 
 QWidget* ExperimentsPanel::buildControls() {

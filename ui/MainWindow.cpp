@@ -169,10 +169,14 @@ void MainWindow::buildLayout() {
   connect(experiments_, &ExperimentsPanel::statusChanged, this, [this](const QString& t) {
     statusBar()->showMessage(tr("Experiments: %1").arg(t), 10000);
   });
-  // The hover readout gives way to messages: it may shrink, and never below a message.
+  // The hover readout keeps the width of its longest text (MapView::describePoint), so it
+  // neither jumps nor is squeezed away by a message.
   hoverLabel_ = new QLabel;
-  hoverLabel_->setMinimumWidth(0);
-  hoverLabel_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  hoverLabel_->setMinimumWidth(hoverLabel_->fontMetrics().horizontalAdvance(QStringLiteral(
+                                   "lon -180.0000°, lat -90.0000°   u -0.000 m/s   v -0.000 m/s  "
+                                   " speed 0.000 m/s")) +
+                               hoverLabel_->fontMetrics().averageCharWidth());
+  hoverLabel_->setSizePolicy(QSizePolicy::Fixed, QSizePolicy::Preferred);
   dataLabel_ = new QLabel;
   loadIndicator_ = new LoadIndicator;
   statusBar()->addPermanentWidget(loadIndicator_);

@@ -481,10 +481,14 @@ void MapView::setValueMapVisible(bool on) {
   valueMap_->setVisible(showValue);
   speedMap_->setVisible(!showValue);
   if (showValue) {
+    // setColorScale gives the map the scale's range and gradient (the current speed's):
+    // the value map's own are given back to both.
+    const QCPRange range = valueMap_->dataRange();
+    const QCPColorGradient gradient = valueMap_->gradient();
     speedMap_->setColorScale(nullptr);
     valueMap_->setColorScale(colorScale_);
-    colorScale_->setGradient(valueMap_->gradient());
-    colorScale_->setDataRange(valueMap_->dataRange());
+    colorScale_->setGradient(gradient);
+    colorScale_->setDataRange(range);
     colorScale_->axis()->setLabel(tr("State value max\u2090 Q(s, a)"));
   } else {
     valueMap_->setColorScale(nullptr);

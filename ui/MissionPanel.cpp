@@ -2,12 +2,15 @@
 #include "MissionPanel.h"
 
 #include <QDateTime>
+#include <QEvent>
+#include <QFontMetrics>
 #include <QHeaderView>
 #include <QLabel>
 #include <QResizeEvent>
 #include <QTableWidget>
 #include <QTimeZone>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
 
 namespace oceanrl::ui {
@@ -49,8 +52,12 @@ MissionPanel::MissionPanel(QWidget* parent)
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
   table_->setVerticalScrollBarPolicy(Qt::ScrollBarAsNeeded);
-  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  // Fixed sections sized once from each column's fixed text format: ResizeToContents
+  // measured every cell's size hint on every refresh, seconds per hour change.
+  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Fixed);
   table_->horizontalHeader()->setStretchLastSection(false);
+  table_->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
+  sizeColumns();
   table_->setToolTip(
       tr("One row per waypoint of waypoints.csv (every 1 km along the greedy "
          "path): arrival time after the start and as a UTC clock time from "
@@ -67,6 +74,26 @@ MissionPanel::MissionPanel(QWidget* parent)
   layout_->addWidget(info, 0, Qt::AlignTop);
   layout_->addWidget(table_, 1);
   clearGreedy(tr("No path yet"));
+}
+
+void MissionPanel::sizeColumns() {
+  // The widest text each column can hold: its header or its format's widest value.
+  static const char* widest[kColumns] = {"9999",    "-180.0000", "-90.0000",
+                                         "99999.9", "9999:59",   "2022-12-31 23:59"};
+  const QFontMetrics cell(table_->font());
+  const QFontMetrics header(table_->horizontalHeader()->font());
+  const int pad = 3 * cell.averageCharWidth();
+  for (int c = 0; c < kColumns; ++c) {
+    const QString title = table_->horizontalHeaderItem(c)->text();
+    const int w = std::max(cell.horizontalAdvance(QString::fromLatin1(widest[c])),
+                           header.horizontalAdvance(title));
+    table_->horizontalHeader()->resizeSection(c, w + pad);
+  }
+}
+
+void MissionPanel::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::FontChange || event->type() == QEvent::StyleChange) sizeColumns();
+  QWidget::changeEvent(event);
 }
 
 void MissionPanel::resizeEvent(QResizeEvent* event) {
@@ -90,6 +117,9 @@ void MissionPanel::showOptimal(const QString& text) { optimal_->setText(text); }
 void MissionPanel::showGreedy(const QString& summary, const std::vector<Waypoint>& waypoints,
                               double startUnixSeconds) {
   greedy_->setText(summary);
+  // One repaint for the whole table, and the items of the rows already there reused (their
+  // text set only where it changed).
+  table_->setUpdatesEnabled(false);
   table_->setRowCount(static_cast<int>(waypoints.size()));
   for (int r = 0; r < table_->rowCount(); ++r) {
     const Waypoint& w = waypoints[static_cast<size_t>(r)];
@@ -100,12 +130,17 @@ void MissionPanel::showGreedy(const QString& summary, const std::vector<Waypoint
                                hoursMinutes(w.elapsed),
                                utcClock(startUnixSeconds + w.elapsed)};
     for (int c = 0; c < kColumns; ++c) {
+      if (QTableWidgetItem* item = table_->item(r, c)) {
+        if (item->text() != cells[c]) item->setText(cells[c]);
+        continue;
+      }
       auto* item = new QTableWidgetItem(cells[c]);
       item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
       table_->setItem(r, c, item);
     }
   }
   table_->setEnabled(true);
+  table_->setUpdatesEnabled(true);
 }
 
 void MissionPanel::clearGreedy(const QString& why) {

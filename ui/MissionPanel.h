@@ -47,8 +47,11 @@ class MissionPanel : public QWidget {
 
  protected:
   void resizeEvent(QResizeEvent* event) override;
+  void changeEvent(QEvent* event) override;
 
  private:
+  void sizeColumns();
+
   QBoxLayout* layout_;
   QLabel* readout_;
   QLabel* optimal_;

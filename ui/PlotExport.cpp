@@ -8,6 +8,7 @@
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
+#include <QFontMetrics>
 #include <QImage>
 #include <QSvgGenerator>
 #include <algorithm>
@@ -38,21 +39,47 @@ bool completePdf(const std::filesystem::path& file) {
   return in && pdfEndsWithTrailer(tail);
 }
 
+// `text`'s parts (joined by " · ") on as many lines as it takes for each to fit in `width`
+// pixels of `font`: a text element's row is one line high unless the text says otherwise,
+// so a long caption, wrapped by Qt, lost its first and last lines to the row's clip.
+QString wrapCaption(const QString& text, const QFont& font, int width) {
+  const QString separator = QStringLiteral("  ·  ");
+  const QFontMetrics fm(font);
+  QStringList lines;
+  for (const QString& part : text.split(separator)) {
+    if (!lines.isEmpty() && fm.horizontalAdvance(lines.back() + separator + part) <= width)
+      lines.back() += separator + part;
+    else
+      lines << part;
+  }
+  return lines.join('\n');
+}
+
 // A map is exported with its caption (file, hour, depth, mission, gap) in a row under it,
-// for the time of the export only.
+// for the time of the export only, wrapped to the row's width in an export `width` wide.
 class ExportCaption {
  public:
-  explicit ExportCaption(QCustomPlot* plot) : plot_(plot) {
+  ExportCaption(QCustomPlot* plot, int width) : plot_(plot) {
     const auto* map = qobject_cast<const MapView*>(plot);
     const QString text = map ? map->caption() : QString();
     if (text.isEmpty()) return;
+    const QFont font(plot->font().family(), plot->font().pointSize());
     row_ = plot->plotLayout()->rowCount();
     plot->plotLayout()->insertRow(row_);
-    caption_ =
-        new QCPTextElement(plot, text, QFont(plot->font().family(), plot->font().pointSize()));
-    caption_->setTextColor(QColor(40, 40, 40));
+    caption_ = new QCPTextElement(plot, QString(), font);
     caption_->setMargins(QMargins(6, 2, 6, 4));
     plot->plotLayout()->addElement(row_, 0, caption_);
+    // The row's width at the export's width, laid out with the caption empty: the text is
+    // wrapped to it.
+    const QRect viewport = plot->viewport();
+    plot->setViewport(QRect(0, 0, width, std::max(1, plot->height())));
+    for (auto phase :
+         {QCPLayoutElement::upPreparation, QCPLayoutElement::upMargins, QCPLayoutElement::upLayout})
+      plot->plotLayout()->update(phase);
+    const int available = caption_->rect().width() - 2;
+    plot->setViewport(viewport);
+    caption_->setText(wrapCaption(text, font, available));
+    caption_->setTextColor(QColor(40, 40, 40));
   }
   ~ExportCaption() {
     if (!caption_) return;
@@ -104,7 +131,7 @@ bool savePlot(QCustomPlot* plot, const QString& path, QString* error, int width,
   // not print its own error).
   if (suffix == "png") return savePngImage(plotImage(plot, w, h, scale), path, error);
   const std::filesystem::path file(path.toStdString());
-  const ExportCaption caption(plot);
+  const ExportCaption caption(plot, w);
   try {
     if (suffix == "pdf") {
       writeFileAtomically(file, [&](const std::filesystem::path& tmp) {
@@ -136,11 +163,10 @@ bool savePlot(QCustomPlot* plot, const QString& path, QString* error, int width,
 }
 
 QImage plotImage(QCustomPlot* plot, int width, int height, double scale) {
-  const ExportCaption caption(plot);
+  const int w = width > 0 ? width : plot->width();
+  const ExportCaption caption(plot, w);
   // As QCustomPlot::savePng: the pixmap at `scale`, tagged 96 dpi.
-  QImage image =
-      plot->toPixmap(width > 0 ? width : plot->width(), height > 0 ? height : plot->height(), scale)
-          .toImage();
+  QImage image = plot->toPixmap(w, height > 0 ? height : plot->height(), scale).toImage();
   tagScreenDpi(&image);
   return image;
 }

@@ -5,6 +5,13 @@
 //   oceanrl_app_throughput [--episodes N] [--max-steps N] [--rounds N] [--app-only 1]
 //                          [--probe-ms N]
 //
+// Then, with the run's greedy path on the map, --hours N steps of the time slider (default 13):
+// each one's time from the step to the window repainted and to the new time-optimal plan
+// shown, and its GUI CPU; and the longest event-loop gap while a study (the bundled Fig. 7
+// study, --study-episodes per run, default 300) makes progress for --study-seconds (default
+// 8). Both are timed twice: with the tables as they are, and with their columns resized to
+// their contents on every update (the app before 2026-12, "old").
+//
 // --app-only 1 leaves out the headless and worker-alone runs (to profile the app alone).
 // The GUI thread's CPU includes the stall probe's own ticks (every --probe-ms, default 5; 0 =
 // no probe and no gap figure); the same probe on the idle window is measured first and
@@ -14,10 +21,14 @@
 #include <time.h>
 
 #include <QApplication>
+#include <QDockWidget>
 #include <QElapsedTimer>
 #include <QEventLoop>
+#include <QHeaderView>
 #include <QSignalSpy>
 #include <QSpinBox>
+#include <QTableWidget>
+#include <QTemporaryDir>
 #include <QTest>
 #include <QThread>
 #include <QTimer>
@@ -29,8 +40,11 @@
 #include <string>
 #include <vector>
 
+#include "ExperimentsPanel.h"
 #include "MainWindow.h"
 #include "MapView.h"
+#include "MissionActions.h"
+#include "MissionPanel.h"
 #include "TrainingPanel.h"
 #include "TrainingPlots.h"
 #include "TrainingWorker.h"
@@ -71,8 +85,104 @@ static std::string spread(std::vector<double> values, double scale = 1.0,
   return text(median) + " [" + text(values.front()) + " - " + text(values.back()) + "]";
 }
 
+// Handles what is posted until `done` (or 10 s), without waiting in poll.
+static void drain(const std::function<bool()>& done = [] { return true; }) {
+  QElapsedTimer t;
+  t.start();
+  do {
+    for (int k = 0; k < 3; ++k) QApplication::processEvents();
+    if (done()) return;
+    QThread::usleep(200);
+  } while (t.elapsed() < 10000);
+}
+
+// The ETA table as before: every column resized to its contents on each update, its items made
+// anew on each refresh.
+static void oldEtaTable(QTableWidget* eta) {
+  eta->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  eta->clearContents();
+}
+
+// `steps` steps of the time slider: for each, ms to the repaint and ms to the new plan shown.
+static void timeHours(ui::MainWindow& window, int steps, bool old) {
+  QTableWidget* eta = window.missions()->panel()->etaTable();
+  const QHeaderView::ResizeMode mode = eta->horizontalHeader()->sectionResizeMode(0);
+  std::vector<double> repaint, planned, cpu;
+  const int hours = window.timeSlider()->maximum() + 1;
+  int rows = 0;
+  for (int k = 0; k < steps; ++k) {
+    if (old) oldEtaTable(eta);
+    const int next = (window.timeSlider()->value() + 1) % hours;
+    QElapsedTimer t;
+    t.start();
+    const double cpu0 = threadCpuSeconds();
+    window.setTimeIndex(next);
+    drain();
+    repaint.push_back(t.nsecsElapsed() / 1e6);
+    drain([&] { return !window.baselinePending(); });
+    planned.push_back(t.nsecsElapsed() / 1e6);
+    cpu.push_back((threadCpuSeconds() - cpu0) * 1e3);
+    rows = std::min(rows == 0 ? eta->rowCount() : rows, eta->rowCount());
+  }
+  eta->horizontalHeader()->setSectionResizeMode(mode);
+  std::printf(
+      "hour change (%s):   %s ms to the repaint, %s ms to the plan shown, GUI CPU %s ms "
+      "(%d steps, ETA table >= %d rows%s)\n",
+      old ? "old" : "now", spread(repaint, 1.0, "%.1f").c_str(),
+      spread(planned, 1.0, "%.1f").c_str(), spread(cpu, 1.0, "%.1f").c_str(), steps, rows,
+      window.lastGreedy() ? ", greedy path on the map" : ", NO greedy path");
+}
+
+// The longest event-loop gap while the bundled Fig. 7 study makes progress for `seconds`.
+static void timeStudy(ui::MainWindow& window, int episodes, int seconds, bool old) {
+  ui::ExperimentsPanel* panel = window.experiments();
+  if (auto* dock = window.findChild<QDockWidget*>("experimentsDock")) dock->raise();
+  QTemporaryDir dir;
+  panel->setOutputFolder(dir.path());
+  panel->setEpisodesOverride(episodes);
+  panel->setThreads(1);
+  QHeaderView* header = panel->table()->horizontalHeader();
+  std::vector<QHeaderView::ResizeMode> modes;
+  for (int c = 0; c < header->count(); ++c) modes.push_back(header->sectionResizeMode(c));
+  if (old)
+    for (int c = 1; c < header->count(); ++c)
+      header->setSectionResizeMode(c, QHeaderView::ResizeToContents);
+  if (!panel->start()) {
+    std::fprintf(stderr, "cannot start the study: %s\n", panel->lastError().toStdString().c_str());
+    return;
+  }
+  QElapsedTimer tick;
+  tick.start();
+  qint64 last = 0, gap = 0;
+  QTimer probe;
+  probe.setInterval(5);
+  probe.setTimerType(Qt::PreciseTimer);
+  QObject::connect(&probe, &QTimer::timeout, [&] {
+    const qint64 now = tick.nsecsElapsed();
+    gap = std::max(gap, now - last);
+    last = now;
+  });
+  probe.start();
+  const double cpu0 = threadCpuSeconds();
+  runLoopFor(seconds * 1000);
+  const double load = (threadCpuSeconds() - cpu0) / (tick.elapsed() / 1000.0);
+  probe.stop();
+  int rowsDone = 0;
+  for (int r = 0; r < panel->table()->rowCount(); ++r)
+    rowsDone += panel->runState(r) == RunState::Done;
+  panel->cancel();
+  runLoopFor(60000, [&] { return !panel->isRunning(); });
+  for (int c = 0; c < header->count(); ++c) header->setSectionResizeMode(c, modes[c]);
+  std::printf(
+      "study (%s):          max event-loop gap %.1f ms over %d s, GUI thread %.1f %% of a "
+      "core (%d of %d runs done, %d episodes each)\n",
+      old ? "old" : "now", gap / 1e6, seconds, 100.0 * load, rowsDone, panel->table()->rowCount(),
+      episodes);
+}
+
 int main(int argc, char** argv) {
   int episodes = 20000, maxSteps = 3000, rounds = 3;
+  int hourSteps = 13, studyEpisodes = 300, studySeconds = 8;
   bool appOnly = false;
   int probeMs = 5;
   for (int k = 1; k + 1 < argc; k += 2) {
@@ -84,12 +194,19 @@ int main(int argc, char** argv) {
       rounds = std::max(1, std::atoi(argv[k + 1]));
     else if (!std::strcmp(argv[k], "--probe-ms"))
       probeMs = std::max(0, std::atoi(argv[k + 1]));
+    else if (!std::strcmp(argv[k], "--hours"))
+      hourSteps = std::max(0, std::atoi(argv[k + 1]));
+    else if (!std::strcmp(argv[k], "--study-episodes"))
+      studyEpisodes = std::max(1, std::atoi(argv[k + 1]));
+    else if (!std::strcmp(argv[k], "--study-seconds"))
+      studySeconds = std::max(0, std::atoi(argv[k + 1]));
     else if (!std::strcmp(argv[k], "--app-only"))
       appOnly = std::atoi(argv[k + 1]) != 0;
     else {
       std::fprintf(
           stderr,
-          "usage: %s [--episodes N] [--max-steps N] [--rounds N] [--app-only 1] [--probe-ms N]\n",
+          "usage: %s [--episodes N] [--max-steps N] [--rounds N] [--app-only 1] [--probe-ms N] "
+          "[--hours N] [--study-episodes N] [--study-seconds N]\n",
           argv[0]);
       return 2;
     }
@@ -242,5 +359,14 @@ int main(int argc, char** argv) {
   window.plots()->returnPlot()->replot(QCustomPlot::rpImmediateRefresh);
   const double plotsMs = t.nsecsElapsed() / 1e6;
   std::printf("redraw after run:    map %.1f ms, plots %.1f ms\n", mapMs, plotsMs);
+  if (hourSteps > 0) {
+    if (auto* dock = window.findChild<QDockWidget*>("missionDock")) dock->raise();
+    timeHours(window, hourSteps, true);
+    timeHours(window, hourSteps, false);
+  }
+  if (studySeconds > 0) {
+    timeStudy(window, studyEpisodes, studySeconds, true);
+    timeStudy(window, studyEpisodes, studySeconds, false);
+  }
   return same && appSteps > 0 ? 0 : 1;
 }
