@@ -14,7 +14,8 @@ _oceanrl_options() {
   case $1 in
     info) echo --at --depth --time-index --surface --json --help ;;
     train) echo "$_oceanrl_run_values $_oceanrl_run_switches" --out --init-policy \
-      --waypoint-spacing --seeds --overwrite --quiet --plots --json --timings --help ;;
+      --waypoint-spacing --seeds --overwrite --quiet --plots --json --timings \
+      --allow-changed-data --help ;;
     bench) echo "$_oceanrl_run_values $_oceanrl_run_switches" --repeat --help ;;
     render) echo --data --out --run --depth --time-index --width --height --surface \
       --overwrite --help ;;
@@ -44,7 +45,7 @@ _oceanrl() {
   local commands='info train bench render optimal evaluate sweep merge'
   COMPREPLY=()
   if [[ $COMP_CWORD -eq 1 ]]; then
-    COMPREPLY=($(compgen -W "$commands --help --version" -- "$cur"))
+    COMPREPLY=($(compgen -W "$commands --help --version --clean-start --reset" -- "$cur"))
     return
   fi
   local cmd=${COMP_WORDS[1]}
