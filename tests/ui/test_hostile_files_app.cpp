@@ -1,0 +1,100 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Data files that crash or hang the netCDF library, as the app's last data file (read by
+// the reader's child process): the app starts, the window shows at once, the file is
+// refused with one message or can be cancelled, and the app stays usable.
+#include <gtest/gtest.h>
+
+#include <QElapsedTimer>
+#include <QFile>
+#include <QFileInfo>
+#include <QPushButton>
+#include <QSettings>
+#include <QTemporaryDir>
+#include <QTest>
+#include <memory>
+
+#include "../support/HostileFiles.h"
+#include "AppStart.h"
+#include "FieldLoader.h"
+#include "LoadIndicator.h"
+#include "MainWindow.h"
+#include "SettingsStore.h"
+#include "StartupGuard.h"
+#include "UiTestSupport.h"
+
+namespace oceanrl::ui {
+namespace {
+
+class HostileLastFile : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    QSettings().clear();
+    QFile::remove(StartupGuard::markerPath());
+  }
+  void TearDown() override {
+    StartupGuard::finish();
+    QSettings().clear();
+    QFile::remove(StartupGuard::markerPath());
+  }
+  static void saveLastFile(const QString& path) {
+    RunSettings s = SettingsStore::firstStartSettings();
+    s.data.path = path.toStdString();
+    SettingsStore::saveRun(s);
+    QSettings().sync();
+  }
+  // Starts the app on `last`; the window shows within 3 s, whatever the file does. Then the
+  // file is either refused (one message naming it, the bundled field shown) or still
+  // loading, and Cancel leaves a usable app.
+  void startsAndStaysUsable(const QString& last) {
+    saveLastFile(last);
+    QElapsedTimer t;
+    t.start();
+    std::unique_ptr<MainWindow> window = openAppWindow({});
+    window->setQuietErrors(true);
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(window.get()));
+    EXPECT_LT(t.elapsed(), 3000);
+    QTest::qWait(200);
+    if (window->restoring() && window->isLoading() && window->loader()->current()->path == last) {
+      QTest::mouseClick(window->loadIndicator()->cancelButton(), Qt::LeftButton);
+      EXPECT_FALSE(window->restoring());
+      ASSERT_TRUE(window->openFile(QString::fromStdString(test::bundledPath())))
+          << window->lastError().toStdString();
+    } else {
+      ASSERT_TRUE(test::waitFor([&] { return !window->restoring(); }, 120000));
+      EXPECT_TRUE(window->lastError().contains(QFileInfo(last).fileName()))
+          << window->lastError().toStdString();
+      EXPECT_FALSE(hasLibraryText(window->lastError())) << window->lastError().toStdString();
+    }
+    EXPECT_TRUE(window->field());
+    EXPECT_TRUE(window->currentFile().endsWith("caroms_scb_san_pedro_bay_surface_20220101.nc"));
+    EXPECT_FALSE(QFileInfo::exists(StartupGuard::markerPath()));
+  }
+  QTemporaryDir dir;
+};
+
+TEST_F(HostileLastFile, ANetcdf4FileLinkingToItselfIsRefused) {
+  const QString f = dir.filePath("self-link.nc");
+  testing::writeExternalLinkToSelf(f.toStdString());
+  saveLastFile(f);
+  std::unique_ptr<MainWindow> window = openAppWindow({});
+  window->setQuietErrors(true);
+  ASSERT_TRUE(test::waitFor([&] { return !window->restoring(); }, 120000));
+  EXPECT_TRUE(window->lastError().contains("self-link.nc")) << window->lastError().toStdString();
+  EXPECT_FALSE(hasLibraryText(window->lastError()));
+  EXPECT_TRUE(window->field());
+}
+
+TEST_F(HostileLastFile, AGroupCycleShowsTheWindowAndLeavesTheAppUsable) {
+  const QString f = dir.filePath("group-cycle.nc");
+  testing::writeGroupCycle(f.toStdString(), true);
+  startsAndStaysUsable(f);
+}
+
+TEST_F(HostileLastFile, ADeflateBombShowsTheWindowAndLeavesTheAppUsable) {
+  const QString f = dir.filePath("deflate-bomb.nc");
+  testing::writeDeflateBomb(f.toStdString(), 16384, 8192);  // 1 GiB of values
+  startsAndStaysUsable(f);
+}
+
+}  // namespace
+}  // namespace oceanrl::ui
