@@ -33,7 +33,8 @@ if(OCEANRL_GUI)
   oceanrl_add_tests(oceanrl_cli_tests cli RUNS_CLI
     LIBS oceanrl_core GTest::gtest GTest::gtest_main PkgConfig::OCEANRL_TEST_HDF5)
   # UI tests run offscreen; test_continue.cpp compares the app with the CLI.
-  oceanrl_add_tests(oceanrl_ui_tests ui RUNS_CLI LIBS oceanrl_ui Qt6::Test GTest::gtest)
+  oceanrl_add_tests(oceanrl_ui_tests ui RUNS_CLI LIBS oceanrl_ui Qt6::Test GTest::gtest
+    PkgConfig::OCEANRL_TEST_HDF5)
 endif()
 
 # The cluster scripts of packaging/ run as their schedulers would run them, then merged.

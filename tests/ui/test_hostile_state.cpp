@@ -76,13 +76,11 @@ TEST_F(HostileState, ADeepLastStudyIsRefusedAndTheTabOpensABundledStudy) {
 }
 
 // The HDF5 file that crashes the library (tests/fuzz-regressions) is the last data file:
-// refused with one message; the window opens on the bundled field.
-// Disabled while netCDF files are read in the app's process: the library's heap damage
-// crashes the process (not on every run: alone, the file is often refused cleanly).
-TEST_F(HostileState, DISABLED_TheHdf5CrashFileAsTheLastFileIsRefused) {
-  const QString crash =
-      QStringLiteral(OCEANRL_SOURCE_DIR
-                     "/tests/fuzz-regressions/netcdf/disabled/hdf5-dense-link-table-free-crash.nc");
+// refused with one message (the reader's child process crashes, not the app); the window
+// opens on the bundled field.
+TEST_F(HostileState, TheHdf5CrashFileAsTheLastFileIsRefused) {
+  const QString crash = QStringLiteral(
+      OCEANRL_SOURCE_DIR "/tests/fuzz-regressions/netcdf/hdf5-dense-link-table-free-crash.nc");
   ASSERT_TRUE(QFileInfo::exists(crash));
   RunSettings s = SettingsStore::firstStartSettings();
   s.data.path = crash.toStdString();
