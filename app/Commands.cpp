@@ -5,6 +5,8 @@
 #include <cstring>
 #include <string>
 
+#include "Interrupts.h"
+
 namespace oceanrl::cli {
 namespace {
 
@@ -48,7 +50,10 @@ int dispatch(int argc, char** argv) {
     return 0;
   }
   for (const Command& c : kCommands)
-    if (name == c.name) return c.run(argc, argv);
+    if (name == c.name) {
+      const InterruptHandling interrupts(c.name);  // Ctrl-C and SIGTERM end it cleanly
+      return c.run(argc, argv);
+    }
   if (name.rfind("-", 0) == 0) return runDesktop(argc, argv);  // Qt options such as -platform
   std::fprintf(stderr, "oceanrl: unknown command '%s'\n\n", name.c_str());
   printUsage(stderr);

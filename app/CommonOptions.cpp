@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "io/LiveOutputs.h"
 #include "ocean/DataFiles.h"
 #include "ocean/FileSeries.h"
 #include "ocean/OceanReader.h"
@@ -203,6 +204,9 @@ std::shared_ptr<const FlowField> loadField(const RunSettings& s, bool everyTime)
 }
 
 int reportFailure(const char* command) {
+  // Ending on a signal, the watcher removed the files this failure is about and says so
+  // itself (app/Interrupts.h): this thread only waits for the end.
+  while (liveOutputs::exitInProgress()) ::pause();
   try {
     throw;
   } catch (const UsageError& e) {

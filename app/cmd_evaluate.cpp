@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // `oceanrl evaluate`: replay a saved policy greedily on its field or another hour, depth
 // or file, writing the path files and a summary as `train` does.
+#include <unistd.h>
+
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 
@@ -74,10 +77,35 @@ std::vector<std::string> splitList(const std::string& text) {
   return parts;
 }
 
+// The progress of --all-hours on stderr while its table is not on the screen (--json, or
+// stdout redirected): on a terminal at most twice a second, else every 10 s once it has
+// taken 10 s (a log file of a long job).
+class HoursProgress {
+ public:
+  explicit HoursProgress(bool on) : on_(on), terminal_(::isatty(STDERR_FILENO) == 1) {}
+  void operator()(size_t file, size_t files, int hour, int hours, int rows) {
+    if (!on_) return;
+    const auto now = std::chrono::steady_clock::now();
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    const auto every = terminal_ ? std::chrono::milliseconds(500) : std::chrono::seconds(10);
+    if (!terminal_ && elapsed < 10.0) return;
+    if (printed_ && now - last_ < every) return;
+    printed_ = true;
+    last_ = now;
+    std::fprintf(stderr, "hour %d/%d of file %zu/%zu, %d rows in %.0f s\n", hour + 1, hours,
+                 file + 1, files, rows, elapsed);
+  }
+
+ private:
+  bool on_, terminal_, printed_ = false;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_;
+};
+
 // --all-hours: one row per file and model hour.
 int evaluateAllHours(const PolicyData& policy, const RunSettings& base,
                      const std::vector<std::string>& files, OutputFolder& out, bool quiet,
-                     nlohmann::json* rowsJson = nullptr) {
+                     nlohmann::json* rowsJson = nullptr, bool progressLines = false) {
+  HoursProgress progress(progressLines || (!quiet && ::isatty(STDOUT_FILENO) != 1));
   std::string csv =
       "file,time_index,time,reached_goal,steps,optimal_steps,optimality_gap,travel_time_s,"
       "optimal_travel_time_s,note\n";
@@ -85,12 +113,14 @@ int evaluateAllHours(const PolicyData& policy, const RunSettings& base,
     std::printf("%-44s %5s %-20s %7s %6s %8s %6s\n", "file", "hour", "time", "reached", "steps",
                 "optimal", "gap");
   int rows = 0, reached = 0;
-  for (const std::string& file : files) {
+  for (size_t f = 0; f < files.size(); ++f) {
+    const std::string& file = files[f];
     RunSettings s = base;
     s.data.path = resolveDataPath(file);
     const auto field = loadField(s, /*everyTime=*/true);
     const std::string name = fs::path(file).filename().string();
     for (int t = 0; t < field->nt(); ++t) {
+      progress(f, files.size(), t, field->nt(), rows);
       s.data.timeIndex = t;
       char line[512];
       try {
@@ -194,7 +224,8 @@ int runEvaluate(int argc, char** argv) {
       if (!args.has("json"))
         return evaluateAllHours(policy, settings, files, out, args.has("quiet"));
       nlohmann::json rows = nlohmann::json::array();
-      const int code = evaluateAllHours(policy, settings, files, out, true, &rows);
+      const int code =
+          evaluateAllHours(policy, settings, files, out, true, &rows, !args.has("quiet"));
       std::printf("%s\n", rows.dump(2).c_str());
       return code;
     }

@@ -1,13 +1,18 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // `oceanrl render`: the app's map of a current field as an image, with a run folder's paths.
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <QApplication>
 #include <QFileInfo>
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 
 #include "Commands.h"
 #include "CommonOptions.h"
+#include "HeadlessQt.h"
 #include "MapView.h"
 #include "PlotExport.h"
 #include "RunFiles.h"
@@ -28,6 +33,42 @@ const char* kHelp =
     "--data defaults to the run's data file, else the bundled Southern California Bight file.\n"
     "--width/--height default to 1400 x 1000 pixels.\n"
     "An existing --out file is replaced only with --overwrite.\n";
+
+// The address space this process has mapped now (VmSize), in bytes; 0 if unknown.
+double mappedBytes() {
+  std::FILE* f = std::fopen("/proc/self/statm", "r");
+  if (!f) return 0;
+  unsigned long long pages = 0;
+  const int n = std::fscanf(f, "%llu", &pages);
+  std::fclose(f);
+  return n == 1 ? double(pages) * double(::sysconf(_SC_PAGESIZE)) : 0;
+}
+
+// Refuses a picture whose drawing would take more memory than this process may use: half
+// the machine's memory, and what `ulimit -v` leaves beside what is mapped now and what Qt
+// itself takes to start (fonts, the platform plugin). Measured on the bundled field: a PNG
+// is drawn into an image of the page (4 bytes a pixel), copied as it is encoded and
+// compressed in memory, about 6 bytes a pixel; a PDF or SVG is drawn as vectors with the
+// grid's own cell image (ui/map/VectorColorMap), about 1 byte a pixel for the arrows'
+// paths (156 MB for 10000 x 10000, where a bitmap of the page took 7.9 GB), and more while
+// the PDF writer compresses its page: both are counted with a margin.
+void requireMemoryFor(int width, int height, const std::string& out) {
+  const std::string suffix = std::filesystem::path(out).extension().string();
+  const bool raster = suffix == ".png" || suffix == ".PNG";
+  const double pixels = double(width) * double(height);
+  const double bytes = pixels * (raster ? 8.0 : 4.0) + 40e6;  // and the writers' own buffers
+  constexpr double kQtStart = 150e6;
+  double budget = double(::sysconf(_SC_PHYS_PAGES)) * double(::sysconf(_SC_PAGESIZE)) / 2;
+  rlimit limit{};
+  if (::getrlimit(RLIMIT_AS, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY)
+    budget = std::min(budget, double(limit.rlim_cur) - mappedBytes() - kQtStart);
+  if (bytes > budget)
+    throw SettingsError("a " + std::to_string(width) + "x" + std::to_string(height) + " " +
+                        (raster ? "PNG" : "picture") + " needs about " + formatBytes(bytes) +
+                        " of memory to draw, more than the " + formatBytes(std::max(0.0, budget)) +
+                        " this process may use; choose a smaller --width/--height" +
+                        (raster ? ", or .pdf or .svg (drawn as vectors)" : ""));
+}
 
 }  // namespace
 
@@ -59,9 +100,8 @@ int runRender(int argc, char** argv) {
           "got " +
           std::to_string(width) + "x" + std::to_string(height));
 
-    if (qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY") &&
-        qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
-      qputenv("QT_QPA_PLATFORM", "offscreen");
+    requireMemoryFor(width, height, out);
+    ui::prepareHeadlessQt();  // offscreen without a display; a private XDG_RUNTIME_DIR
     int qtArgc = 1;
     QApplication app(qtArgc, argv);
 

@@ -16,6 +16,7 @@
 
 #include "Commands.h"
 #include "CommonOptions.h"
+#include "Interrupts.h"
 #include "Pictures.h"
 #include "experiments/JobArray.h"
 #include "experiments/Study.h"
@@ -26,11 +27,8 @@ namespace oceanrl::cli {
 namespace fs = std::filesystem;
 namespace {
 
-// The study's cancel flag. The handler does nothing but a lock-free atomic store, which is
-// async-signal-safe.
-std::atomic<bool> gInterrupted{false};
-static_assert(std::atomic<bool>::is_always_lock_free);
-extern "C" void onInterrupt(int) { gInterrupted.store(true); }
+// The study's cancel flag: set by Ctrl-C and SIGTERM (app/Interrupts.h).
+std::atomic<bool>& gInterrupted = interruptFlag();
 
 const char* kHelp =
     "usage: oceanrl sweep (--config SWEEP.json | --preset NAME) --out DIR [OPTIONS]\n"
@@ -160,6 +158,10 @@ int runSweep(int argc, char** argv) {
                            : args.has("overwrite") ? StudyOptions::FinishedRuns::Replace
                                                    : StudyOptions::FinishedRuns::Refuse;
     options.cancelFlag = &gInterrupted;
+    // Ended on a signal anywhere (loading, planning, writing), the runs finished so far stay.
+    const std::string resumeHint = "finished runs are kept in " + outDir +
+                                   "/runs: run the same command with --resume to add the rest";
+    setInterruptKeptLine(resumeHint);
     Study study(plan, std::move(options));
     // Every data file and mission checked before a folder is made.
     study.prepare();
@@ -179,17 +181,13 @@ int runSweep(int argc, char** argv) {
                    finished, toTrain, study.plan().runs()[p.run].name.c_str(), p.meanStepsLast100,
                    100.0 * p.successRateLast100);
     });
-    std::signal(SIGINT, onInterrupt);
-    std::signal(SIGTERM, onInterrupt);
-    if (!todo.empty()) study.run(todo);
-    std::signal(SIGINT, SIG_DFL);
-    std::signal(SIGTERM, SIG_DFL);
+    if (!todo.empty()) {
+      const PollingInterrupts polling;  // the study stops its runs on a signal
+      study.run(todo);
+    }
     if (gInterrupted.load()) {
-      std::fprintf(stderr,
-                   "oceanrl sweep: interrupted; finished runs are kept in %s/runs: run the same "
-                   "command with --resume to add the rest\n",
-                   outDir.c_str());
-      return 130;
+      std::fprintf(stderr, "oceanrl sweep: interrupted; %s\n", resumeHint.c_str());
+      return interruptExitCode();
     }
     if (!quiet) {
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -10,6 +10,7 @@
 
 #include "Commands.h"
 #include "CommonOptions.h"
+#include "Interrupts.h"
 #include "Pictures.h"
 #include "experiments/JobArray.h"
 #include "io/ConfigJson.h"
@@ -18,13 +19,13 @@
 #include "ocean/CfTime.h"
 #include "ocean/OceanReader.h"
 #include "rl/Trainer.h"
+#include "run/Threads.h"
 #include "run/TrainingRun.h"
 
 namespace oceanrl::cli {
 namespace {
 
-std::atomic<bool> gInterrupted{false};
-void onInterrupt(int) { gInterrupted.store(true); }
+std::atomic<bool>& gInterrupted = interruptFlag();  // set by Ctrl-C and SIGTERM
 
 void printHelp() {
   std::printf(
@@ -91,11 +92,11 @@ int trainSeeds(const Args& args, const RunSettings& settings, const RunExportOpt
   };
   std::vector<Row> rows(seeds.size());
   const bool quiet = args.has("quiet");
-  std::signal(SIGINT, onInterrupt);
-  std::signal(SIGTERM, onInterrupt);
   std::atomic<size_t> next{0};
   std::exception_ptr failure;
-  std::mutex mutex;  // one run folder written at a time; the first failure kept
+  // One run folder written at a time; the first failure kept, and it stops the workers as a
+  // signal does (gInterrupted).
+  std::mutex mutex;
   auto worker = [&] {
     for (size_t k = next++; k < seeds.size() && !gInterrupted.load(); k = next++) {
       try {
@@ -134,15 +135,25 @@ int trainSeeds(const Args& args, const RunSettings& settings, const RunExportOpt
     }
   };
   const int threads = std::min<int>(availableCpus(), static_cast<int>(seeds.size()));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (std::thread& t : pool) t.join();
+  {
+    const PollingInterrupts polling;  // the workers stop at the next episode on a signal
+    JoinedThreads pool;
+    try {
+      for (int t = 1; t < threads; ++t) pool.start(worker);
+    } catch (...) {
+      // A thread that cannot start: the started ones stop after their episode, one message.
+      const std::lock_guard<std::mutex> lock(mutex);
+      if (!failure) failure = std::current_exception();
+      gInterrupted.store(true);
+    }
+    worker();
+    pool.join();
+  }
   if (failure) std::rethrow_exception(failure);
   if (gInterrupted.load()) {
     std::fprintf(stderr, "oceanrl train: interrupted; nothing written to %s\n",
                  out.target().string().c_str());
-    return 130;
+    return interruptExitCode();
   }
 
   std::string csv =
@@ -249,9 +260,8 @@ int runTrain(int argc, char** argv) {
     }
     const bool quiet = args.has("quiet");
     const double setupSeconds = secondsSince(tStart) - loadSeconds;
-    std::signal(SIGINT, onInterrupt);
-    std::signal(SIGTERM, onInterrupt);
     auto lastPrint = std::chrono::steady_clock::now();
+    std::optional<PollingInterrupts> polling(std::in_place);  // training stops on a signal
     run.train(
         [&](const TrainingRun& r) {
           if (quiet) return;
@@ -267,10 +277,11 @@ int runTrain(int argc, char** argv) {
               r.meanStepsLast(100), 100.0 * r.successRateLast(100));
         },
         &gInterrupted);
+    polling.reset();
     if (gInterrupted.load()) {
       std::fprintf(stderr, "oceanrl train: interrupted; nothing written to %s\n",
                    out.target().string().c_str());
-      return 130;
+      return interruptExitCode();
     }
     const auto tWrite = std::chrono::steady_clock::now();
     run.writeRunFolder(out, exportOptions);

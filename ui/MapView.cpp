@@ -13,6 +13,7 @@
 #include "map/EndPointsItem.h"
 #include "map/MapCaption.h"
 #include "map/MapLegend.h"
+#include "map/VectorColorMap.h"
 
 namespace oceanrl::ui {
 namespace {
@@ -104,14 +105,14 @@ MapView::MapView(QWidget* parent) : QCustomPlot(parent) {
   axisRect()->setMarginGroup(QCP::msBottom | QCP::msTop, group);
   colorScale_->setMarginGroup(QCP::msBottom | QCP::msTop, group);
 
-  speedMap_ = new QCPColorMap(xAxis, yAxis);
+  speedMap_ = new VectorColorMap(xAxis, yAxis);
   speedMap_->setInterpolate(false);
   speedMap_->setTightBoundary(false);
   speedMap_->setGradient(speedGradient_);
   speedMap_->setColorScale(colorScale_);
   speedMap_->setSelectable(QCP::stNone);
 
-  valueMap_ = new QCPColorMap(xAxis, yAxis);
+  valueMap_ = new VectorColorMap(xAxis, yAxis);
   valueMap_->setInterpolate(false);
   QCPColorGradient valueGradient(QCPColorGradient::gpThermal);
   valueGradient.setNanHandling(QCPColorGradient::nhTransparent);

@@ -17,10 +17,13 @@
 #include <fstream>
 #include <string>
 
+#include "Errors.h"
+#include "HeadlessQt.h"
 #include "MapView.h"
 #include "TrainingPlots.h"
 #include "io/AtomicFile.h"
 #include "io/RunFolder.h"
+#include "map/VectorColorMap.h"
 
 namespace oceanrl {
 namespace ui {
@@ -82,6 +85,7 @@ OffscreenApplication::OffscreenApplication() {
     return;
   }
   if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+  prepareHeadlessQt();  // a private XDG_RUNTIME_DIR when none is set
   app_ = std::make_unique<QApplication>(gArgc, gArgv);
   ok_ = true;
 }
@@ -102,13 +106,33 @@ bool savePlot(QCustomPlot* plot, const QString& path, QString* error, int width,
   // failed export never leaves half an image or destroys the previous one. PNG and SVG are
   // encoded in memory first, so a full disk is reported with its reason (and libpng does
   // not print its own error).
-  if (suffix == "png") return savePngImage(plotImage(plot, w, h, scale), path, error);
+  plot->setProperty(kDrawingIncomplete, false);
+  if (suffix == "png") {
+    const QImage image = plotImage(plot, w, h, scale);
+    if (plot->property(kDrawingIncomplete).toBool()) {
+      if (error)
+        *error =
+            QStringLiteral("could not draw %1: not enough memory for the map's image").arg(path);
+      return false;
+    }
+    return savePngImage(image, path, error);
+  }
   const std::filesystem::path file(path.toStdString());
   const ExportCaption caption(plot);
+  // A part that could not be drawn for want of memory (map/VectorColorMap.h) fails the
+  // export: never a picture without its map.
+  auto requireWhole = [&] {
+    if (plot->property(kDrawingIncomplete).toBool())
+      throw SettingsError("could not draw " + path.toStdString() +
+                          ": not enough memory for the map's image");
+  };
   try {
     if (suffix == "pdf") {
       writeFileAtomically(file, [&](const std::filesystem::path& tmp) {
-        return plot->savePdf(QString::fromStdString(tmp.string()), w, h) && completePdf(tmp);
+        const bool ok =
+            plot->savePdf(QString::fromStdString(tmp.string()), w, h) && completePdf(tmp);
+        requireWhole();
+        return ok;
       });
       return true;
     }
@@ -127,6 +151,7 @@ bool savePlot(QCustomPlot* plot, const QString& path, QString* error, int width,
       if (error) *error = QStringLiteral("could not draw %1").arg(path);
       return false;
     }
+    requireWhole();
     writeBytesAtomically(file, std::string_view(bytes.constData(), bytes.size()));
   } catch (const std::exception& e) {
     if (error) *error = QString::fromStdString(e.what());

@@ -64,6 +64,13 @@ bool readRunFolder(const QString& dir, RunOverlay* out, QString* error) {
     return false;
   }
   const QString episodes = d.filePath("episodes.csv"), greedy = d.filePath("greedy_path.csv");
+  const QString config = d.filePath("config.json");
+  // A FIFO or device in the folder's place is refused by name, never opened (it would block).
+  for (const QString& f : {episodes, greedy, config})
+    if (QFileInfo(f).exists() && !QFileInfo(f).isFile()) {
+      if (error) *error = QStringLiteral("%1: not a regular file").arg(f);
+      return false;
+    }
   const bool haveEpisodes = QFileInfo(episodes).isFile(), haveGreedy = QFileInfo(greedy).isFile();
   if (!haveEpisodes && !haveGreedy) {
     if (error) *error = QStringLiteral("%1 has neither episodes.csv nor greedy_path.csv").arg(dir);
@@ -93,7 +100,6 @@ bool readRunFolder(const QString& dir, RunOverlay* out, QString* error) {
                         },
                         error))
     return false;
-  const QString config = d.filePath("config.json");
   if (QFileInfo(config).isFile()) {
     try {
       out->settings = settingsFromJson(readJsonFile(config.toStdString()));

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <map>
 #include <string_view>
+#include <system_error>
 #include <thread>
 
 #include "Errors.h"
@@ -258,13 +259,18 @@ void SweepFigure::write() {
   QString pngError;
   bool pngWritten = false;
   std::thread png;
-  if (c->imagePainter.end())
-    png = std::thread([&] {
-      pngWritten =
-          ui::savePngImage(c->image, QStringLiteral("%1.png").arg(basePath_), &pngError, 80);
-    });
-  else
+  auto writePng = [&] {
+    pngWritten = ui::savePngImage(c->image, QStringLiteral("%1.png").arg(basePath_), &pngError, 80);
+  };
+  if (c->imagePainter.end()) {
+    try {
+      png = std::thread(writePng);
+    } catch (const std::system_error&) {
+      writePng();  // no thread to spare (a memory or thread limit): written first
+    }
+  } else {
     pngError = QStringLiteral("could not draw %1.png").arg(basePath_);
+  }
   const bool drawn = c->svgPainter.end() & c->pdfPainter.end();
   c->pdf.reset();  // flushes the PDF's last objects and trailer
   std::exception_ptr error;

@@ -16,9 +16,11 @@
 
 #include "experiments/JobArray.h"
 #include "io/ConfigJson.h"
+#include "io/InputFile.h"
 #include "io/RunFolder.h"
 #include "io/Sha256.h"
 #include "ocean/OceanReader.h"
+#include "run/Threads.h"
 #include "run/TrainingRun.h"
 #include "sim/Environment.h"
 
@@ -68,9 +70,11 @@ bool holdsResults(const fs::path& runDir) {
   return fs::exists(runDir / "sweep_run.json", ec) && fs::exists(runDir / "summary.json", ec);
 }
 
+// The text of a study's sweep.json, "" if there is none; a FIFO or device is refused.
 std::string readText(const fs::path& f) {
-  std::ifstream in(f, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::error_code ec;
+  if (!fs::exists(fs::symlink_status(f, ec))) return "";
+  return readSettingsFile(f.string(), "study file", kMaxJsonFileBytes);
 }
 
 template <typename T>
@@ -154,25 +158,29 @@ void Study::planInBackground(Mission* m) {
   }
   plannerReady_.notify_one();
   if (planner_.joinable()) return;
-  planner_ = std::thread([this] {
-    while (true) {
-      std::unique_lock<std::mutex> lock(plannerMutex_);
-      plannerReady_.wait(lock, [this] { return !toPlan_.empty() || plannerDone_; });
-      if (toPlan_.empty()) return;
-      Mission* next = toPlan_.front();
-      toPlan_.pop_front();
-      lock.unlock();
-      try {
-        const auto t0 = Clock::now();
-        planOf(*next);
-        StudyTimings t;
-        t.plan = secondsSince(t0);
-        addTimes(t);
-      } catch (...) {
-        // Left unplanned: run() plans it again and reports the failure with the run.
+  try {
+    planner_ = std::thread([this] {
+      while (true) {
+        std::unique_lock<std::mutex> lock(plannerMutex_);
+        plannerReady_.wait(lock, [this] { return !toPlan_.empty() || plannerDone_; });
+        if (toPlan_.empty()) return;
+        Mission* next = toPlan_.front();
+        toPlan_.pop_front();
+        lock.unlock();
+        try {
+          const auto t0 = Clock::now();
+          planOf(*next);
+          StudyTimings t;
+          t.plan = secondsSince(t0);
+          addTimes(t);
+        } catch (...) {
+          // Left unplanned: run() plans it again and reports the failure with the run.
+        }
       }
-    }
-  });
+    });
+  } catch (const std::system_error&) {
+    // No thread to spare (a memory or thread limit): run() plans what is left.
+  }
 }
 
 void Study::stopPlanner() {
@@ -565,8 +573,23 @@ std::vector<SweepRunResult> Study::run(const std::vector<int>& runIndices) {
   };
   // Two writer threads, so one's claims and writes need not wait for the other's fsyncs
   // (on a busy disk one thread fell behind the training threads, which then waited).
-  std::vector<std::thread> writers;
-  for (int w = 0; w < (claimFolders ? 2 : 1); ++w) writers.emplace_back(writer);
+  // A thread that cannot start (a memory or thread limit) ends the study with one message,
+  // after the threads that did start are stopped and joined (run/Threads.h).
+  JoinedThreads writers;
+  auto stopWriters = [&] {
+    {
+      std::lock_guard<std::mutex> lock(queueMutex);
+      trainingOver = true;
+    }
+    queueReady.notify_all();
+    writers.join();
+  };
+  try {
+    for (int w = 0; w < (claimFolders ? 2 : 1); ++w) writers.start(writer);
+  } catch (...) {
+    stopWriters();
+    throw;
+  }
   std::vector<Clock::time_point> workerEnd(threads);
   std::vector<double> planSeconds(threads, 0.0), waitSeconds(threads, 0.0);
   auto worker = [&](int w) {
@@ -653,13 +676,22 @@ std::vector<SweepRunResult> Study::run(const std::vector<int>& runIndices) {
   };
   {
     // Drawing, this thread draws and `threads` others train; else it trains as one of them.
-    std::vector<std::thread> pool;
-    for (int t = drawing ? 0 : 1; t < threads; ++t) pool.emplace_back(worker, t);
+    JoinedThreads pool;
+    const int first = drawing ? 0 : 1;
+    try {
+      for (int t = first; t < threads; ++t) pool.start(worker, t);
+    } catch (...) {
+      fail();  // the workers that started stop after their run
+      const int notStarted = threads - first - static_cast<int>(pool.size());
+      for (int w = threads - notStarted; w < threads; ++w) workerEnd[w] = Clock::now();
+      std::lock_guard<std::mutex> lock(panelMutex);
+      workersDone += notStarted;
+    }
     if (drawing)
       drawPanels();
     else
       worker(0);
-    for (std::thread& t : pool) t.join();
+    pool.join();
   }
   trainingEnd = Clock::now();
   {
@@ -667,7 +699,7 @@ std::vector<SweepRunResult> Study::run(const std::vector<int>& runIndices) {
     trainingOver = true;
   }
   queueReady.notify_all();
-  for (std::thread& w : writers) w.join();
+  writers.join();
   StudyTimings times;
   times.threads = threads;
   times.run = secondsSince(runStart);
@@ -750,10 +782,15 @@ StudyTables Study::finish(bool partial, bool figure) {
   };
   const bool drawing = figure && options_.makeFigure;
   std::thread tables;
-  if (drawing)
-    tables = std::thread(writeTables);
-  else
+  if (drawing) {
+    try {
+      tables = std::thread(writeTables);
+    } catch (const std::system_error&) {
+      writeTables();  // no thread to spare: written before the figure
+    }
+  } else {
     writeTables();
+  }
   std::exception_ptr figureError;
   if (drawing) {
     t0 = Clock::now();
@@ -776,7 +813,7 @@ StudyTables Study::finish(bool partial, bool figure) {
     }
     figure_.reset();
     times.figure = secondsSince(t0);
-    tables.join();
+    if (tables.joinable()) tables.join();
   }
   times.finish = secondsSince(start);
   addTimes(times);
@@ -784,74 +821,6 @@ StudyTables Study::finish(bool partial, bool figure) {
   t.written = true;
   if (figureError) std::rethrow_exception(figureError);
   return t;
-}
-
-// True when `dir` holds nothing but the temporaries another process starting the same study
-// writes its marker and sweep.json through (parallel job-array tasks start together).
-static bool emptyButForStudyTemporaries(const fs::path& dir) {
-  const std::string marker = std::string(".") + kFolderMarker + ".tmp-";
-  std::error_code ec;
-  fs::directory_iterator it(dir, ec);
-  if (ec) return false;
-  for (const auto& e : it) {
-    const std::string name = e.path().filename().string();
-    if (name.rfind(marker, 0) != 0 && name.rfind(".sweep.json.tmp-", 0) != 0) return false;
-  }
-  return true;
-}
-
-void prepareSweepFolder(const fs::path& dirGiven, const SweepPlan& plan) {
-  const fs::path dir = normaliseFolderPath(dirGiven);
-  std::error_code ec;
-  const fs::path file = dir / "sweep.json";
-  const std::string text = plan.config().dump(2) + "\n";
-  auto requireSameStudy = [&] {
-    if (readText(file) != text)
-      throw SettingsError(dir.string() +
-                          " holds another study (its sweep.json differs); "
-                          "choose another output folder");
-  };
-  if (fs::exists(dir, ec)) {
-    if (!fs::is_directory(dir, ec))
-      throw SettingsError("output " + dir.string() + " exists and is not a folder");
-    // A study goes only into a new or empty folder or one of its own studies: never among
-    // a user's files.
-    if (!emptyButForStudyTemporaries(dir) && !fs::exists(file, ec) &&
-        !fs::exists(dir / kFolderMarker, ec))
-      throw SettingsError(dir.string() +
-                          " already holds files and is not an oceanrl study folder; choose "
-                          "another output folder");
-  }
-  if (fs::exists(file, ec)) requireSameStudy();
-  // The marker first: a folder this creates is recognised as a study even if the disk fills
-  // up before sweep.json is written; if the marker itself fails, the new folder goes again.
-  const bool created = fs::create_directories(dir, ec);
-  if (ec) throw SettingsError("cannot create sweep folder " + dir.string() + ": " + ec.message());
-  if (!fs::exists(dir / kFolderMarker, ec)) {
-    try {
-      writeJson(dir / kFolderMarker, {{"kind", "study"}, {"oceanrl_version", OCEANRL_VERSION}});
-    } catch (...) {
-      if (created) fs::remove(dir, ec);  // only if still empty
-      throw;
-    }
-  }
-  fs::create_directories(dir / "runs", ec);
-  if (ec) throw SettingsError("cannot create sweep folder " + dir.string() + ": " + ec.message());
-  if (fs::exists(file, ec)) return;
-  // Written whole under a private name, then linked into place only if no sweep.json is
-  // there yet: of processes starting together, one creates the file and the others compare
-  // with it, so two different studies can never share the folder.
-  static std::atomic<unsigned> counter{0};
-  removeStaleTemporaries(dir, "sweep.json");
-  const fs::path tmp =
-      dir / (".sweep.json.tmp-" + std::to_string(::getpid()) + "-link" + std::to_string(++counter));
-  writeTextFile(tmp, text);
-  const int linked = ::link(tmp.c_str(), file.c_str());
-  const int linkError = errno;
-  fs::remove(tmp, ec);
-  if (linked == 0) return;
-  if (linkError == EEXIST) return requireSameStudy();
-  throw SettingsError("cannot write " + file.string() + ": " + std::strerror(linkError));
 }
 
 }  // namespace oceanrl

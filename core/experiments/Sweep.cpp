@@ -24,6 +24,18 @@ std::string slug(const std::string& text) {
   return out.empty() ? "x" : out;
 }
 
+// A condition's label starts the names of its run folders: a plain name, never a path
+// ("../../x" would name a hidden folder) nor hidden.
+void requirePlainLabel(const std::string& label) {
+  const bool plain = !label.empty() && label[0] != '.' &&
+                     label.find_first_of(std::string("/\\\0", 3)) == std::string::npos &&
+                     slug(label)[0] != '.';
+  if (!plain)
+    throw SettingsError("sweep: condition label '" + label +
+                        "' is not a plain name; a label names the run folders, so it may not "
+                        "be empty, hold '/' or '\\', or start with '.'");
+}
+
 // Resolves "epsilon" or "learner.epsilon" to (section, key) against the settings JSON.
 std::pair<std::string, std::string> resolveParameter(const std::string& name,
                                                      const json& settings) {
@@ -128,6 +140,7 @@ SweepPlan SweepPlan::fromJson(const json& config) {
     for (const json& c : config["conditions"]) {
       if (!c.is_object() || !c.contains("label") || !c["label"].is_string())
         throw SettingsError("sweep: every condition needs a \"label\" string");
+      requirePlainLabel(c["label"].get<std::string>());
       for (const auto& item : c.items())
         if (item.key() != "label" && item.key() != "settings")
           throw SettingsError("sweep: unknown key '" + item.key() + "' in condition " +

@@ -13,10 +13,12 @@
 #include <cstring>
 #include <mutex>
 #include <optional>
+#include <system_error>
 #include <thread>
 #include <utility>
 #include <vector>
 
+#include "io/LiveOutputs.h"
 #include "sim/Environment.h"  // SettingsError
 
 namespace oceanrl {
@@ -121,13 +123,26 @@ void commitTemporary(const fs::path& tmp, const fs::path& target, const fs::path
   struct stat old {};
   if (::stat(target.c_str(), &old) == 0 && S_ISREG(old.st_mode))
     ::chmod(tmp.c_str(), old.st_mode & 07777);
-  if (::rename(tmp.c_str(), target.c_str()) != 0) {
-    const int e = errno;
-    discard();
-    fail(shown, errnoText(e));
+  {
+    const auto moving = liveOutputs::commitLock();
+    if (::rename(tmp.c_str(), target.c_str()) != 0) {
+      const int e = errno;
+      discard();
+      fail(shown, errnoText(e));
+    }
+    if (!deferred) liveOutputs::noteCommitted(target);
   }
   if (!deferred) syncFolder(folderOf(target));
 }
+
+// A temporary listed while it exists, so that a process ending on a signal removes it.
+struct LiveTemporary {
+  explicit LiveTemporary(fs::path p) : path(std::move(p)) { liveOutputs::addFile(path); }
+  ~LiveTemporary() { liveOutputs::dropFile(path); }
+  LiveTemporary(const LiveTemporary&) = delete;
+  LiveTemporary& operator=(const LiveTemporary&) = delete;
+  fs::path path;
+};
 
 fs::path temporaryFor(const fs::path& target) {
   static std::atomic<unsigned> counter{0};
@@ -204,6 +219,7 @@ void writeFileAtomically(const fs::path& path, const std::function<bool(const fs
   const fs::path folder = folderOf(target);
   removeStaleTemporaries(folder, target.filename().string());
   const fs::path tmp = temporaryFor(target);
+  const LiveTemporary live(tmp);
   bool ok = false;
   try {
     ok = write(tmp);
@@ -226,6 +242,7 @@ void writeBytesAtomically(const fs::path& path, std::string_view bytes) {
   const fs::path folder = folderOf(target);
   removeStaleTemporaries(folder, target.filename().string());
   const fs::path tmp = temporaryFor(target);
+  const LiveTemporary live(tmp);
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
   if (fd < 0) fail(path, errnoText(errno));
   auto abandon = [&](int e) {
@@ -277,7 +294,12 @@ void syncFolderContents(const fs::path& folder) {
   };
   const size_t helpers = std::min<size_t>(entries.size() - 1, 7);
   std::vector<std::thread> threads;
-  for (size_t t = 0; t < helpers; ++t) threads.emplace_back(work);
+  try {
+    for (size_t t = 0; t < helpers; ++t) threads.emplace_back(work);
+  } catch (const std::system_error&) {
+    // No thread to spare (a memory or thread limit): the helpers that started and this
+    // thread flush everything.
+  }
   work();
   for (std::thread& t : threads) t.join();
   if (failure) fail(failure->first, errnoText(failure->second));

@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include "io/InputFile.h"
 #include "sim/Environment.h"
 #include "sim/SettingsSchema.h"
 
@@ -176,25 +177,9 @@ RunSettings settingsFromJson(const json& j, const RunSettings& base) {
 }
 
 json readJsonFile(const std::string& path) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw SettingsError("cannot open config file " + path + ": not found");
-  if (fs::is_directory(path, ec))
-    throw SettingsError("cannot open config file " + path + ": it is a folder");
-  const auto size = fs::file_size(path, ec);
-  if (!ec && size > kMaxJsonFileBytes)
-    throw SettingsError("config file " + path + " is " + formatBytes(double(size)) +
-                        "; a config or study file is at most " +
-                        formatBytes(double(kMaxJsonFileBytes)));
-  std::string text;
-  {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw SettingsError("cannot open config file " + path);
-    std::ostringstream buf;
-    buf << in.rdbuf();
-    if (in.bad()) throw SettingsError("cannot read config file " + path);
-    text = buf.str();
-  }
+  // Opened without blocking and refused unless a regular file (a FIFO or /dev/zero never
+  // ends); read with a hard limit (core/io/InputFile).
+  const std::string text = readSettingsFile(path, "config file", kMaxJsonFileBytes);
   try {
     return json::parse(text);
   } catch (const json::parse_error& e) {

@@ -2,12 +2,15 @@
 #include "io/Sha256.h"
 
 #include <openssl/evp.h>
+#include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
 #include <vector>
 
+#include "io/InputFile.h"
 #include "ocean/OceanReader.h"
 
 namespace oceanrl {
@@ -48,15 +51,17 @@ std::string sha256Hex(const std::string& bytes) {
 }
 
 std::string sha256OfFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw DataError("cannot read " + path + " to compute its checksum");
+  // Refused unless a regular file: a FIFO or a device would block or never end.
+  const InputFile in = openInputFileForData(path);
   Sha256 h;
   std::vector<char> chunk(1 << 20);
-  while (in) {
-    in.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
-    h.update(chunk.data(), static_cast<size_t>(in.gcount()));
+  while (true) {
+    const ssize_t n = ::read(in.fd.get(), chunk.data(), chunk.size());
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw DataError("error reading " + path + " to compute its checksum");
+    if (n == 0) break;
+    h.update(chunk.data(), static_cast<size_t>(n));
   }
-  if (in.bad()) throw DataError("error reading " + path + " to compute its checksum");
   return h.hexDigest();
 }
 

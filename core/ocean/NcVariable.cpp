@@ -4,13 +4,16 @@
 #include <hdf5.h>
 #include <netcdf.h>
 #include <netcdf_mem.h>
+#include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <map>
 
+#include "io/InputFile.h"
 #include "ocean/OceanReader.h"
 
 namespace oceanrl {
@@ -241,18 +244,24 @@ std::unique_ptr<netCDF::NcFile> openNetcdf(const std::string& path) {
   if (const auto bytes = memoryFile(path)) return openNetcdfInMemory(path, *bytes);
   namespace fs = std::filesystem;
   std::error_code ec;
-  if (!fs::exists(path, ec)) throw DataError(path + ": file not found");
-  if (fs::is_directory(path, ec)) throw DataError(path + ": is a directory, not a NetCDF file");
   {
+    // Opened without blocking and refused unless a regular file: a FIFO or a device would
+    // block or never end inside netCDF (core/io/InputFile).
+    const InputFile in = openInputFileForData(path);
     // The first MiB holds the header of any file oceanrl reads; a longer header is checked
     // as far as it goes.
-    std::ifstream in(path, std::ios::binary);
     std::string head(std::size_t(1) << 20, '\0');
-    in.read(head.data(), static_cast<std::streamsize>(head.size()));
-    head.resize(static_cast<std::size_t>(in.gcount()));
+    size_t got = 0;
+    while (got < head.size()) {
+      const ssize_t n =
+          ::pread(in.fd.get(), head.data() + got, head.size() - got, static_cast<off_t>(got));
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) break;
+      got += static_cast<size_t>(n);
+    }
+    head.resize(got);
     requireNetcdfSignature(head.data(), head.size(), path);
-    const std::uintmax_t size = fs::file_size(path, ec);
-    if (!ec) ClassicHeaderCheck(head.data(), head.size(), size, path).run();
+    ClassicHeaderCheck(head.data(), head.size(), in.size, path).run();
   }
   std::unique_ptr<netCDF::NcFile> file;
   try {

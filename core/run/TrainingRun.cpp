@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <future>
+#include <system_error>
 
 #include "io/ConfigJson.h"
 #include "io/PolicyFile.h"
@@ -27,14 +28,21 @@ void TrainingRun::train(const std::function<void(const TrainingRun&)>& progress,
   // another core while the learner trains (on a copy of the environment, which training
   // moves), and waited for at the end.
   std::future<OptimalPath> planned;
-  if (!haveOptimal_)
-    planned = std::async(std::launch::async, [env = trainer_.environment(), this] {
+  if (!haveOptimal_) {
+    auto plan = [env = trainer_.environment(), this] {
       const auto start = std::chrono::steady_clock::now();
-      OptimalPath plan = planTimeOptimal(env);
+      OptimalPath path = planTimeOptimal(env);
       planSeconds_ =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      return plan;
-    });
+      return path;
+    };
+    try {
+      planned = std::async(std::launch::async, plan);
+    } catch (const std::system_error&) {
+      // No thread to spare (a memory or thread limit): planned after the training instead.
+      planned = std::async(std::launch::deferred, plan);
+    }
+  }
   const int total = trainer_.settings().learner.episodes;
   while (trainer_.episodesDone() < total) {
     if (cancel && cancel->load(std::memory_order_relaxed)) break;
