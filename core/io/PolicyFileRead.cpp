@@ -3,6 +3,7 @@
 // memory.
 #include "Errors.h"
 #include "io/ConfigJson.h"
+#include "io/JsonText.h"
 #include "io/PolicyFile.h"
 #include "ocean/IsolatedRead.h"
 
@@ -26,7 +27,7 @@ void writePolicy(ResultWriter& out, const PolicyData& p) {
 
 PolicyData readPolicy(ResultReader& in) {
   PolicyData p;
-  p.config = nlohmann::json::parse(in.text());
+  p.config = parseJsonText(in.text(), "policy file's config_json");
   p.settings = settingsFromJson(p.config);  // as the child made them from the same JSON
   p.tilings = in.value<int>();
   p.dimensions = in.array<TileCoder::Dimension>();

@@ -4,14 +4,19 @@
 #include <hdf5.h>
 #include <netcdf.h>
 #include <netcdf_mem.h>
+#include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 
+#include "io/InputFile.h"
 #include "ocean/ClassicHeader.h"
 #include "ocean/IsolatedRead.h"
 #include "ocean/NetcdfErrors.h"
@@ -136,19 +141,21 @@ std::unique_ptr<netCDF::NcFile> openNetcdf(const std::string& path) {
   if (const auto bytes = memoryFile(path)) return openNetcdfInMemory(path, *bytes);
   namespace fs = std::filesystem;
   std::error_code ec;
-  if (!fs::exists(path, ec)) throw DataError(path + ": file not found");
-  if (fs::is_directory(path, ec)) throw DataError(path + ": is a directory, not a NetCDF file");
   {
-    const std::unique_ptr<std::FILE, int (*)(std::FILE*)> in(std::fopen(path.c_str(), "rb"),
-                                                             &std::fclose);
+    // Opened without blocking and refused unless a regular file: a FIFO or a device would
+    // block or never end inside netCDF (core/io/InputFile).
+    const InputFile input = openInputFileForData(path);
+    const int copy = ::dup(input.fd.get());
+    std::FILE* stream = copy >= 0 ? ::fdopen(copy, "rb") : nullptr;
+    if (!stream && copy >= 0) ::close(copy);
+    const std::unique_ptr<std::FILE, int (*)(std::FILE*)> in(stream, &std::fclose);
     char magic[8] = {};
     const std::size_t got = in ? std::fread(magic, 1, sizeof magic, in.get()) : 0;
     requireNetcdfSignature(magic, got, path, [&](std::uint64_t at, char* out) {
       return in && ::fseeko(in.get(), off_t(at), SEEK_SET) == 0 &&
              std::fread(out, 1, 8, in.get()) == 8;
     });
-    const std::uintmax_t size = fs::file_size(path, ec);
-    if (!ec) checkClassicHeader(in.get(), size, path);
+    if (in) checkClassicHeader(in.get(), input.size, path);
   }
   std::unique_ptr<netCDF::NcFile> file;
   try {
