@@ -77,12 +77,11 @@ TEST_F(HostileState, ADeepLastStudyIsRefusedAndTheTabOpensABundledStudy) {
 
 // The HDF5 file that crashes the library (tests/fuzz-regressions) is the last data file:
 // refused with one message; the window opens on the bundled field.
-// Disabled while netCDF files are read in the app's process: the library's heap damage
-// crashes the process (not on every run: alone, the file is often refused cleanly).
+// Disabled until it has been run since netCDF files are read in a child process
+// (core/ocean/IsolatedRead), where the library's heap damage can no longer crash the app.
 TEST_F(HostileState, DISABLED_TheHdf5CrashFileAsTheLastFileIsRefused) {
-  const QString crash =
-      QStringLiteral(OCEANRL_SOURCE_DIR
-                     "/tests/fuzz-regressions/netcdf/disabled/hdf5-dense-link-table-free-crash.nc");
+  const QString crash = QStringLiteral(
+      OCEANRL_SOURCE_DIR "/tests/fuzz-regressions/netcdf/hdf5-dense-link-table-free-crash.nc");
   ASSERT_TRUE(QFileInfo::exists(crash));
   RunSettings s = SettingsStore::firstStartSettings();
   s.data.path = crash.toStdString();

@@ -218,7 +218,7 @@ TEST(StartCleanCli, CleanStartAndResetMoveAHostileStateAsideAndTheAppComesUp) {
       hostile.setValue("run/settings", test::deepJson(300000));
       hostile.setValue(
           "data/recent",
-          QStringList{QStringLiteral(OCEANRL_SOURCE_DIR "/tests/fuzz-regressions/netcdf/disabled/"
+          QStringList{QStringLiteral(OCEANRL_SOURCE_DIR "/tests/fuzz-regressions/netcdf/"
                                                         "hdf5-dense-link-table-free-crash.nc")});
     }
     const QByteArray planted = readAll(conf);
