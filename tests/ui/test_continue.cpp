@@ -177,13 +177,15 @@ TEST_F(ContinueTest, PauseAndStopLeaveNoTimeLeftText) {
   EXPECT_FALSE(rateSaysTimeLeft(window->panel()));
 }
 
-TEST_F(ContinueTest, OpeningAFileClearsTheHoverReadoutAndItNeverClipsMessages) {
+TEST_F(ContinueTest, OpeningAFileClearsTheHoverReadoutWhichKeepsItsWidth) {
   window->hoverLabel()->setText("-118.5°, 33.4°: 0.31 m/s east of the old file");
   ASSERT_TRUE(window->openFile(QString::fromStdString(test::bundledPath())));
   EXPECT_TRUE(window->hoverLabel()->text().isEmpty());
-  // The readout gives way: its width never takes room from a message.
-  EXPECT_EQ(window->hoverLabel()->sizePolicy().horizontalPolicy(), QSizePolicy::Ignored);
-  EXPECT_EQ(window->hoverLabel()->minimumWidth(), 0);
+  // The readout keeps room for its text (it was once squeezed to nothing); that it shows
+  // beside a long message is ScreenTruth.TheHoverReadoutIsVisibleAndHoldsItsText.
+  EXPECT_NE(window->hoverLabel()->sizePolicy().horizontalPolicy(), QSizePolicy::Ignored);
+  EXPECT_GE(window->hoverLabel()->minimumWidth(),
+            window->hoverLabel()->fontMetrics().horizontalAdvance("-118.5000°, 33.4000°"));
 }
 
 TEST_F(ContinueTest, AutoPlacedStartAndGoalAreConnectedThroughWater) {
