@@ -221,6 +221,8 @@ class HostileFile : public ::testing::Test {
   std::string file(const std::string& name) const { return (dir / name).string(); }
 };
 
+// The recursion ends in whichever limit it meets first: the stack (a crash), the time or the
+// memory, depending on the build.
 TEST_F(HostileFile, AnExternalLinkToItselfIsRefused) {
   const std::string path = file("self-link.nc");
   writeExternalLinkToSelf(path);
@@ -230,7 +232,8 @@ TEST_F(HostileFile, AnExternalLinkToItselfIsRefused) {
   EXPECT_LT(secondsSince(start), 10.0);
   EXPECT_TRUE(std::regex_search(message, std::regex("^" + path +
                                                     ": (the NetCDF/HDF5 library crashed reading "
-                                                    "this file|reading took longer than 5 s)")))
+                                                    "this file|reading took longer than 5 s|"
+                                                    "reading needs more than 1024 MiB: refused)")))
       << message;
   expectNoLibraryText(message);
 }
