@@ -136,10 +136,15 @@ void interruptAtSeveralPoints(const std::string& name, const std::string& args,
     if (code == 0) continue;  // it finished first
     ++interrupted;
     EXPECT_EQ(code, 128 + signo) << log;
-    EXPECT_EQ(lines(log), 1u) << log;
-    EXPECT_NE(log.find("oceanrl " + name.substr(0, name.find('_')) + ": interrupted; "),
-              std::string::npos)
-        << log;
+    // One message for the interrupt, as the last line. A command whose work was already done
+    // (its own lines printed, its output written whole) says so in that message.
+    const std::string said = "oceanrl " + name.substr(0, name.find('_')) + ": interrupted; ";
+    const size_t at = log.find(said);
+    ASSERT_NE(at, std::string::npos) << log;
+    EXPECT_EQ(log.find(said, at + 1), std::string::npos) << log;
+    EXPECT_TRUE(at == 0 || log[at - 1] == '\n') << log;
+    EXPECT_EQ(lines(log.substr(at)), 1u) << log;
+    if (at > 0) EXPECT_NE(log.find("written whole before it"), std::string::npos) << log;
     for (const std::string& e : leftovers(tmp.path())) ADD_FAILURE() << "left: " << e;
     if (!out.empty() && log.find("nothing written") != std::string::npos) {
       EXPECT_FALSE(fs::exists(tmp.path() / out)) << log;
