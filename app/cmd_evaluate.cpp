@@ -19,6 +19,7 @@
 #include "plan/OptimalPlanner.h"
 #include "run/TrainingRun.h"
 #include "sim/Environment.h"
+#include "sim/ObstacleReport.h"
 
 namespace oceanrl::cli {
 namespace fs = std::filesystem;
@@ -256,6 +257,14 @@ int runEvaluate(int argc, char** argv) {
                          {"steps", rollout.steps},
                          {"return", rollout.ret},
                          {"travel_time_s", rollout.travelTime}};
+    {
+      // The same obstacle set as the run that trained the policy (train's summary.json).
+      const auto obstacles = ObstacleMap::forMission(field, settings.environment);
+      std::vector<Vec2> line;
+      for (const PathPoint& p : rollout.path) line.push_back({p.x, p.y});
+      summary["greedy"]["clearance"] = pathClearanceJson(*obstacles, line);
+      summary["obstacles"] = obstaclesToJson(*obstacles, settings.environment);
+    }
     summary["optimal_reachable"] = optimum.steps > 0;
     summary["optimal_steps"] = optimum.steps > 0 ? nlohmann::json(optimum.steps) : nullptr;
     summary["optimal_travel_time_s"] =

@@ -12,9 +12,16 @@
 #include "ocean/OceanReader.h"
 #include "plan/OptimalPlanner.h"
 #include "sim/Environment.h"
+#include "sim/ObstacleReport.h"
 
 namespace oceanrl::cli {
 namespace {
+
+std::vector<Vec2> planLine(const OptimalPath& plan) {
+  std::vector<Vec2> line;
+  for (const PlanPoint& p : plan.path) line.push_back({p.x, p.y});
+  return line;
+}
 
 void printHelp() {
   const RunSettings d;
@@ -23,7 +30,8 @@ void printHelp() {
       "usage: oceanrl optimal [OPTIONS] --out DIR\n\n"
       "The least travel time from the start to the goal circle at speed vmax with a free\n"
       "heading, and the path that achieves it (grid search with exact travel times in the\n"
-      "current, then continuous path refinement; land and the region's edge are obstacles).\n"
+      "current, then continuous path refinement; the model's land, the real coast, the\n"
+      "clearance and the region's edge are obstacles).\n"
       "Writes DIR/optimal_path.csv, optimal_path.geojson and summary.json.\n\n"
       "  --out DIR               output folder (must not hold files, unless --overwrite)\n"
       "  --overwrite             replace the files of an existing output folder\n"
@@ -38,6 +46,9 @@ void printHelp() {
       "  --goal-radius M         goal circle radius in metres (default: 10%% of the distance)\n"
       "  --vmax V                speed through water, m/s (default %g)\n"
       "  --dt S                  seconds per decision step, for optimal_steps (default %g)\n"
+      "  --coast C               the real shoreline as an obstacle: gshhg (the default, where\n"
+      "                          installed), gshhg:f|h|i|l|c or none\n"
+      "  --clearance M           distance kept from every obstacle, metres (default 200)\n"
       "  --resolution N          planner cells along the region's longer side (default %d)\n"
       "  --json                  print summary.json on stdout (messages go to stderr)\n",
       d.mission.start.lon, d.mission.start.lat, d.mission.goal.lon, d.mission.goal.lat,
@@ -48,10 +59,11 @@ void printHelp() {
 
 int runOptimal(int argc, char** argv) {
   try {
-    const Args args(argc, argv, 2,
-                    {"data", "depth", "time-index", "past-last-time", "start", "goal",
-                     "goal-radius", "goal-radius-fraction", "vmax", "dt", "resolution", "out"},
-                    {"surface", "time-varying", "overwrite", "quiet", "help", "json"});
+    const Args args(
+        argc, argv, 2,
+        {"data", "depth", "time-index", "past-last-time", "start", "goal", "goal-radius",
+         "goal-radius-fraction", "vmax", "dt", "coast", "clearance", "resolution", "out"},
+        {"surface", "time-varying", "overwrite", "quiet", "help", "json"});
     if (args.has("help")) {
       printHelp();
       return 0;
@@ -75,6 +87,7 @@ int runOptimal(int argc, char** argv) {
     const auto field = loadField(settings);
     const Environment env(field, settings);
     requireConnectedThroughWater(*field, settings.mission);
+    requireConnected(env);
 
     const auto began = std::chrono::steady_clock::now();
     const OptimalPath plan = planTimeOptimal(env, options);
@@ -105,6 +118,8 @@ int runOptimal(int argc, char** argv) {
         {"time_varying", settings.data.timeVarying},
         {"time_index", settings.data.timeIndex},
         {"heading_convention", "heading_deg: compass degrees clockwise from north"},
+        {"obstacles", obstaclesToJson(env.obstacles(), settings.environment)},
+        {"optimal_clearance", pathClearanceJson(env.obstacles(), planLine(plan))},
         {"planner",
          {{"method", "Dijkstra on a square grid, exact edge travel times, path refinement"},
           {"grid_nx", plan.gridNx},

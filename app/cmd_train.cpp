@@ -22,6 +22,7 @@
 #include "rl/Trainer.h"
 #include "run/Threads.h"
 #include "run/TrainingRun.h"
+#include "sim/ObstacleReport.h"
 
 namespace oceanrl::cli {
 namespace {
@@ -117,6 +118,7 @@ int trainSeeds(const Args& args, const RunSettings& settings, const RunExportOpt
   // and no seed trains on a mission no path can fly.
   const Environment environment(field, settings);
   requireConnectedThroughWater(*field, settings.mission);
+  requireConnected(environment);
   const OptimalPath plan = planTimeOptimal(environment);
   if (!plan.reachable) throw SettingsError(unreachableGoalMessage(settings.vehicle.vmax));
 
@@ -286,11 +288,16 @@ int runTrain(int argc, char** argv) {
       return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
     };
     OutputFolder out(args.require("out"), args.has("overwrite"));
+    // From the claim of the folder on, an interrupt leaves nothing behind (loading the field
+    // and building the mission's obstacles take a while).
+    std::signal(SIGINT, onInterrupt);
+    std::signal(SIGTERM, onInterrupt);
     const auto field = loadField(settings);
     const double loadSeconds = secondsSince(tStart);
 
     TrainingRun run(field, settings);  // Environment checks start, goal and hour
     requireConnectedThroughWater(*field, settings.mission);
+    requireConnected(run.trainer().environment());
     if (initPolicy) {
       const std::string path = *args.value("init-policy");
       requireSameLayout(*initPolicy, run.trainer().tileCoder(), field->projection(), kNumActions,

@@ -117,7 +117,9 @@ set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
   "and ships small real current fields to start from.")
 string(REPLACE ";" "" CPACK_DEBIAN_PACKAGE_DESCRIPTION "${CPACK_DEBIAN_PACKAGE_DESCRIPTION}")
 # The app draws the real shoreline from GSHHG where it is installed (View > GSHHG shoreline).
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "gmt-gshhg-low")
+# The real coast as an obstacle (--coast gshhg): full and high resolution where the cells
+# need them, low for the map's shoreline of large regions.
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "gmt-gshhg-full, gmt-gshhg-high, gmt-gshhg-low")
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "parallel, ncview")
 set(CPACK_GENERATOR DEB)
 include(CPack)

@@ -20,6 +20,8 @@ packages=(
   desktop-file-utils appstream shared-mime-info # validators of the desktop files
   clang-format                                  # tests: every C++ file follows .clang-format
   gmt-gshhg-low                                 # the app's View > GSHHG shoreline (and its tests)
+  gmt-gshhg-high gmt-gshhg-full                 # the real coast as an obstacle (--coast gshhg)
+  gmt                                           # tests: paths checked against GSHHG by gmt select
 )
 
 missing=()

@@ -14,21 +14,29 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// The obstacles: the mission's set when given, else the field's land.
+struct Obstacles {
+  const FlowField& field;
+  const ObstacleMap* map = nullptr;
+  bool isClear(double x, double y) const { return map ? map->isClear(x, y) : field.isWater(x, y); }
+};
+
 // What every segment evaluation needs: obstacles, currents and the sampling spacings.
 struct Context {
-  const FlowField& field;
+  const Obstacles& obstacles;
   const CurrentAt& current;
   double vmax = 1.0;
   double timeSpacing = 1.0;  // travel-time quadrature along a segment, metres
 };
 
-// True when segment a-b stays in water inside the region: the one obstacle test the
-// environment's steps use too, so a learned path and the optimum meet the same land.
-bool segmentClear(const FlowField& field, Vec2 a, Vec2 b) {
-  return field.segmentIsClear(a.x, a.y, b.x, b.y);
+// True when segment a-b stays clear inside the region: the one obstacle test the
+// environment's steps use too, so a learned path and the optimum meet the same obstacles.
+bool segmentClear(const Obstacles& obstacles, Vec2 a, Vec2 b) {
+  return obstacles.map ? obstacles.map->segmentIsClear(a.x, a.y, b.x, b.y)
+                       : obstacles.field.segmentIsClear(a.x, a.y, b.x, b.y);
 }
 
-bool segmentClear(const Context& ctx, Vec2 a, Vec2 b) { return segmentClear(ctx.field, a, b); }
+bool segmentClear(const Context& ctx, Vec2 a, Vec2 b) { return segmentClear(ctx.obstacles, a, b); }
 
 // Seconds to fly the straight ground track a-b leaving at elapsed time t0: midpoint rule
 // in distance, the clock advancing sub-step by sub-step so time-varying currents are met
@@ -85,7 +93,8 @@ struct Grid {
   Vec2 node(int idx) const { return {x0 + (idx % nx) * h, y0 + (idx / nx) * h}; }
 };
 
-Grid buildGrid(const FlowField& field, int resolution, int radius) {
+Grid buildGrid(const Obstacles& obstacles, int resolution, int radius) {
+  const FlowField& field = obstacles.field;
   Grid g;
   const double lx = field.xMax() - field.xMin(), ly = field.yMax() - field.yMin();
   g.h = std::max(lx, ly) / std::max(resolution, 2);
@@ -97,9 +106,22 @@ Grid buildGrid(const FlowField& field, int resolution, int radius) {
   g.water.assign(n, 0);
   for (int j = 0; j < g.ny; ++j)
     for (int i = 0; i < g.nx; ++i)
-      g.water[static_cast<size_t>(j) * g.nx + i] = field.isWater(g.x0 + i * g.h, g.y0 + j * g.h);
+      g.water[static_cast<size_t>(j) * g.nx + i] =
+          obstacles.isClear(g.x0 + i * g.h, g.y0 + j * g.h);
 
   g.clear.assign(n, 0);
+  if (obstacles.map) {
+    // Clear when no blocked cell is within reach of any edge from the node (the edges are
+    // at most radius * sqrt 2 cells long).
+    const double reach = (radius + 1) * g.h * 1.4142135623730951 + 2.0 * obstacles.map->grid().cell;
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i)
+        g.clear[static_cast<size_t>(j) * g.nx + i] =
+            obstacles.map->clearanceAt(g.x0 + i * g.h, g.y0 + j * g.h) >
+                reach + obstacles.map->clearance() &&
+            g.water[static_cast<size_t>(j) * g.nx + i];
+    return g;
+  }
   if (g.h > std::min(field.dx(), field.dy())) return g;  // land cells could slip between nodes
   // Summed-area table of land nodes for the box test.
   std::vector<int> land(static_cast<size_t>(g.nx + 1) * (g.ny + 1), 0);
@@ -289,14 +311,15 @@ OptimalPath planTimeOptimal(const FlowField& field, const MissionXY& mission, do
                             const PlannerOptions& options, const CurrentAt& current) {
   OptimalPath out;
   const int radius = std::clamp(options.stencilRadius, 1, 6);
-  const Grid grid = buildGrid(field, options.resolution, radius);
+  const Obstacles obstacles{field, options.obstacles};
+  const Grid grid = buildGrid(obstacles, options.resolution, radius);
   out.gridNx = grid.nx;
   out.gridNy = grid.ny;
   out.cellSize = grid.h;
   if (!(vmax > 0.0)) return out;
 
   const double fieldCell = std::min(field.dx(), field.dy());
-  Context ctx{field, current, vmax, std::min(grid.h, 0.5 * fieldCell)};
+  Context ctx{obstacles, current, vmax, std::min(grid.h, 0.5 * fieldCell)};
   const std::vector<Offset> stencil = buildStencil(radius, grid.h);
   out.directions = static_cast<int>(stencil.size());
 
@@ -312,7 +335,7 @@ OptimalPath planTimeOptimal(const FlowField& field, const MissionXY& mission, do
   auto inGoal = [&](Vec2 q) {
     const double d2 = (q.x - goal.x) * (q.x - goal.x) + (q.y - goal.y) * (q.y - goal.y);
     if (d2 <= mission.goalRadius * mission.goalRadius) return true;
-    return d2 <= reach * reach && segmentClear(field, q, circlePoint(q));
+    return d2 <= reach * reach && segmentClear(obstacles, q, circlePoint(q));
   };
 
   const size_t n = static_cast<size_t>(grid.nx) * grid.ny;
@@ -359,7 +382,7 @@ OptimalPath planTimeOptimal(const FlowField& field, const MissionXY& mission, do
       const int v = j * grid.nx + i;
       if (done[v] || !grid.water[v]) continue;
       const double sx = o.di * grid.h, sy = o.dj * grid.h;
-      if (!clear && !segmentClear(field, pu, {pu.x + sx, pu.y + sy})) continue;
+      if (!clear && !segmentClear(obstacles, pu, {pu.x + sx, pu.y + sy})) continue;
       // Simpson's rule on 1 / ground speed; the refinement recomputes times precisely.
       const double s0 = groundSpeed(o.ex, o.ey, c0, vmax);
       if (s0 == 0.0) continue;
@@ -442,8 +465,10 @@ OptimalPath planTimeOptimal(const Environment& environment, const PlannerOptions
   const CurrentAt fromEnvironment = [&environment](double x, double y, double elapsed) {
     return environment.current(x, y, elapsed);
   };
+  PlannerOptions withObstacles = options;
+  withObstacles.obstacles = &environment.obstacles();
   return planTimeOptimal(environment.field(), environment.mission(), environment.vehicle().vmax,
-                         options, fromEnvironment);
+                         withObstacles, fromEnvironment);
 }
 
 namespace {

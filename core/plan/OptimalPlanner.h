@@ -37,6 +37,9 @@ struct PlannerOptions {
   // environment's own settings):
   int timeIndex = 0;         // the model hour of a fixed-time plan, or the start hour
   bool timeVarying = false;  // currents linear in time between model hours (held after)
+  // The obstacles; nullptr: the field's land (FlowField::segmentIsClear). The Environment
+  // overload uses the environment's own set.
+  const ObstacleMap* obstacles = nullptr;
 };
 
 struct PlanPoint {

@@ -10,6 +10,7 @@
 #include "io/DataChecksums.h"
 #include "io/PolicyFile.h"
 #include "ocean/CfTime.h"
+#include "sim/ObstacleReport.h"
 
 #ifndef OCEANRL_VERSION
 #define OCEANRL_VERSION "0.1.0"
@@ -153,6 +154,17 @@ nlohmann::json TrainingRun::summary() const {
                   {"distance_m", m.distance},
                   {"goal_radius_m", m.goalRadius}};
   j["field"] = fieldToJson(*field_);
+  // The obstacles the paths kept out of, and how near each came to them.
+  const ObstacleMap& obstacles = trainer_.environment().obstacles();
+  j["obstacles"] = obstaclesToJson(obstacles, s.environment);
+  std::vector<Vec2> line;
+  for (const PathPoint& p : greedy_.path) line.push_back({p.x, p.y});
+  j["greedy"]["clearance"] = pathClearanceJson(obstacles, line);
+  if (haveOptimal_ && optimal_.reachable) {
+    line.clear();
+    for (const PlanPoint& p : optimal_.path) line.push_back({p.x, p.y});
+    j["optimal_clearance"] = pathClearanceJson(obstacles, line);
+  }
   return j;
 }
 

@@ -29,14 +29,31 @@ void requireOpenWater(const FlowField& field, LonLat where, Vec2 xy, const char*
         " is on land or where the data has no current; choose a point in open water");
 }
 
-}  // namespace
+void requireClear(const ObstacleMap& obstacles, LonLat where, Vec2 xy, const char* what) {
+  requireOpenWater(obstacles.field(), where, xy, what);
+  const ObstacleKind kind = obstacles.kindAt(xy.x, xy.y);
+  if (kind == ObstacleKind::Clear) return;
+  std::ostringstream s;
+  s.precision(6);
+  s << what << " " << formatLonLat(where);
+  if (kind == ObstacleKind::Model) {
+    s << " is next to the model's land or no data (within one obstacle cell of "
+      << std::lround(obstacles.grid().cell) << " m); choose a point in open water";
+  } else if (kind == ObstacleKind::Coast) {
+    s << " is on land by the GSHHG shoreline (" << obstacles.coastFile()
+      << "); choose a point in open water, or --coast none";
+  } else {
+    double d = 0.0;
+    const ObstacleKind near = obstacles.nearestHard(xy.x, xy.y, obstacles.clearance(), &d);
+    s << " is within the clearance of " << obstacles.clearance() << " m of "
+      << (near == ObstacleKind::Coast ? "the coast (GSHHG)" : "the model's land or no data")
+      << " (about " << std::lround(d) << " m away); choose a point farther out or a smaller "
+      << "--clearance";
+  }
+  throw SettingsError(s.str());
+}
 
-MissionXY resolveMission(const FlowField& field, const MissionSettings& mission) {
-  MissionXY m;
-  m.start = field.projection().toXY(mission.start);
-  m.goal = field.projection().toXY(mission.goal);
-  requireOpenWater(field, mission.start, m.start, "start");
-  requireOpenWater(field, mission.goal, m.goal, "goal");
+MissionXY finishMission(MissionXY m, const MissionSettings& mission) {
   m.distance = std::hypot(m.goal.x - m.start.x, m.goal.y - m.start.y);
   m.goalRadius = mission.goalRadiusMetres > 0.0 ? mission.goalRadiusMetres
                                                 : mission.goalRadiusFraction * m.distance;
@@ -46,6 +63,26 @@ MissionXY resolveMission(const FlowField& field, const MissionSettings& mission)
     throw SettingsError("start " + formatLonLat(mission.start) +
                         " is already inside the goal circle; move the goal or shrink the radius");
   return m;
+}
+
+}  // namespace
+
+MissionXY resolveMission(const FlowField& field, const MissionSettings& mission) {
+  MissionXY m;
+  m.start = field.projection().toXY(mission.start);
+  m.goal = field.projection().toXY(mission.goal);
+  requireOpenWater(field, mission.start, m.start, "start");
+  requireOpenWater(field, mission.goal, m.goal, "goal");
+  return finishMission(m, mission);
+}
+
+MissionXY resolveMission(const ObstacleMap& obstacles, const MissionSettings& mission) {
+  MissionXY m;
+  m.start = obstacles.field().projection().toXY(mission.start);
+  m.goal = obstacles.field().projection().toXY(mission.goal);
+  requireClear(obstacles, mission.start, m.start, "start");
+  requireClear(obstacles, mission.goal, m.goal, "goal");
+  return finishMission(m, mission);
 }
 
 void requireConnectedThroughWater(const FlowField& field, const MissionSettings& mission) {
@@ -62,7 +99,9 @@ Environment::Environment(std::shared_ptr<const FlowField> field, const RunSettin
   if (!field_) throw SettingsError("no current field loaded");
   const auto problems = settings.validate();
   if (!problems.empty()) throw SettingsError(problems.front());
-  mission_ = resolveMission(*field_, settings.mission);
+  obstacles_ = ObstacleMap::forMission(field_, settings.environment);
+  obs_ = obstacles_.get();
+  mission_ = resolveMission(*obstacles_, settings.mission);
   goalRadius2_ = mission_.goalRadius * mission_.goalRadius;
   const double vmax = vehicle_.vmax;
   const double dphi = vehicle_.turnDegrees * kDegToRad;
@@ -121,7 +160,7 @@ bool Environment::moveIncremental(int action, double* px, double* py, double* pp
         x + h * (v * (c0 + 4.0 * cm + c1) + k1.x + 2.0 * k2.x + 2.0 * k3.x + k4.x) / 6.0;
     const double ny =
         y + h * (v * (s0 + 4.0 * sm + s1) + k1.y + 2.0 * k2.y + 2.0 * k3.y + k4.y) / 6.0;
-    blocked = !field_->segmentIsClear(x, y, nx, ny);
+    blocked = !obs_->segmentIsClear(x, y, nx, ny);
     x = nx;
     y = ny;
     t += h;

@@ -10,6 +10,7 @@
 
 #include "Errors.h"
 #include "ocean/FlowField.h"
+#include "sim/ObstacleMap.h"
 #include "sim/Settings.h"
 
 namespace oceanrl {
@@ -25,6 +26,9 @@ struct MissionXY {
 // Resolves lon/lat to metres and checks that start and goal are in open water inside the
 // region and that the goal radius is positive. Throws SettingsError.
 MissionXY resolveMission(const FlowField& field, const MissionSettings& mission);
+// The same against a mission's obstacle set: a start or goal in it is refused naming the
+// part (the model's land, the coast, the clearance and the obstacle it keeps from).
+MissionXY resolveMission(const ObstacleMap& obstacles, const MissionSettings& mission);
 
 // Refuses, before any planning or training, a mission whose start and goal lie in different
 // bodies of water (FlowField::connectedThroughWater): `optimal`, `train`, `train --seeds` and
@@ -52,7 +56,8 @@ inline constexpr int kNumActions = 7;
 // is inline, allocation-free and non-virtual.
 //
 // Obstacles: a step is blocked when the straight chord of any RK4 sub-step, or of the
-// whole step, leaves the water (FlowField::segmentIsClear, the planner's own edge test),
+// whole step, meets the mission's obstacle set (ObstacleMap::segmentIsClear, the planner's
+// own edge test: the model's land, the real coast, the clearance),
 // so no step can jump over land thinner than a step and the learned path can never cut a
 // corner the time-optimal planner has to go around.
 //
@@ -70,6 +75,8 @@ class Environment {
   void setState(const AgentState& s) { state_ = s; }
   const MissionXY& mission() const { return mission_; }
   const FlowField& field() const { return *field_; }
+  const ObstacleMap& obstacles() const { return *obstacles_; }
+  const std::shared_ptr<const ObstacleMap>& obstacleMap() const { return obstacles_; }
   const VehicleSettings& vehicle() const { return vehicle_; }
   double actionSpeed(int a) const { return speed_[a]; }
   double actionTurn(int a) const { return turn_[a]; }
@@ -100,7 +107,7 @@ class Environment {
     // The path drawn and compared with the optimum joins the step ends: with sub-steps its
     // chord is tested too (each sub-step's chord was tested above).
     if (!blocked && vehicle_.rk4Substeps > 1)
-      blocked = !field_->segmentIsClear(state_.x, state_.y, x, y);
+      blocked = !obs_->segmentIsClear(state_.x, state_.y, x, y);
 
     StepOutcome out;
     state_.elapsed += vehicle_.dt;
@@ -183,7 +190,7 @@ class Environment {
           currentAt<kTimeVarying>(fullX + gridFullX_ * k3.x, fullY + gridFullY_ * k3.y, t + h);
       const double nx = (x + h * tx) + sixthSubstep_ * ((k1.x + 2.0 * k2.x) + (2.0 * k3.x + k4.x));
       const double ny = (y + h * ty) + sixthSubstep_ * ((k1.y + 2.0 * k2.y) + (2.0 * k3.y + k4.y));
-      blocked = !field_->segmentIsClear(x, y, nx, ny);
+      blocked = !obs_->segmentIsClear(x, y, nx, ny);
       x = nx;
       y = ny;
       t += h;
@@ -200,6 +207,8 @@ class Environment {
   bool moveIncremental(int action, double* px, double* py, double* pphi) const;
 
   std::shared_ptr<const FlowField> field_;
+  std::shared_ptr<const ObstacleMap> obstacles_;
+  const ObstacleMap* obs_ = nullptr;  // obstacles_.get(), for the hot loop
   VehicleSettings vehicle_;
   MissionXY mission_;
   AgentState state_;

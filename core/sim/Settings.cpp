@@ -63,7 +63,25 @@ std::vector<std::string> RunSettings::validate() const {
                   formatBytes(double(L::kLearnerMemoryLimit)) + " (fewer tiles or tilings)");
     }
   }
+  bool coastOn = false;
+  char coastResolution = 0;
+  if (!parseCoast(environment.coast, &coastOn, &coastResolution))
+    p.push_back("coast must be none, gshhg or gshhg:R with R one of f, h, i, l, c (got '" +
+                environment.coast + "')");
   return p;
+}
+
+bool parseCoast(const std::string& s, bool* on, char* resolution) {
+  *on = false;
+  *resolution = 0;
+  if (s == "none") return true;
+  if (s == "gshhg") return *on = true;
+  if (s.size() == 7 && s.rfind("gshhg:", 0) == 0 &&
+      std::string("fhilc").find(s[6]) != std::string::npos) {
+    *resolution = s[6];
+    return *on = true;
+  }
+  return false;
 }
 
 namespace {

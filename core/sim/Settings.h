@@ -53,6 +53,14 @@ struct VehicleSettings {
 struct EnvironmentSettings {
   int maxSteps = 3000;  // episode step limit (250 h of vehicle time at dt = 300 s)
   ObstacleRule obstacleRule = ObstacleRule::Stay;  // a step into land or out of the region
+  // The obstacles besides the model's land and no data (sim/ObstacleMap): the real shoreline,
+  // "gshhg" (GSHHG at the resolution the obstacle raster's cells call for, where installed),
+  // "gshhg:R" (R = f, h, i, l or c; refused when not installed) or "none".
+  std::string coast = "gshhg";
+  // Distance kept from every obstacle (metres). 200 m is two thirds of a decision step at
+  // full speed, and about what an AUV navigating by dead reckoning between surface GPS fixes
+  // drifts in the hour it spends under water (a few percent of 5 km travelled).
+  double clearanceMetres = 200.0;
 };
 
 struct LearnerSettings {
@@ -127,5 +135,7 @@ bool parseHeadingMode(const std::string& s, HeadingMode* out);
 bool parseObstacleRule(const std::string& s, ObstacleRule* out);
 bool parsePastLastTime(const std::string& s, PastLastTime* out);
 bool parseTileRegion(const std::string& s, TileRegion* out);
+// environment.coast: "none", "gshhg" (resolution 0: chosen from the cells) or "gshhg:R".
+bool parseCoast(const std::string& s, bool* on, char* resolution);
 
 }  // namespace oceanrl

@@ -218,6 +218,8 @@ const std::vector<SettingDescriptor>& settingsSchema() {
       field<&VS::headingMode>("heading_mode", "--heading-mode M", "heading mode", "Heading mode", "goal-relative: turns relative to the goal bearing (paper Eq. 2); incremental: to the current heading").names({"goal-relative", "incremental"}),
       field<&ES::maxSteps>("max_steps", "--max-steps N", "max steps", "Step limit", "episode step limit").in(1, L::kMaxSteps),
       field<&ES::obstacleRule>("obstacle_rule", "--obstacle R", "obstacle rule", "Obstacle", "what a step into land or out of the region does").names({"stay", "end"}, {"stay in place", "end the episode"}),
+      field<&ES::coast>("coast", "--coast C", "coast", "Real coast", "the real shoreline as an obstacle: gshhg (GSHHG at the resolution the cells need, where installed), gshhg:f|h|i|l|c, or none"),
+      field<&ES::clearanceMetres>("clearance_m", "--clearance M", "clearance", "Clearance", "distance kept from the coast, the model's land and every other obstacle").unit("m").in(0, 100000).ui(0, 50),
       field<&DS::timeVarying>("time_varying", "--time-varying", "time varying", "Currents change with time", "currents change with time, linear between model steps").group(G::Episode),
       field<&DS::pastLastTime>("past_last_time", "--past-last-time R", "past last time", "After the last hour", "what the currents do after the last model time").group(G::Episode).names({"hold", "loop"}, {"hold the last hour", "loop"}),
       field<&LS::episodes>("episodes", "--episodes N", "episodes", "Episodes", "learning episodes").inOpen(0, L::kMaxEpisodes, true, false),

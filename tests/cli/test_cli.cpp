@@ -147,11 +147,12 @@ TEST(CliTrain, SummaryReportsTheOptimalityGap) {
   const auto r = runCli(quick("--out " + tmp / "run"));
   ASSERT_EQ(r.exitCode, 0) << r.output;
   const auto s = nlohmann::json::parse(readFile(tmp / "run/summary.json"));
-  // The default SCB mission: 49.3 ks at 1 m/s = 165 decisions of 300 s (see the planner tests).
-  EXPECT_EQ(s["optimal_steps"], 165);
-  EXPECT_NEAR(s["optimal_travel_time_s"].get<double>(), 49334.5, 150.0);
+  // The default SCB mission round the real coast with a 200 m clearance: 52.4 ks at 1 m/s =
+  // 175 decisions of 300 s (see the planner tests).
+  EXPECT_EQ(s["optimal_steps"], 175);
+  EXPECT_NEAR(s["optimal_travel_time_s"].get<double>(), 52406.3, 150.0);
   if (s["greedy"]["reached_goal"].get<bool>())
-    EXPECT_DOUBLE_EQ(s["optimality_gap"].get<double>(), s["greedy"]["steps"].get<double>() / 165.0);
+    EXPECT_DOUBLE_EQ(s["optimality_gap"].get<double>(), s["greedy"]["steps"].get<double>() / 175.0);
   else
     EXPECT_TRUE(s["optimality_gap"].is_null());
 }

@@ -75,7 +75,7 @@ TEST(CliJson, TrainEvaluateAndOptimalPrintTheirSummaries) {
   EXPECT_NE(train.err.find("greedy policy:"), std::string::npos) << train.err;
   const auto t = parsed(train);
   EXPECT_EQ(t.at("episodes"), 30);
-  EXPECT_EQ(t.at("optimal_steps"), 165);
+  EXPECT_EQ(t.at("optimal_steps"), 175);  // round the real coast
   EXPECT_TRUE(t.at("greedy").at("steps").is_number_integer());
   EXPECT_TRUE(t.contains("optimality_gap"));
   EXPECT_EQ(t, nlohmann::json::parse(readFile(tmp / "run/summary.json")));
@@ -107,7 +107,7 @@ TEST(CliJson, TrainEvaluateAndOptimalPrintTheirSummaries) {
       runSplit("optimal --json --data " + dataFile(kScb) + " --out " + (tmp / "opt"), tmp);
   ASSERT_EQ(opt.exitCode, 0) << opt.err;
   const auto o = parsed(opt);
-  EXPECT_EQ(o.at("optimal_steps"), 165);
+  EXPECT_EQ(o.at("optimal_steps"), 175);
   EXPECT_EQ(o.at("heading_convention"), "heading_deg: compass degrees clockwise from north");
   EXPECT_EQ(o, nlohmann::json::parse(readFile(tmp / "opt/summary.json")));
 }
@@ -166,6 +166,8 @@ TEST(CliHeading, PathHeadingsAreCompassBearingsOfTheirTracks) {
   int checked = 0;
   for (size_t k = 1; k < path.size(); ++k) {
     if (path[k][7] < 0.9) continue;  // half speed or drifting: the current matters more
+    // A step blocked by the coast or the clearance stays where it was: it has no track.
+    if (std::hypot((path[k][4] - path[k - 1][4]), (path[k][5] - path[k - 1][5])) < 100.0) continue;
     const double track = trackBearing(path[k - 1][2], path[k - 1][3], path[k][2], path[k][3]);
     EXPECT_LT(angleBetween(path[k][6], track), 35.0) << "step " << k << " heading " << path[k][6];
     ++checked;

@@ -79,6 +79,8 @@ const FlagCase kFlags[] = {
     {"heading-mode", "incremental", "vehicle", "heading_mode", R"("incremental")", 0},
     {"max-steps", "300", "environment", "max_steps", "300", 0},
     {"obstacle", "end", "environment", "obstacle_rule", R"("end")", 0},
+    {"coast", "gshhg:h", "environment", "coast", R"("gshhg:h")", 0},
+    {"clearance", "350", "environment", "clearance_m", "350.0", 0},
     {"episodes", "12", "learner", "episodes", "12", 0},
     {"epsilon", "0.2", "learner", "epsilon", "0.2", 0},
     {"epsilon-final", "0.05", "learner", "epsilon_final", "0.05", 0},

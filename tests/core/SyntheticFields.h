@@ -58,9 +58,13 @@ inline std::shared_ptr<FlowField> linearInTime(Vec2 c0, Vec2 rate, int nt, doubl
   });
 }
 
-// Default settings with the mission's start and goal given in the field's metres.
+// Default settings with the mission's start and goal given in the field's metres. The
+// obstacles are the field's land alone: a made-up field has no real coast, and the
+// clearance is tested on its own (test_coast_obstacles.cpp).
 inline RunSettings missionOnField(const FlowField& f, Vec2 start, Vec2 goal) {
   RunSettings s;
+  s.environment.coast = "none";
+  s.environment.clearanceMetres = 0.0;
   s.mission.start = f.projection().toLonLat(start);
   s.mission.goal = f.projection().toLonLat(goal);
   return s;

@@ -10,6 +10,7 @@
 
 #include "SyntheticFields.h"
 #include "ocean/FlowField.h"
+#include "ocean/GshhgLand.h"
 #include "ocean/OceanReader.h"
 #include "plan/OptimalPlanner.h"
 #include "sim/Environment.h"
@@ -339,11 +340,14 @@ TEST(PlannerScb, DefaultMissionRoutesAroundCatalina) {
   ASSERT_TRUE(p.reachable);
   const MissionXY& m = env.mission();
   const double stillWater = (m.distance - m.goalRadius) / settings.vehicle.vmax;
-  // The optimum of the bundled default mission at the default resolution (400): 49334.5 s
-  // = 165 steps of 300 s north of Catalina, against 44264 s for the straight line in still
-  // water. A change of the planner, the land test or the reader that moves it shows here.
-  EXPECT_NEAR(p.travelTime, 49334.5, 0.001 * 49334.5);
-  EXPECT_EQ(optimalSteps(p.travelTime, settings.vehicle.dt), 165);
+  // The optimum of the bundled default mission at the default resolution (400), with the
+  // defaults' obstacles (GSHHG full resolution, 200 m clearance): 52406.3 s = 175 steps of
+  // 300 s north of Catalina (49334.5 s = 165 steps with the model's land alone), against
+  // 44264 s for the straight line in still water. A change of the planner, the obstacle
+  // test or the reader that moves it shows here.
+  if (findGshhgLandFile(0, 'f').empty()) GTEST_SKIP() << "gmt-gshhg-full is not installed";
+  EXPECT_NEAR(p.travelTime, 52406.3, 0.001 * 52406.3);
+  EXPECT_EQ(optimalSteps(p.travelTime, settings.vehicle.dt), 175);
   EXPECT_NEAR(stillWater, 44264.4, 1.0);
   EXPECT_LE(p.travelTime, p.gridTravelTime * (1 + 1e-9));
   // The straight line crosses Santa Catalina Island: the path must leave it.
@@ -362,13 +366,13 @@ TEST(PlannerScb, DefaultMissionRoutesAroundCatalina) {
   EXPECT_LT(relativeError(p.travelTime, fine.travelTime), 0.005);
 
   // Time-varying currents from the same hour (the 25 hourly fields, linear between them):
-  // 52642.0 s, 6.7% more than the frozen first hour.
+  // 58349.8 s, 11% more than the frozen first hour (52642.0 s with the model's land alone).
   RunSettings varying = settings;
   varying.data.timeVarying = true;
   const Environment envVarying(field, varying);
   const OptimalPath pv = planTimeOptimal(envVarying);
   ASSERT_TRUE(pv.reachable);
-  EXPECT_NEAR(pv.travelTime, 52642.0, 0.001 * 52642.0);
+  EXPECT_NEAR(pv.travelTime, 58349.8, 0.001 * 58349.8);
 }
 
 }  // namespace

@@ -58,8 +58,16 @@ void expectFingerprint(const RunSettings& s, const Fingerprint& expected) {
                                            << ", the baseline code to " << describe(expected);
 }
 
+// The baseline code's numbers were taken with the model's land as the only obstacle (no real
+// coast, no clearance); that set is FlowField::segmentIsClear itself, bit for bit.
+void modelLandOnly(RunSettings* s) {
+  s->environment.coast = "none";
+  s->environment.clearanceMetres = 0.0;
+}
+
 TEST(Reproducibility, PaperSettingsTrainTheSameOnEveryProcessor) {
   RunSettings s = testing::shortRun(300, 3000);
+  modelLandOnly(&s);
   s.learner.seed = 11;
   expectFingerprint(s, {208695, 0x1.4ecb3333332fbp+12, 0x8378aa51042e2528ULL});
 }
@@ -68,6 +76,7 @@ TEST(Reproducibility, PaperSettingsTrainTheSameOnEveryProcessor) {
 // written out so that retuning the `best` preset does not change these numbers.
 TEST(Reproducibility, NearOptimalSettingsTrainTheSameOnEveryProcessor) {
   RunSettings s = testing::shortRun(3000, 3000);
+  modelLandOnly(&s);
   LearnerSettings& l = s.learner;
   l.tiles = 70;
   l.tileRegion = TileRegion::Mission;
@@ -84,6 +93,7 @@ TEST(Reproducibility, NearOptimalSettingsTrainTheSameOnEveryProcessor) {
 
 TEST(Reproducibility, TimeVaryingCurrentsTrainTheSameOnEveryProcessor) {
   RunSettings s = testing::shortRun(200, 3000);
+  modelLandOnly(&s);
   s.data.timeVarying = true;
   s.learner.tileTime = true;
   s.learner.randomStartHour = true;
