@@ -253,10 +253,7 @@ int runEvaluate(int argc, char** argv) {
                          {"trained_on_sha256", policy.sourceSha256},
                          {"history", policy.history}};
     summary["same_data_file"] = !policy.sourceSha256.empty() && dataSha == policy.sourceSha256;
-    summary["greedy"] = {{"reached_goal", rollout.reachedGoal},
-                         {"steps", rollout.steps},
-                         {"return", rollout.ret},
-                         {"travel_time_s", rollout.travelTime}};
+    summary["greedy"] = greedyJson(rollout, settings.environment.maxSteps);
     {
       // The same obstacle set as the run that trained the policy (train's summary.json).
       const auto obstacles = ObstacleMap::forMission(field, settings.environment);
@@ -281,9 +278,8 @@ int runEvaluate(int argc, char** argv) {
     if (args.has("json")) std::printf("%s\n", summary.dump(2).c_str());
     if (!args.has("quiet"))
       std::fprintf(
-          stderr, "greedy policy: %s in %d steps (%.1f h)%s\noptimal: %d steps, gap %s\nwrote %s\n",
-          rollout.reachedGoal ? "reaches the goal" : "does not reach the goal", rollout.steps,
-          rollout.travelTime / 3600.0,
+          stderr, "greedy policy: %s%s\noptimal: %d steps, gap %s\nwrote %s\n",
+          greedyOutcome(rollout, settings.environment.maxSteps).c_str(),
           summary["same_data_file"].get<bool>() ? "" : " on another data file than trained on",
           optimum.steps, gap > 0 ? std::to_string(gap).c_str() : "n/a",
           out.target().string().c_str());

@@ -110,6 +110,8 @@ int runOptimal(int argc, char** argv) {
         {"vmax_mps", settings.vehicle.vmax},
         {"path_length_m", plan.length},
         {"straight_line_distance_m", m.distance},
+        // The shortest way through the obstacles to the goal's centre, without currents.
+        {"water_route_m", env.waterRoute().distance(m.start.x, m.start.y)},
         {"goal_radius_m", m.goalRadius},
         {"still_water_time_s", (m.distance - m.goalRadius) / settings.vehicle.vmax},
         {"start", {settings.mission.start.lon, settings.mission.start.lat}},

@@ -165,7 +165,7 @@ int trainSeeds(const Args& args, const RunSettings& settings, const RunExportOpt
         if (!quiet)
           std::fprintf(stderr, "seed %llu: trained in %.2f s, greedy policy %s\n",
                        static_cast<unsigned long long>(r.seed), r.seconds,
-                       r.reached ? "reaches the goal" : "does not reach the goal");
+                       greedyOutcome(run.greedy(), settings.environment.maxSteps).c_str());
       } catch (...) {
         const std::lock_guard<std::mutex> lock(mutex);
         if (!failure) failure = std::current_exception();
@@ -288,10 +288,6 @@ int runTrain(int argc, char** argv) {
       return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
     };
     OutputFolder out(args.require("out"), args.has("overwrite"));
-    // From the claim of the folder on, an interrupt leaves nothing behind (loading the field
-    // and building the mission's obstacles take a while).
-    std::signal(SIGINT, onInterrupt);
-    std::signal(SIGTERM, onInterrupt);
     const auto field = loadField(settings);
     const double loadSeconds = secondsSince(tStart);
 
@@ -350,9 +346,8 @@ int runTrain(int argc, char** argv) {
     if (args.has("json")) std::printf("%s\n", run.summary().dump(2).c_str());
     if (!quiet) {
       const RolloutResult& g = run.greedy();
-      std::fprintf(stderr, "greedy policy: %s in %d steps (%.1f h)\n",
-                   g.reachedGoal ? "reaches the goal" : "does not reach the goal", g.steps,
-                   g.travelTime / 3600.0);
+      std::fprintf(stderr, "greedy policy: %s\n",
+                   greedyOutcome(g, settings.environment.maxSteps).c_str());
       if (run.optimalSteps() > 0)
         std::fprintf(stderr, "time-optimal path: %d steps (%.1f h); optimality gap %s\n",
                      run.optimalSteps(), run.optimal().travelTime / 3600.0,

@@ -266,15 +266,48 @@ void writePathExports(const fs::path& folder, const RolloutResult& rollout, cons
   writePathGeoJson(folder / "greedy_path.geojson", rollout.path, settings.mission,
                    {{"reached_goal", rollout.reachedGoal},
                     {"steps", rollout.steps},
-                    {"travel_time_s", rollout.travelTime}},
+                    {"travel_time_s", rollout.travelTime},
+                    {"stuck_at", greedyJson(rollout, settings.environment.maxSteps)["stuck_at"]}},
                    isoUtc(start));
-  const std::string name = std::string("oceanrl greedy path: ") +
-                           (rollout.reachedGoal ? "reaches the goal" : "does not reach the goal") +
-                           " in " + std::to_string(rollout.steps) + " steps";
+  const std::string name =
+      "oceanrl greedy path: " + greedyOutcome(rollout, settings.environment.maxSteps);
   writePathKml(folder / "greedy_path.kml", rollout.path, settings.mission, start, name);
   const double depth = settings.data.surface ? 0.0 : settings.data.depthMetres;
   writePathGpx(folder / "greedy_path.gpx", rollout.path, settings.mission, start, depth, name);
   writeWaypointFiles(folder, "", rollout.path, field, settings, options);
+}
+
+nlohmann::json greedyJson(const RolloutResult& rollout, int maxSteps) {
+  nlohmann::json stuck = nullptr;
+  if (rollout.stuck != StuckReason::None && !rollout.path.empty()) {
+    const PathPoint& at = rollout.path.back();
+    stuck = {{"lon", at.position.lon},
+             {"lat", at.position.lat},
+             {"step", at.step},
+             {"reason", toString(rollout.stuck)},
+             {"why", describe(rollout.stuck, maxSteps)}};
+  }
+  return {{"reached_goal", rollout.reachedGoal},
+          {"steps", rollout.steps},
+          {"return", rollout.ret},
+          {"travel_time_s", rollout.travelTime},
+          {"stuck_at", stuck}};
+}
+
+std::string greedyOutcome(const RolloutResult& rollout, int maxSteps) {
+  char buf[320];
+  const double hours = rollout.travelTime / 3600.0;
+  if (rollout.reachedGoal) {
+    std::snprintf(buf, sizeof buf, "reaches the goal in %d steps (%.1f h)", rollout.steps, hours);
+  } else if (rollout.stuck != StuckReason::None && !rollout.path.empty()) {
+    const LonLat at = rollout.path.back().position;
+    std::snprintf(buf, sizeof buf, "is stuck after %d steps (%.1f h) at %.6f,%.6f: %s",
+                  rollout.steps, hours, at.lon, at.lat, describe(rollout.stuck, maxSteps).c_str());
+  } else {
+    std::snprintf(buf, sizeof buf, "does not reach the goal in %d steps (%.1f h)", rollout.steps,
+                  hours);
+  }
+  return buf;
 }
 
 std::vector<PathPoint> pathOfPlan(const std::vector<PlanPoint>& plan, double vmax) {

@@ -100,6 +100,13 @@ void writePathExports(const std::filesystem::path& folder, const RolloutResult& 
 // The time-optimal planner's path as path points for the writers above: step = index,
 // elapsed = the plan's time, speed = vmax and heading = the plan's (steered on the leg from
 // each point, as `oceanrl optimal` writes it).
+// The greedy rollout in summary.json: reached_goal, steps, return, travel_time_s and stuck_at
+// (null, or where and why a rollout that stopped making progress ended).
+nlohmann::json greedyJson(const RolloutResult& rollout, int maxSteps);
+// "reaches the goal in 181 steps (15.1 h)", "does not reach the goal in 3000 steps (250.0 h)",
+// "is stuck after 40 steps (3.3 h) at -118.512345,33.301234: pinned against an obstacle (...)".
+std::string greedyOutcome(const RolloutResult& rollout, int maxSteps);
+
 std::vector<PathPoint> pathOfPlan(const std::vector<PlanPoint>& plan, double vmax);
 
 // The properties of the time-optimal path's GeoJSON line: kind, optimal_travel_time_s,

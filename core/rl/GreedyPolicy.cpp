@@ -78,10 +78,16 @@ RolloutResult GreedyPolicy::rollout(Environment env, int maxSteps) const {
   RolloutResult r;
   r.path.reserve(static_cast<size_t>(std::max(maxSteps, 0)) + 1);
   r.path.push_back(pathPointOf(env, 0, -1));
-  int f[kMaxTilings];
+  int f[kMaxTilings], next[kMaxTilings];
   double q[SarsaLambda::kLanes];
+  const int tilings = coder_.numTilings();
+  // Progress: the water route's length to the goal, its best so far and when.
+  const WaterRoute& route = env.waterRoute();
+  double best = route.distance(env.state().x, env.state().y);
+  int bestStep = 0;
+  const int window = noProgressSteps(maxSteps);
+  features(env.state(), f);
   while (r.steps < maxSteps) {
-    features(env.state(), f);
     learner_.actionValues(f, q);
     const int a = argmaxFirst(q);
     const StepOutcome out = env.step(a);
@@ -92,6 +98,20 @@ RolloutResult GreedyPolicy::rollout(Environment env, int maxSteps) const {
       r.reachedGoal = out.reachedGoal;
       break;
     }
+    features(env.state(), next);
+    if (out.blocked && !env.timeVarying() && std::equal(f, f + tilings, next)) {
+      r.stuck = StuckReason::Pinned;
+      break;
+    }
+    std::copy(next, next + tilings, f);
+    const double d = route.distance(env.state().x, env.state().y);
+    if (d < best - 1.0) {
+      best = d;
+      bestStep = r.steps;
+    } else if (r.steps - bestStep >= window) {
+      r.stuck = StuckReason::NoProgress;
+      break;
+    }
   }
   r.travelTime = env.state().elapsed;
   return r;
@@ -100,7 +120,6 @@ RolloutResult GreedyPolicy::rollout(Environment env, int maxSteps) const {
 PolicyRaster GreedyPolicy::raster(const Environment& env, const std::vector<double>& xs,
                                   const std::vector<double>& ys) const {
   const FlowField& field = env.field();
-  const Vec2 goal = env.mission().goal;
   PolicyRaster r;
   r.nx = static_cast<int>(xs.size());
   r.ny = static_cast<int>(ys.size());
@@ -117,14 +136,15 @@ PolicyRaster GreedyPolicy::raster(const Environment& env, const std::vector<doub
       AgentState s;  // at the mission start, facing the goal
       s.x = xs[i];
       s.y = ys[j];
-      s.heading = std::atan2(goal.y - s.y, goal.x - s.x);
+      const Vec2 aim = env.aimFrom(s.x, s.y);
+      s.heading = std::atan2(aim.y - s.y, aim.x - s.x);
       features(s, f);
       learner_.actionValues(f, q);
       const int a = argmaxFirst(q);
       const size_t k = j * xs.size() + i;
       r.action[k] = static_cast<signed char>(a);
       r.value[k] = *std::max_element(q, q + kNumActions);
-      // Goal-relative and incremental turns both start from the goal bearing here.
+      // Goal- and route-relative and incremental turns start from the reference bearing here.
       r.heading[k] = s.heading + env.actionTurn(a);
       r.speed[k] = env.actionSpeed(a);
     }

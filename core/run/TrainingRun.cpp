@@ -8,6 +8,7 @@
 
 #include "io/ConfigJson.h"
 #include "io/DataChecksums.h"
+#include "io/MissionExport.h"
 #include "io/PolicyFile.h"
 #include "ocean/CfTime.h"
 #include "sim/ObstacleReport.h"
@@ -138,10 +139,7 @@ nlohmann::json TrainingRun::summary() const {
   j["episodes_reaching_goal"] = reached;
   j["mean_steps_last_100"] = meanStepsLast(100);
   j["success_rate_last_100"] = successRateLast(100);
-  j["greedy"] = {{"reached_goal", greedy_.reachedGoal},
-                 {"steps", greedy_.steps},
-                 {"return", greedy_.ret},
-                 {"travel_time_s", greedy_.travelTime}};
+  j["greedy"] = greedyJson(greedy_, s.environment.maxSteps);
   if (haveOptimal_) {
     j["optimal_reachable"] = optimal_.reachable;
     j["optimal_travel_time_s"] = optimal_.reachable ? nlohmann::json(optimal_.travelTime) : nullptr;

@@ -111,7 +111,11 @@ Environment::Environment(std::shared_ptr<const FlowField> field, const RunSettin
     cosTurn_[a] = std::cos(turn_[a]);
     sinTurn_[a] = std::sin(turn_[a]);
   }
-  goalRelative_ = vehicle_.headingMode == HeadingMode::GoalRelative;
+  goalRelative_ = vehicle_.headingMode != HeadingMode::Incremental;
+  if (vehicle_.headingMode == HeadingMode::RouteRelative) {
+    routeOwner_ = WaterRoute::forMission(obstacles_, mission_.goal);
+    route_ = routeOwner_.get();
+  }
   obstacleEnds_ = settings.environment.obstacleRule == ObstacleRule::EndEpisode;
   timeVarying_ = settings.data.timeVarying && field_->nt() > 1;
   loop_ = settings.data.pastLastTime == PastLastTime::Loop;
@@ -138,6 +142,11 @@ Environment::Environment(std::shared_ptr<const FlowField> field, const RunSettin
   gridFullY_ = substep_ * field_->gridPerMetreY();
   slice_ = field_->timeSlice(timeIndex_);
   reset();
+}
+
+const WaterRoute& Environment::waterRoute() const {
+  if (!routeOwner_) routeOwner_ = WaterRoute::forMission(obstacles_, mission_.goal);
+  return *routeOwner_;
 }
 
 bool Environment::moveIncremental(int action, double* px, double* py, double* pphi) const {

@@ -12,6 +12,7 @@
 #include "ocean/FlowField.h"
 #include "sim/ObstacleMap.h"
 #include "sim/Settings.h"
+#include "sim/WaterRoute.h"
 
 namespace oceanrl {
 
@@ -77,7 +78,15 @@ class Environment {
   const FlowField& field() const { return *field_; }
   const ObstacleMap& obstacles() const { return *obstacles_; }
   const std::shared_ptr<const ObstacleMap>& obstacleMap() const { return obstacles_; }
+  // The shortest way through water to the goal (built for the route-relative heading, and on
+  // demand for progress checks and shaping); never null after waterRoute().
+  const WaterRoute& waterRoute() const;
+  // The point the reference bearing of goal-relative and route-relative turns aims at from
+  // (x, y): the goal, or the water route's next corner.
+  Vec2 aimFrom(double x, double y) const { return route_ ? route_->target(x, y) : mission_.goal; }
   const VehicleSettings& vehicle() const { return vehicle_; }
+  // The currents change during an episode.
+  bool timeVarying() const { return timeVarying_; }
   double actionSpeed(int a) const { return speed_[a]; }
   double actionTurn(int a) const { return turn_[a]; }
   double distanceToGoal() const {
@@ -159,6 +168,7 @@ class Environment {
   }
 
   // Goal-relative heading: the commanded heading is the goal bearing (Eq. 2) + dphi, held
+  // (route-relative: the bearing of the water route's next corner, WaterRoute::target),
   // for the step; rotation by precomputed cos/sin keeps trigonometry out of the loop.
   // Integrates from (*x, *y) and says whether a sub-step's chord left the water.
   //
@@ -170,7 +180,9 @@ class Environment {
     const double v = speed_[action];
     const double h = substep_, hh = halfSubstep_;
     double x = *px, y = *py, t = state_.elapsed;
-    const double ex = mission_.goal.x - x, ey = mission_.goal.y - y;
+    // Route-relative: the reference is the route's next corner (the goal where in sight).
+    const Vec2 aim = route_ ? route_->target(x, y) : mission_.goal;
+    const double ex = aim.x - x, ey = aim.y - y;
     const double inv = 1.0 / std::max(std::sqrt(ex * ex + ey * ey), 1e-9);
     const double bx = ex * inv, by = ey * inv;
     const double hx = bx * cosTurn_[action] - by * sinTurn_[action];
@@ -219,9 +231,11 @@ class Environment {
   double sixthSubstep_ = 0.0;                 // h / 6
   // h / 2 and h in grid units per m/s, along x and y.
   double gridHalfX_ = 0.0, gridHalfY_ = 0.0, gridFullX_ = 0.0, gridFullY_ = 0.0;
-  const float* slice_ = nullptr;  // the fixed hour's nodes (field_->timeSlice)
-  FlowField::CellHint cell_;      // the cell of the last lookup in slice_
-  bool goalRelative_ = true;
+  const float* slice_ = nullptr;       // the fixed hour's nodes (field_->timeSlice)
+  FlowField::CellHint cell_;           // the cell of the last lookup in slice_
+  bool goalRelative_ = true;           // goal- or route-relative turns
+  const WaterRoute* route_ = nullptr;  // route-relative: the route's corners are the reference
+  mutable std::shared_ptr<const WaterRoute> routeOwner_;
   bool trackHeading_ = false;
   double dirX_ = 1.0, dirY_ = 0.0;
   bool obstacleEnds_ = false;

@@ -27,7 +27,10 @@ const std::vector<Preset>& presets() {
         {"learner.alpha", 0.4},
         {"learner.alpha_final", 0.02},
         // scripts/learner_suite.sh: better on 8 of 9 missions
-        {"learner.tile_region", int(TileRegion::Mission)}}}};
+        {"learner.tile_region", int(TileRegion::Mission)},
+        // Turns relative to the water route's next corner: the goal bearing in open water,
+        // and a way round an island or a headland the goal bearing cannot give.
+        {"vehicle.heading_mode", int(HeadingMode::RouteRelative)}}}};
   return k;
 }
 
@@ -39,8 +42,13 @@ const Preset* presetNamed(const std::string& name) {
 
 void applyPreset(const Preset& p, RunSettings* s) {
   const RunSettings defaults;
+  // Every learner setting, and every other setting a preset gives, starts from its default,
+  // so switching presets leaves nothing of the last one behind.
   for (const SettingDescriptor& d : settingsSchema())
     if (std::strcmp(d.section, "learner") == 0) d.set(*s, d.get(defaults));
+  for (const Preset& other : presets())
+    for (const auto& [path, value] : other.values)
+      if (const SettingDescriptor* d = findSetting(path)) d->set(*s, d->get(defaults));
   for (const auto& [path, value] : p.values) {
     const SettingDescriptor* d = findSetting(path);
     if (!d) throw std::logic_error("preset " + p.name + " names no setting " + path);

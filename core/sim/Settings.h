@@ -15,7 +15,7 @@ namespace oceanrl {
 // Southern California Bight field with an EcoMapper-class AUV. sim/SettingsSchema describes
 // each member (config.json key, option, range, help) for everything that reads or writes one.
 
-enum class HeadingMode { GoalRelative, Incremental };
+enum class HeadingMode { GoalRelative, Incremental, RouteRelative };
 enum class ObstacleRule { Stay, EndEpisode };
 enum class PastLastTime { Hold, Loop };
 enum class TileRegion { Field, Mission };

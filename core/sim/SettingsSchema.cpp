@@ -215,7 +215,7 @@ const std::vector<SettingDescriptor>& settingsSchema() {
       field<&VS::dt>("dt_s", "--dt S", "dt", "Decision step dt", "time per decision step").unit("s").above(0).ui(1, 30),
       field<&VS::turnDegrees>("turn_deg", "--turn DEG", "turn", "Turn angle Δφ", "heading change of a turning action").unit("degrees").inOpen(0, 180, true, false).ui(1, 5),
       field<&VS::rk4Substeps>("rk4_substeps", "--substeps K", "rk4 substeps", "RK4 sub-steps", "RK4 sub-steps per decision step").in(1, 1000),
-      field<&VS::headingMode>("heading_mode", "--heading-mode M", "heading mode", "Heading mode", "goal-relative: turns relative to the goal bearing (paper Eq. 2); incremental: to the current heading").names({"goal-relative", "incremental"}),
+      field<&VS::headingMode>("heading_mode", "--heading-mode M", "heading mode", "Heading mode", "goal-relative: turns relative to the goal bearing (paper Eq. 2); incremental: to the current heading; route-relative: to the bearing of the next corner of the shortest way through water (the goal where it is in sight)").names({"goal-relative", "incremental", "route-relative"}),
       field<&ES::maxSteps>("max_steps", "--max-steps N", "max steps", "Step limit", "episode step limit").in(1, L::kMaxSteps),
       field<&ES::obstacleRule>("obstacle_rule", "--obstacle R", "obstacle rule", "Obstacle", "what a step into land or out of the region does").names({"stay", "end"}, {"stay in place", "end the episode"}),
       field<&ES::coast>("coast", "--coast C", "coast", "Real coast", "the real shoreline as an obstacle: gshhg (GSHHG at the resolution the cells need, where installed), gshhg:f|h|i|l|c, or none"),

@@ -6,6 +6,7 @@
 
 _oceanrl_run_values='--data --grid --time-range --depth --time-index --past-last-time --start --goal --goal-radius
   --goal-radius-fraction --vmax --dt --turn --substeps --heading-mode --max-steps --obstacle
+  --coast --clearance
   --episodes --epsilon --alpha --lambda --gamma --seed --initial-value --epsilon-final
   --alpha-final --preset --tilings --tiles --time-tiles --config --tile-region --tile-margin'
 _oceanrl_run_switches='--surface --time-varying --tile-heading --tile-time --random-start-hour'
@@ -20,7 +21,7 @@ _oceanrl_options() {
     render) echo --data --out --run --depth --time-index --width --height --surface \
       --overwrite --help ;;
     optimal) echo --data --depth --time-index --past-last-time --start --goal --goal-radius \
-      --goal-radius-fraction --vmax --dt --resolution --out --surface --time-varying \
+      --goal-radius-fraction --vmax --dt --coast --clearance --resolution --out --surface --time-varying \
       --overwrite --quiet --json --help ;;
     evaluate) echo --policy --out --data --time-index --depth --past-last-time --max-steps \
       --waypoint-spacing --time-varying --surface --overwrite --quiet --all-hours --json --help ;;
@@ -63,13 +64,14 @@ _oceanrl() {
       else COMPREPLY=($(compgen -W 'paper best' -- "$cur")); fi
       return ;;
     --past-last-time) COMPREPLY=($(compgen -W 'hold loop' -- "$cur")); return ;;
-    --heading-mode) COMPREPLY=($(compgen -W 'goal-relative incremental' -- "$cur")); return ;;
+    --heading-mode) COMPREPLY=($(compgen -W 'goal-relative incremental route-relative' -- "$cur")); return ;;
+    --coast) COMPREPLY=($(compgen -W 'gshhg none gshhg:f gshhg:h gshhg:i gshhg:l gshhg:c' -- "$cur")); return ;;
     --obstacle) COMPREPLY=($(compgen -W 'stay end' -- "$cur")); return ;;
     --tile-region) COMPREPLY=($(compgen -W 'field mission' -- "$cur")); return ;;
     --at | --depth | --time-index | --time-range | --start | --goal | --goal-radius | --goal-radius-fraction | \
       --vmax | --dt | --turn | --substeps | --max-steps | --episodes | --epsilon | --alpha | \
       --lambda | --gamma | --seed | --initial-value | --epsilon-final | --alpha-final | \
-      --tilings | --tiles | --time-tiles | --tile-margin | --waypoint-spacing | --repeat | --width | --height | \
+      --tilings | --tiles | --time-tiles | --tile-margin | --clearance | --waypoint-spacing | --repeat | --width | --height | \
       --resolution | --only | --threads | --seeds | --smoothing)
       return ;;  # a number or a point: nothing to offer
   esac

@@ -172,7 +172,9 @@ TEST_F(AppBaselineTest, SavedPolicyLoadsBackToTheSameGreedyPathAndContinuesTrain
   EXPECT_EQ(window->history()[0].steps, first.steps);
   EXPECT_DOUBLE_EQ(window->history()[0].ret, first.ret);
   Trainer fresh(window->field(), s);
-  EXPECT_NE(fresh.runEpisode().steps, first.steps);  // so the weights did matter
+  const EpisodeStats unseeded = fresh.runEpisode();  // so the weights did matter
+  EXPECT_TRUE(unseeded.steps != first.steps || unseeded.endXY.x != first.endXY.x ||
+              unseeded.endXY.y != first.endXY.y);
 }
 
 TEST_F(AppBaselineTest, ADamagedPolicyIsRefusedAndChangesNothing) {
