@@ -92,13 +92,17 @@ def main():
         (lo0, lo1), (la0, la1), times = boxes[path]
         start = [rng.uniform(lo0, lo1), rng.uniform(la0, la1)]
         goal = [rng.uniform(lo0, lo1), rng.uniform(la0, la1)]
+        vmax = rng.choice(SPEEDS)
+        time_varying = hourly and times > 2 and rng.random() < 0.35
         diagonal = km([lo0, la0], [lo1, la1])
         length = km(start, goal)
-        if not 8.0 <= length <= max(10.0, 0.5 * diagonal):
+        # At most half the diagonal, and short enough to fly in MAX_OPTIMAL_STEPS in still water.
+        reach = 0.8 * MAX_OPTIMAL_STEPS * 300.0 * vmax / 1000.0
+        if not 8.0 <= length <= min(max(10.0, 0.5 * diagonal), reach):
             continue
         m = {"data": path, "start": [round(start[0], 5), round(start[1], 5)],
-             "goal": [round(goal[0], 5), round(goal[1], 5)], "vmax": rng.choice(SPEEDS),
-             "time_varying": hourly and times > 2 and rng.random() < 0.35}
+             "goal": [round(goal[0], 5), round(goal[1], 5)], "vmax": vmax,
+             "time_varying": time_varying}
         round_land = len(missions) % 3 == 2  # every third: a way round land
         s = optimal(exe, m)
         if s is None or s["optimal_steps"] is None or s["optimal_steps"] > MAX_OPTIMAL_STEPS:

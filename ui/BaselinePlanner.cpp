@@ -42,6 +42,15 @@ QString resultSummary(const std::optional<RolloutResult>& greedy, int greedyHour
                         .arg(hour)
                         .arg(greedy->steps)
                         .arg(greedy->travelTime / 3600.0, 0, 'f', 1)
+              : greedy->stuck != StuckReason::None && !greedy->path.empty()
+                  ? QObject::tr("Greedy policy%1 is stuck after %2 steps at %3, %4: %5.")
+                        .arg(hour)
+                        .arg(greedy->steps)
+                        .arg(greedy->path.back().position.lon, 0, 'f', 4)
+                        .arg(greedy->path.back().position.lat, 0, 'f', 4)
+                        .arg(QString::fromStdString(
+                            describe(greedy->stuck, plan ? plan->settings.environment.maxSteps
+                                                         : EnvironmentSettings{}.maxSteps)))
                   : QObject::tr("Greedy policy%1 does not reach the goal within %2 steps.")
                         .arg(hour)
                         .arg(greedy->steps));

@@ -112,7 +112,9 @@ void MissionActions::refresh() {
     const double along = waypoints.empty() ? 0.0 : waypoints.back().distanceMetres;
     const QString summary =
         (g.reachedGoal ? tr("Greedy path: reaches the goal in %1 steps (%2 h), %3 km")
-                       : tr("Greedy path: misses the goal, %1 steps (%2 h), %3 km"))
+         : g.stuck != StuckReason::None
+             ? tr("Greedy path: stuck after %1 steps (%2 h), %3 km")
+             : tr("Greedy path: misses the goal, %1 steps (%2 h), %3 km"))
             .arg(g.steps)
             .arg(MissionPanel::hoursMinutes(g.travelTime))
             .arg(along / 1000.0, 0, 'f', 1);

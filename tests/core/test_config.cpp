@@ -175,7 +175,7 @@ TEST(Config, WrongTypeIsRefusedByName) {
   const std::pair<const char*, const char*> cases[] = {
       {R"({"learner": {"episodes": "many"}})", "learner.episodes must be a whole number"},
       {R"({"vehicle": {"heading_mode": "sideways"}})",
-       R"(vehicle.heading_mode must be "goal-relative" or "incremental")"},
+       R"(vehicle.heading_mode must be "goal-relative", "incremental" or "route-relative")"},
       {R"({"mission": {"start": [1]}})", "mission.start must be [lon, lat] in degrees"},
       {R"({"data": {"time_range": [1.5, 2]}})", "data.time_range must be [first, last]"},
       {R"({"learner": {"tile_time": 1}})", "learner.tile_time must be true or false"},

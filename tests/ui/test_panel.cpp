@@ -9,6 +9,7 @@
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QLineEdit>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QSpinBox>
@@ -89,6 +90,12 @@ SettingValue editWidgets(SettingEditor* e) {
       s->setText(QStringLiteral("18446744073709551557"));
       return std::uint64_t{18446744073709551557ull};
     }
+    case SettingType::String: {
+      auto* t = child<QLineEdit>(e);
+      t->setText(t->text() == QStringLiteral("none") ? QStringLiteral("gshhg:l")
+                                                     : QStringLiteral("none"));
+      return t->text().toStdString();
+    }
     default:
       ADD_FAILURE() << "no test for the editor of " << d.path();
       return {};
@@ -116,6 +123,8 @@ SettingValue readWidgets(SettingEditor* e) {
                     child<QDoubleSpinBox>(e, d.path() + ".lat")->value()};
     case SettingType::UInt64:
       return std::uint64_t(child<SeedEdit>(e)->text().toULongLong());
+    case SettingType::String:
+      return child<QLineEdit>(e)->text().toStdString();
     default:
       ADD_FAILURE() << "no test for the editor of " << d.path();
       return {};

@@ -80,10 +80,12 @@ TEST(TrainingWorker, SnapshotRateIsBoundedHoweverFastTrainingRuns) {
   QThread thread;
   TrainingWorker worker(field, s);
   Collected c;
-  QElapsedTimer clock;
-  clock.start();
   QObject ctx;
   runWorker(&worker, &c, &thread, &ctx);
+  // Setting up (the mission's obstacles) comes first; the rate is measured from there.
+  ASSERT_TRUE(test::waitFor([&] { return !c.episodes.empty(); }));
+  QElapsedTimer clock;
+  clock.start();
   QTest::qWait(600);
   worker.requestStop();
   ASSERT_TRUE(test::waitFor([&] { return c.finished; }));
