@@ -168,11 +168,13 @@ const RunView::Layers& RunView::addLayerActions(QMenu* menu) {
   layers_.currents = toggle(tr("Current &arrows"), true, QString());
   connect(layers_.currents, &QAction::toggled, map_, &MapView::setCurrentArrowsVisible);
   layers_.shoreline =
-      toggle(tr("GSHHG &shoreline"), false,
+      toggle(tr("GSHHG &shoreline"), true,
              tr("The real shoreline (GSHHG, Debian's gmt-gshhg packages) over the model's land "
-                "mask. The vehicle meets the model's mask: where the two differ, the model's grid "
-                "is coarser than the coast"));
+                "mask. With the real coast on (the default), the vehicle and the planner keep "
+                "out of both, and the clearance from them: where the two differ, the model's "
+                "grid is coarser than the coast"));
   connect(layers_.shoreline, &QAction::toggled, map_, &MapView::setShorelineVisible);
+  map_->setShorelineVisible(true);
   layers_.policy =
       toggle(tr("&Greedy actions"), false, tr("Arrows of the learned policy's greedy action"));
   layers_.value = toggle(tr("&Value function"), false,
