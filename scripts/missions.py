@@ -55,12 +55,15 @@ def info(exe, path):
     return json.loads(out.stdout)
 
 
-def optimal(exe, mission):
-    """The planner's summary for a mission, or None where it is refused or unreachable."""
+def optimal(exe, mission, quick=False):
+    """The planner's summary for a mission, or None where it is refused or unreachable.
+    quick: the model's land alone on a coarse grid, a first test that costs a tenth."""
     with tempfile.TemporaryDirectory() as tmp:
         cmd = [exe, "optimal", "--data", mission["data"], "--out", tmp, "--overwrite", "--quiet",
                "--json", "--start", "%.5f,%.5f" % tuple(mission["start"]),
                "--goal", "%.5f,%.5f" % tuple(mission["goal"]), "--vmax", str(mission["vmax"])]
+        if quick:
+            cmd += ["--coast", "none", "--clearance", "0", "--resolution", "100"]
         if mission["time_varying"]:
             cmd.append("--time-varying")
         r = subprocess.run(cmd, capture_output=True, text=True)
@@ -104,6 +107,8 @@ def main():
              "goal": [round(goal[0], 5), round(goal[1], 5)], "vmax": vmax,
              "time_varying": time_varying}
         round_land = len(missions) % 3 == 2  # every third: a way round land
+        if optimal(exe, m, quick=True) is None:
+            continue
         s = optimal(exe, m)
         if s is None or s["optimal_steps"] is None or s["optimal_steps"] > MAX_OPTIMAL_STEPS:
             continue

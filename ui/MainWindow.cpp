@@ -27,6 +27,7 @@
 #include "StartupGuard.h"
 #include "TrainingPanel.h"
 #include "TrainingPlots.h"
+#include "ocean/IsolatedRead.h"
 
 namespace oceanrl::ui {
 namespace {
@@ -42,6 +43,8 @@ QString droppedFile(const QMimeData* m) {
 QString MainWindow::bundledDataPath() { return findDataFile(kBundledFile); }
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+  // The GUI thread allocates while the loader reads (core/ocean/IsolatedRead.h).
+  readInProcessUnderAddressSanitizer();
   setWindowTitle(QStringLiteral("oceanrl"));
   setAcceptDrops(true);
   session_ = new FieldSession(this);

@@ -46,8 +46,17 @@ Fd parentFolderOf(const fs::path& p) {
 
 }  // namespace
 
+// After removeAllForExit() has taken its list the process is about to end: a thread that
+// would start a new output waits for that instead, so nothing appears that is not removed.
+void waitForExitIfExiting(std::unique_lock<std::mutex>& lock) {
+  if (!gExiting.load()) return;
+  lock.unlock();
+  for (;;) ::pause();
+}
+
 void addFolder(const fs::path& staging) {
-  const std::lock_guard<std::mutex> lock(registry().mutex);
+  std::unique_lock<std::mutex> lock(registry().mutex);
+  waitForExitIfExiting(lock);
   registry().folders.insert(staging);
 }
 
@@ -57,7 +66,8 @@ void dropFolder(const fs::path& staging) {
 }
 
 void addFile(const fs::path& file) {
-  const std::lock_guard<std::mutex> lock(registry().mutex);
+  std::unique_lock<std::mutex> lock(registry().mutex);
+  waitForExitIfExiting(lock);
   registry().files.insert(file);
 }
 

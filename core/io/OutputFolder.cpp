@@ -178,10 +178,13 @@ OutputFolder::OutputFolder(fs::path target, bool overwrite)
   staging_ =
       parent / ("." + target_.filename().string() + ".partial-" + std::to_string(::getpid()));
   removeStagingFolder(staging_);
-  if (!fs::create_directory(staging_, ec))
+  // Known to the interrupt handler before it exists: a signal between the two leaves nothing.
+  liveOutputs::addFolder(staging_);
+  if (!fs::create_directory(staging_, ec)) {
+    liveOutputs::dropFolder(staging_);
     throw SettingsError("cannot create output folder in " + parent.string() + ": " +
                         (ec ? ec.message() : staging_.string() + " is in the way"));
-  liveOutputs::addFolder(staging_);
+  }
   alias_ = std::make_unique<DisplayAlias>(staging_, target_, true);
   try {
     writeJson(staging_ / kFolderMarker, {{"kind", "partial"},

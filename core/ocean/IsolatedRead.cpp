@@ -6,6 +6,7 @@
 #include <poll.h>
 #include <signal.h>
 #include <sys/mman.h>
+#include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/syscall.h>
@@ -57,6 +58,7 @@ namespace oceanrl {
 namespace {
 
 std::atomic<bool> inChild{false};
+std::atomic<bool> inProcess{false};  // readInProcessUnderAddressSanitizer()
 
 std::mutex& limitsMutex() {
   static std::mutex m;
@@ -201,10 +203,14 @@ std::size_t counterBytes() {
 
 // The child: runs `work`, reports, and leaves with _exit (no atexit handlers, no static
 // destructors, nothing of the parent's flushed twice).
-[[noreturn]] void childMain(const std::string& file, int fd, Control* control,
+[[noreturn]] void childMain(pid_t parent, const std::string& file, int fd, Control* control,
                             std::uint8_t* counters, const ReadLimits& limits,
                             const std::function<void(ResultWriter&)>& work) {
   inChild = true;
+  // The child ends with the thread that started it: a parent that dies (a test that timed
+  // out, a killed app) leaves no reader behind holding its pipes.
+  ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (::getppid() != parent) ::_exit(127);
   resetNetcdfLockAfterFork();
   // The parent's handlers (a command's cleanup on Ctrl-C, a fuzzer's crash report) are not
   // the child's: it dies of the signal, and the parent reports it.
@@ -290,7 +296,13 @@ bool readsInChildProcess() {
 #ifdef OCEANRL_THREAD_SANITIZER
   return false;
 #else
-  return !inChild.load();
+  return !inChild.load() && !inProcess.load();
+#endif
+}
+
+void readInProcessUnderAddressSanitizer() {
+#if defined(OCEANRL_SANITIZED) && !defined(OCEANRL_THREAD_SANITIZER)
+  inProcess = true;
 #endif
 }
 
@@ -386,8 +398,9 @@ void runIsolated(const std::string& file, const std::function<void(ResultWriter&
   pid_t pid = -1;
   {
     const auto netcdfLock = lockNetcdf();
+    const pid_t parent = ::getpid();
     pid = ::fork();
-    if (pid == 0) childMain(file, memfd.get(), block, childCounters, limits, work);
+    if (pid == 0) childMain(parent, file, memfd.get(), block, childCounters, limits, work);
   }
   if (pid < 0) throw DataError(file + ": cannot start the reading process");
 

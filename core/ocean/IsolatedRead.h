@@ -31,8 +31,14 @@ ReadLimits readLimits();
 void setReadLimits(std::optional<ReadLimits> limits);
 
 // True when reads run in a child process: not in a ThreadSanitizer build (fork from a
-// multithreaded process is outside what it checks), and not inside the child itself.
+// multithreaded process is outside what it checks), not inside the child itself, and not
+// after readInProcessUnderAddressSanitizer() in an AddressSanitizer build.
 bool readsInChildProcess();
+// In an AddressSanitizer build, reads from now on run in this process: that sanitizer's
+// allocator (GCC 12) is not fork-safe, so a child copied while another thread allocates
+// (the desktop window's GUI thread) can hang in its first allocation. The window calls
+// this; elsewhere (and in every other build) it does nothing.
+void readInProcessUnderAddressSanitizer();
 
 // Throws DataError "FILE: reading needs N, more than the limit of M: refused" when
 // `bytes` (what a read is about to allocate, from a file's dimensions) exceeds the memory

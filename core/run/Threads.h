@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "Errors.h"
+#include "ocean/IsolatedRead.h"
 
 namespace oceanrl {
 
@@ -45,6 +46,7 @@ class JoinedThreads {
   // threads started before are kept: join them).
   template <typename F, typename... A>
   void start(F&& f, A&&... args) {
+    readInProcessUnderAddressSanitizer();  // workers allocate while others read (IsolatedRead.h)
     threads_.push_back(startThread(std::forward<F>(f), std::forward<A>(args)...));
   }
   size_t size() const { return threads_.size(); }

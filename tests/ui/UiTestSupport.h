@@ -9,9 +9,22 @@
 #include <memory>
 #include <string>
 
+#include "ocean/IsolatedRead.h"
 #include "ocean/OceanReader.h"
 
 namespace oceanrl::ui::test {
+
+// The window reads files in a child process, where a file that crashes or hangs the library
+// is refused; under AddressSanitizer it reads in its own (ocean/IsolatedRead.h), and a test
+// of such a file is skipped there.
+inline bool windowReadsInChildProcess() {
+  readInProcessUnderAddressSanitizer();
+  return readsInChildProcess();
+}
+#define OCEANRL_SKIP_WITHOUT_READER_PROCESS()                                              \
+  if (!::oceanrl::ui::test::windowReadsInChildProcess())                                   \
+  GTEST_SKIP() << "the window reads in its own process in this build (AddressSanitizer's " \
+                  "allocator cannot fork while the GUI thread allocates)"
 
 inline std::string bundledPath() {
   return std::string(OCEANRL_SOURCE_DIR) + "/data/caroms_scb_san_pedro_bay_surface_20220101.nc";

@@ -73,6 +73,7 @@ class HostileLastFile : public ::testing::Test {
 };
 
 TEST_F(HostileLastFile, ANetcdf4FileLinkingToItselfIsRefused) {
+  OCEANRL_SKIP_WITHOUT_READER_PROCESS();
   const QString f = dir.filePath("self-link.nc");
   testing::writeExternalLinkToSelf(f.toStdString());
   saveLastFile(f);
@@ -85,12 +86,14 @@ TEST_F(HostileLastFile, ANetcdf4FileLinkingToItselfIsRefused) {
 }
 
 TEST_F(HostileLastFile, AGroupCycleShowsTheWindowAndLeavesTheAppUsable) {
+  OCEANRL_SKIP_WITHOUT_READER_PROCESS();
   const QString f = dir.filePath("group-cycle.nc");
   testing::writeGroupCycle(f.toStdString(), true);
   startsAndStaysUsable(f);
 }
 
 TEST_F(HostileLastFile, ADeflateBombShowsTheWindowAndLeavesTheAppUsable) {
+  OCEANRL_SKIP_WITHOUT_READER_PROCESS();
   const QString f = dir.filePath("deflate-bomb.nc");
   testing::writeDeflateBomb(f.toStdString(), 16384, 8192);  // 1 GiB of values
   startsAndStaysUsable(f);

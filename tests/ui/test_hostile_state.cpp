@@ -79,6 +79,7 @@ TEST_F(HostileState, ADeepLastStudyIsRefusedAndTheTabOpensABundledStudy) {
 // refused with one message (the reader's child process crashes, not the app); the window
 // opens on the bundled field.
 TEST_F(HostileState, TheHdf5CrashFileAsTheLastFileIsRefused) {
+  OCEANRL_SKIP_WITHOUT_READER_PROCESS();
   const QString crash = QStringLiteral(
       OCEANRL_SOURCE_DIR "/tests/fuzz-regressions/netcdf/hdf5-dense-link-table-free-crash.nc");
   ASSERT_TRUE(QFileInfo::exists(crash));
