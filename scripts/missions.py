@@ -107,12 +107,15 @@ def main():
              "goal": [round(goal[0], 5), round(goal[1], 5)], "vmax": vmax,
              "time_varying": time_varying}
         round_land = len(missions) % 3 == 2  # every third: a way round land
-        if optimal(exe, m, quick=True) is None:
+        q = optimal(exe, m, quick=True)
+        if q is None or q["optimal_steps"] > 1.2 * MAX_OPTIMAL_STEPS or (
+                round_land and (q["water_route_m"] or 0) < 1.05 * q["straight_line_distance_m"]):
             continue
         s = optimal(exe, m)
         if s is None or s["optimal_steps"] is None or s["optimal_steps"] > MAX_OPTIMAL_STEPS:
             continue
-        detour = s["water_route_m"] / s["straight_line_distance_m"]
+        # No water route where the route's nodes are coarser than a passage the planner used.
+        detour = (s["water_route_m"] or s["straight_line_distance_m"]) / s["straight_line_distance_m"]
         if round_land and detour < 1.05:
             continue
         m["label"] = "%s_%02d" % (a.set, len(missions) + 1)

@@ -108,9 +108,34 @@ WaterRoute::WaterRoute(const ObstacleMap& obstacles, Vec2 goal) : goal_(goal) {
     if (!closed[k]) corner_[k] = kNone;
 }
 
+long WaterRoute::nearestReached(double x, double y, long k) const {
+  const int i = static_cast<int>(k % nx_), j = static_cast<int>(k / nx_);
+  const Vec2 p{x, y};
+  double best = kInf;
+  long found = k;
+  for (int mj = std::max(0, j - 2); mj <= std::min(ny_ - 1, j + 2); ++mj)
+    for (int mi = std::max(0, i - 2); mi <= std::min(nx_ - 1, i + 2); ++mi) {
+      const std::int32_t m = mj * nx_ + mi;
+      if (corner_[static_cast<size_t>(m)] == kNone) continue;
+      const double d = static_cast<double>(length_[static_cast<size_t>(m)]) + dist(p, centre(m));
+      if (d < best) {
+        best = d;
+        found = m;
+      }
+    }
+  return found;
+}
+
 double WaterRoute::distance(double x, double y) const {
-  const long k = nodeOf(x, y);
+  long k = nodeOf(x, y);
   if (k < 0) return kInf;
+  if (corner_[static_cast<size_t>(k)] == kNone) {
+    // Near the coast: through the nearest usable node.
+    const long m = nearestReached(x, y, k);
+    if (m == k) return kInf;
+    return static_cast<double>(length_[static_cast<size_t>(m)]) +
+           dist({x, y}, centre(static_cast<std::int32_t>(m)));
+  }
   const std::int32_t c = corner_[static_cast<size_t>(k)];
   if (c == kNone) return kInf;
   const Vec2 p{x, y};
@@ -118,15 +143,17 @@ double WaterRoute::distance(double x, double y) const {
   return static_cast<double>(length_[static_cast<size_t>(c)]) + dist(p, centre(c));
 }
 
-bool WaterRoute::reaches(double x, double y) const {
-  const long k = nodeOf(x, y);
-  return k >= 0 && corner_[static_cast<size_t>(k)] != kNone;
-}
+bool WaterRoute::reaches(double x, double y) const { return std::isfinite(distance(x, y)); }
 
 std::vector<Vec2> WaterRoute::corners(double x, double y) const {
   std::vector<Vec2> out;
-  const long k = nodeOf(x, y);
-  if (k < 0 || corner_[static_cast<size_t>(k)] == kNone) return out;
+  long k = nodeOf(x, y);
+  if (k < 0) return out;
+  if (corner_[static_cast<size_t>(k)] == kNone) {
+    k = nearestReached(x, y, k);
+    if (corner_[static_cast<size_t>(k)] == kNone) return out;
+    out.push_back(centre(static_cast<std::int32_t>(k)));
+  }
   for (std::int32_t c = corner_[static_cast<size_t>(k)]; c >= 0 && out.size() < corner_.size();
        c = corner_[static_cast<size_t>(c)])
     out.push_back(centre(c));

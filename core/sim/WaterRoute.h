@@ -34,10 +34,14 @@ class WaterRoute {
 
   // The point to steer for from (x, y): the goal, or a corner of the route. The goal where
   // the route knows no way (outside the nodes, or a node the goal cannot be reached from).
+  // A point whose own node is not usable (its centre in the clearance, near the coast) takes
+  // the way of the nearest usable node around it (two nodes at most).
   Vec2 target(double x, double y) const {
     const long k = nodeOf(x, y);
     if (k < 0) return goal_;
-    const std::int32_t c = corner_[static_cast<size_t>(k)];
+    std::int32_t c = corner_[static_cast<size_t>(k)];
+    if (c == kNone) [[unlikely]]
+      c = corner_[static_cast<size_t>(nearestReached(x, y, k))];
     return c < 0 ? goal_ : centre(c);
   }
   // Metres through water from (x, y) to the goal along the route: the chord to the target
@@ -61,6 +65,9 @@ class WaterRoute {
     if (!(fx >= 0.0 && fy >= 0.0 && fx < nx_ && fy < ny_)) return -1;
     return static_cast<long>(fy) * nx_ + static_cast<long>(fx);
   }
+  // The reached node within two nodes of node k that gives (x, y) the shortest route; k
+  // itself when there is none.
+  long nearestReached(double x, double y, long k) const;
   Vec2 centre(std::int32_t k) const {
     return {x0_ + (k % nx_ + 0.5) * cell_, y0_ + (k / nx_ + 0.5) * cell_};
   }
