@@ -97,7 +97,7 @@ void PlannerWorker::run() {
   out.request = request_;
   out.settings = settings_;
   try {
-    const Environment environment(field_, settings_);
+    const Environment environment = planningEnvironment(field_, settings_);
     const OptimalPath best = planTimeOptimal(environment, PlannerOptions{});
     out.reachable = best.reachable;
     if (best.reachable) {

@@ -294,7 +294,8 @@ void Study::prepare() {
 }
 
 const OptimalPath& Study::planOf(Mission& m) {
-  std::call_once(m.once, [&m] { m.plan = planTimeOptimal(Environment(m.field, m.settings)); });
+  std::call_once(m.once,
+                 [&m] { m.plan = planTimeOptimal(planningEnvironment(m.field, m.settings)); });
   return m.plan;
 }
 

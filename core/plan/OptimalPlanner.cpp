@@ -461,6 +461,12 @@ OptimalPath planTimeOptimal(const FlowField& field, const MissionXY& mission, do
   return planTimeOptimal(field, mission, vmax, options, varying);
 }
 
+Environment planningEnvironment(std::shared_ptr<const FlowField> field, RunSettings settings) {
+  if (settings.vehicle.headingMode == HeadingMode::RouteRelative)
+    settings.vehicle.headingMode = HeadingMode::GoalRelative;
+  return Environment(std::move(field), settings);
+}
+
 OptimalPath planTimeOptimal(const Environment& environment, const PlannerOptions& options) {
   const CurrentAt fromEnvironment = [&environment](double x, double y, double elapsed) {
     return environment.current(x, y, elapsed);

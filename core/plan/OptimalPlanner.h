@@ -74,6 +74,11 @@ OptimalPath planTimeOptimal(const FlowField& field, const MissionXY& mission, do
                             const PlannerOptions& options = {});
 
 // The environment's mission, vmax and currents (its fixed hour or time-varying rule).
+// The environment a plan is made in: the mission, the currents and the obstacles of
+// `settings`. The vehicle's turning mode plays no part in a plan, so no water route is built
+// for it (that search costs a tenth of a second, and a closing window waits for its planner).
+Environment planningEnvironment(std::shared_ptr<const FlowField> field, RunSettings settings);
+
 OptimalPath planTimeOptimal(const Environment& environment, const PlannerOptions& options = {});
 
 // What `optimal` and `train` say when the planner finds no path: "the goal cannot be reached
