@@ -150,8 +150,10 @@ InterruptHandling::InterruptHandling(const char* command) {
 
 InterruptHandling::~InterruptHandling() {
   if (!gWatching) return;
-  ::signal(SIGINT, SIG_DFL);
-  ::signal(SIGTERM, SIG_DFL);
+  // The command's work is done and written: a signal from here to the end of the process
+  // changes nothing, and is ignored rather than ending it as killed (exit status -15).
+  ::signal(SIGINT, SIG_IGN);
+  ::signal(SIGTERM, SIG_IGN);
   const unsigned char stop = 0;
   [[maybe_unused]] const ssize_t n = ::write(gPipe[1], &stop, 1);
   ::pthread_join(gWatcher, nullptr);  // a signal being handled ends the process first
