@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "Errors.h"
+#include "sim/RecentCache.h"
 
 namespace oceanrl {
 namespace {
@@ -356,35 +357,9 @@ std::string ObstacleMap::describe() const {
 
 std::shared_ptr<const ObstacleMap> ObstacleMap::forMission(
     const std::shared_ptr<const FlowField>& field, const EnvironmentSettings& settings) {
-  struct Entry {
-    const FlowField* raw = nullptr;
-    std::weak_ptr<const FlowField> owner;
-    std::string coast;
-    double clearance = 0.0;
-    std::shared_ptr<const ObstacleMap> map;
-  };
-  static std::mutex mutex;
-  static std::vector<Entry> cache;  // newest last
-  constexpr size_t kKept = 4;
-  {
-    const std::lock_guard lock(mutex);
-    for (auto it = cache.begin(); it != cache.end();) {
-      if (it->owner.expired()) {
-        it = cache.erase(it);
-        continue;
-      }
-      if (it->raw == field.get() && it->coast == settings.coast &&
-          it->clearance == settings.clearanceMetres)
-        return it->map;
-      ++it;
-    }
-  }
-  // Built outside the lock (it reads a file); two threads may build the same set once each.
-  auto map = std::make_shared<const ObstacleMap>(*field, settings);
-  const std::lock_guard lock(mutex);
-  cache.push_back({field.get(), field, settings.coast, settings.clearanceMetres, map});
-  if (cache.size() > kKept) cache.erase(cache.begin());
-  return map;
+  static RecentCache<FlowField, std::pair<std::string, double>, ObstacleMap> cache;
+  return cache.get(field, {settings.coast, settings.clearanceMetres},
+                   [&] { return std::make_shared<const ObstacleMap>(*field, settings); });
 }
 
 }  // namespace oceanrl

@@ -4,8 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <mutex>
 #include <queue>
+
+#include "sim/RecentCache.h"
 
 namespace oceanrl {
 namespace {
@@ -163,32 +164,9 @@ std::vector<Vec2> WaterRoute::corners(double x, double y) const {
 
 std::shared_ptr<const WaterRoute> WaterRoute::forMission(
     const std::shared_ptr<const ObstacleMap>& obstacles, Vec2 goal) {
-  struct Entry {
-    const ObstacleMap* raw = nullptr;
-    std::weak_ptr<const ObstacleMap> owner;
-    Vec2 goal;
-    std::shared_ptr<const WaterRoute> route;
-  };
-  static std::mutex mutex;
-  static std::vector<Entry> cache;  // newest last
-  constexpr size_t kKept = 4;
-  {
-    const std::lock_guard lock(mutex);
-    for (auto it = cache.begin(); it != cache.end();) {
-      if (it->owner.expired()) {
-        it = cache.erase(it);
-        continue;
-      }
-      if (it->raw == obstacles.get() && it->goal.x == goal.x && it->goal.y == goal.y)
-        return it->route;
-      ++it;
-    }
-  }
-  auto route = std::make_shared<const WaterRoute>(*obstacles, goal);
-  const std::lock_guard lock(mutex);
-  cache.push_back({obstacles.get(), obstacles, goal, route});
-  if (cache.size() > kKept) cache.erase(cache.begin());
-  return route;
+  static RecentCache<ObstacleMap, std::pair<double, double>, WaterRoute> cache;
+  return cache.get(obstacles, {goal.x, goal.y},
+                   [&] { return std::make_shared<const WaterRoute>(*obstacles, goal); });
 }
 
 }  // namespace oceanrl
