@@ -85,8 +85,10 @@ ReadLimits defaultLimits() {
     limits.memoryBytes =
         std::min<std::uint64_t>(limits.memoryBytes, std::uint64_t(pages) * pageSize / 2);
   if (const auto s = positiveEnv("OCEANRL_READ_TIMEOUT_S")) limits.seconds = std::min(*s, 1e6);
-  if (const auto mb = positiveEnv("OCEANRL_READ_MEMORY_MB"))
+  if (const auto mb = positiveEnv("OCEANRL_READ_MEMORY_MB")) {
     limits.memoryBytes = std::uint64_t(std::min(*mb, 1e9) * 1024 * 1024);
+    limits.memoryChosen = true;
+  }
   return limits;
 }
 
@@ -307,11 +309,23 @@ void readInProcessUnderAddressSanitizer() {
 }
 
 void requireReadMemory(const std::string& file, double bytes, const std::string& what) {
-  const std::uint64_t limit = readLimits().memoryBytes;
+  const ReadLimits limits = readLimits();
+  const std::uint64_t limit = limits.memoryBytes;
   if (!(bytes <= double(limit)))
     throw DataError(file + ": reading " + what + " needs " + formatBytes(bytes) +
                     ", more than the limit of " + megabytes(limit) +
                     ": refused (OCEANRL_READ_MEMORY_MB sets the limit)");
+  struct stat st {};
+  if (limits.memoryChosen || bytes <= double(256u << 20) || ::stat(file.c_str(), &st) != 0 ||
+      !S_ISREG(st.st_mode))
+    return;
+  // What the file holds on disk: its allocated blocks (a sparse file's holes hold none).
+  const double onDisk = std::min(double(st.st_blocks) * 512.0, double(st.st_size));
+  if (bytes > kMaxInflation * onDisk)
+    throw DataError(file + ": reading " + what + " needs " + formatBytes(bytes) + " from " +
+                    formatBytes(onDisk) + " on disk, " + std::to_string(std::llround(bytes / std::max(onDisk, 1.0))) +
+                    " times as much (a deflate bomb, or a sparse file whose holes read as "
+                    "zeros): refused (OCEANRL_READ_MEMORY_MB=N reads it within N MiB)");
 }
 
 void ResultWriter::text(const std::string& s) {

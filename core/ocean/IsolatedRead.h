@@ -22,6 +22,9 @@ namespace oceanrl {
 struct ReadLimits {
   double seconds = 60.0;                   // wall time of one read
   std::uint64_t memoryBytes = 4ull << 30;  // the reading process's memory
+  // True when the user chose the memory limit (OCEANRL_READ_MEMORY_MB, setReadLimits): then
+  // any read within it is allowed, however small the file it inflates from.
+  bool memoryChosen = false;
 };
 
 // The limits in force: OCEANRL_READ_TIMEOUT_S and OCEANRL_READ_MEMORY_MB from the
@@ -43,6 +46,10 @@ void readInProcessUnderAddressSanitizer();
 // Throws DataError "FILE: reading needs N, more than the limit of M: refused" when
 // `bytes` (what a read is about to allocate, from a file's dimensions) exceeds the memory
 // limit. `what` says what the bytes are for ("variable 'u' (12 x 400 x 600 values)").
+// Under the default limit a read of more than 256 MiB is refused too when it is more than
+// kMaxInflation times the bytes the file holds on disk: a deflate bomb, or a sparse file
+// whose holes read as zeros (real ocean fields deflate by a factor of 2 to 20).
+inline constexpr double kMaxInflation = 256;
 void requireReadMemory(const std::string& file, double bytes, const std::string& what);
 
 // The byte stream a child writes its result into (a memfd) and the parent reads it from

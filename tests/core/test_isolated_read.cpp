@@ -34,7 +34,7 @@ const fs::path kRegressions = fs::path(OCEANRL_SOURCE_DIR) / "tests" / "fuzz-reg
 class Limits {
  public:
   Limits(double seconds, std::uint64_t megabytes) {
-    setReadLimits(ReadLimits{seconds, megabytes << 20});
+    setReadLimits(ReadLimits{seconds, megabytes << 20, true});
   }
   ~Limits() { setReadLimits(std::nullopt); }
 };
@@ -332,6 +332,33 @@ TEST_F(HostileFile, ASparseFileIsRefusedBeforeItsMemoryIsTaken) {
     loadFlowField(path, all);
   });
   EXPECT_NE(message.find("more than the limit of 512 MiB: refused"), std::string::npos) << message;
+}
+
+// Under the default limit (no OCEANRL_READ_MEMORY_MB), a read within the limit is still
+// refused when it would inflate the file's bytes on disk more than 256 times: the sparse file
+// and the bomb would each take gigabytes from a file of kilobytes.
+TEST_F(HostileFile, UnderTheDefaultLimitASparseFileOrABombIsRefusedByItsInflation) {
+  if (std::getenv("OCEANRL_READ_MEMORY_MB") != nullptr) GTEST_SKIP() << "a limit is chosen";
+  const std::string sparse = file("sparse-default.nc");
+  writeSparseClassic(sparse, 2000, 1500, 10);  // 720 MB of slice from a file of kilobytes
+  SliceRequest all;
+  all.timeIndex = std::nullopt;
+  std::string message = refusalOf([&] { loadFlowField(sparse, all); });
+  EXPECT_TRUE(std::regex_search(
+      message, std::regex("^" + sparse +
+                          ": reading the slice \\(10 times of 2000 x 1500 points\\) needs "
+                          "[0-9.]+ MiB from [0-9.]+ KiB on disk, [0-9]+ times as much \\(a "
+                          "deflate bomb, or a sparse file whose holes read as zeros\\): refused")))
+      << message;
+  const std::string bomb = file("bomb-default.nc");
+  writeDeflateBomb(bomb, 16384, 8192);
+  const auto start = std::chrono::steady_clock::now();
+  message = refusalOf([&] { loadFlowField(bomb, SliceRequest{}); });
+  EXPECT_LT(secondsSince(start), 30.0);
+  EXPECT_NE(message.find("times as much (a deflate bomb, or a sparse file"), std::string::npos)
+      << message;
+  // A real field is read: the largest bundled file inflates far less.
+  EXPECT_NO_THROW(loadFlowField((kData / "roms_arctic20km_zlevels_polarstereo_20160201.nc").string(), SliceRequest{}));
 }
 
 TEST_F(HostileFile, ADeflateBombIsRefusedAtTheMemoryLimit) {
