@@ -12,6 +12,7 @@
 
 #include "Errors.h"
 #include "HandOver.h"
+#include "ocean/IsolatedRead.h"
 #include "WorkerThread.h"
 
 namespace oceanrl::ui {
@@ -90,6 +91,8 @@ FieldLoadResult loadFieldNow(const FieldLoadRequest& request, const std::atomic<
   FieldLoadResult out;
   out.request = request;
   const QString absolute = QFileInfo(request.path).absoluteFilePath();
+  // Cancel kills the reading process at once rather than leaving it to its time limit.
+  const ReadCancellation stopOnCancel(cancelled);
   try {
     FieldLoadHook hook;
     {

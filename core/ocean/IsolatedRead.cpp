@@ -59,6 +59,7 @@ namespace {
 
 std::atomic<bool> inChild{false};
 std::atomic<bool> inProcess{false};  // readInProcessUnderAddressSanitizer()
+thread_local const std::atomic<bool>* readCancelled = nullptr;  // ReadCancellation
 
 std::mutex& limitsMutex() {
   static std::mutex m;
@@ -281,6 +282,13 @@ int openPidFd(pid_t pid) {
 
 }  // namespace
 
+ReadCancellation::ReadCancellation(const std::atomic<bool>& cancelled)
+    : previous_(readCancelled) {
+  readCancelled = &cancelled;
+}
+
+ReadCancellation::~ReadCancellation() { readCancelled = previous_; }
+
 ReadLimits readLimits() {
   {
     const std::lock_guard<std::mutex> lock(limitsMutex());
@@ -435,7 +443,8 @@ void runIsolated(const std::string& file, const std::function<void(ResultWriter&
   using Clock = std::chrono::steady_clock;
   const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                            std::chrono::duration<double>(limits.seconds));
-  enum class Ending { Exited, TimedOut, TooBig } ending = Ending::Exited;
+  enum class Ending { Exited, TimedOut, TooBig, Cancelled } ending = Ending::Exited;
+  const std::atomic<bool>* cancelled = readCancelled;
   int waitStatus = 0;
   auto tick = std::chrono::microseconds(100);
   for (;;) {
@@ -443,7 +452,9 @@ void runIsolated(const std::string& file, const std::function<void(ResultWriter&
     if (r == pid) break;
     if (r < 0 && errno != EINTR) break;
     const auto now = Clock::now();
-    if (now >= deadline) {
+    if (cancelled != nullptr && cancelled->load()) {
+      ending = Ending::Cancelled;
+    } else if (now >= deadline) {
       ending = Ending::TimedOut;
     } else if (residentBytes(statm) > allowance()) {
       ending = Ending::TooBig;
@@ -472,6 +483,7 @@ void runIsolated(const std::string& file, const std::function<void(ResultWriter&
       __start___sancov_cntrs[k] = static_cast<std::uint8_t>(std::min(sum, 255u));
     }
 
+  if (ending == Ending::Cancelled) throw DataError(file + ": the read was cancelled");
   if (ending == Ending::TimedOut)
     throw DataError(file + ": reading took longer than " + seconds(limits.seconds) +
                     ": refused (OCEANRL_READ_TIMEOUT_S sets the limit)");

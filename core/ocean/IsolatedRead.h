@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -42,6 +43,20 @@ bool readsInChildProcess();
 // (the desktop window's GUI thread) can hang in its first allocation. The window calls
 // this; elsewhere (and in every other build) it does nothing.
 void readInProcessUnderAddressSanitizer();
+
+// While one lives, reads on this thread watch `cancelled`: once it is set, the reading child
+// is killed at once and the read throws DataError "FILE: the read was cancelled" (the app's
+// Cancel while a file loads). Reads in this process (sanitizer builds) are not stopped.
+class ReadCancellation {
+ public:
+  explicit ReadCancellation(const std::atomic<bool>& cancelled);
+  ~ReadCancellation();
+  ReadCancellation(const ReadCancellation&) = delete;
+  ReadCancellation& operator=(const ReadCancellation&) = delete;
+
+ private:
+  const std::atomic<bool>* previous_;
+};
 
 // Throws DataError "FILE: reading needs N, more than the limit of M: refused" when
 // `bytes` (what a read is about to allocate, from a file's dimensions) exceeds the memory

@@ -7,6 +7,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <cstring>
 #include <filesystem>
@@ -169,6 +170,30 @@ TEST(IsolatedRead, AHangIsKilledAtTheTimeLimit) {
   EXPECT_EQ(message,
             "hang.nc: reading took longer than 0.5 s: refused (OCEANRL_READ_TIMEOUT_S sets the "
             "limit)");
+}
+
+TEST(IsolatedRead, ACancelledReadKillsItsChildAtOnce) {
+  if (!readsInChildProcess()) GTEST_SKIP() << "reads run in-process in this build";
+  const Limits limits(30, 1024);
+  std::atomic<bool> cancelled{false};
+  std::thread cancel([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    cancelled = true;
+  });
+  const auto start = std::chrono::steady_clock::now();
+  const std::string message = refusalOf([&] {
+    const ReadCancellation scope(cancelled);
+    isolatedRead<int>(
+        "hang.nc",
+        []() -> int {
+          for (;;) ::pause();
+        },
+        [](ResultWriter&, int) {}, [](ResultReader&) { return 0; });
+  });
+  cancel.join();
+  EXPECT_LT(secondsSince(start), 3.0);
+  // The read returns only once its child is killed and reaped.
+  EXPECT_EQ(message, "hang.nc: the read was cancelled");
 }
 
 TEST(IsolatedRead, AMemoryBlowUpIsStoppedAtTheLimit) {

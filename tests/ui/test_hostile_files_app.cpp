@@ -57,6 +57,11 @@ class HostileLastFile : public ::testing::Test {
     if (window->restoring() && window->isLoading() && window->loader()->current()->path == last) {
       QTest::mouseClick(window->loadIndicator()->cancelButton(), Qt::LeftButton);
       EXPECT_FALSE(window->restoring());
+      // Cancel kills the reading process: its thread ends at once, not at the time limit.
+      QElapsedTimer cancelled;
+      cancelled.start();
+      EXPECT_TRUE(test::waitFor([&] { return window->loader()->runningThreads() == 0; }, 5000))
+          << "the cancelled read still runs after " << cancelled.elapsed() << " ms";
       ASSERT_TRUE(window->openFile(QString::fromStdString(test::bundledPath())))
           << window->lastError().toStdString();
     } else {
