@@ -3,6 +3,8 @@
 
 #include <QAction>
 #include <QCloseEvent>
+#include <QCoreApplication>
+#include <QEventLoop>
 #include <QDir>
 #include <QDockWidget>
 #include <QFileDialog>
@@ -110,7 +112,8 @@ void MainWindow::buildActions() {
   file->addSeparator();
   policies_->addActions(file, this);
   missions_->addActions(file);
-  connect(policies_, &PolicyActions::loadChosen, this, &MainWindow::loadPolicy);
+  connect(policies_, &PolicyActions::loadChosen, this,
+          [this](const QString& path) { startPolicyLoad(path, {}); });
   connect(policies_, &PolicyActions::saveChosen, this, [this](const QString& p) {
     QString error;
     if (!savePolicy(p, &error)) showError(tr("Cannot save the policy"), error);
@@ -368,23 +371,37 @@ bool MainWindow::savePolicy(const QString& path, QString* error) {
 }
 
 bool MainWindow::loadPolicy(const QString& path) {
-  QString error = tr("Stop training before loading a policy");
-  const auto loaded = isTraining() ? std::nullopt : policies_->load(path, &error);
-  if (!loaded) {
-    showError(tr("Cannot load the policy"), error);
-    return false;
-  }
-  resetResults();
-  store_.applyToPanel(panel_, loaded->settings);
-  applyMission(loaded->settings.mission);
-  training_->setGreedy(loaded->replay, loaded->settings.data);
-  emit policyLoaded();
-  map_->setGreedyPath(loaded->replay.path);
-  map_->setPolicyOverlay(loaded->overlay);
-  updateResultText();
-  showStatus(loaded->status);
-  scheduleRefresh();
-  return true;
+  std::optional<bool> result;
+  startPolicyLoad(path, [&result](bool ok) { result = ok; });
+  // The window stays responsive while the file is read off the GUI thread.
+  while (!result && policies_->loading())
+    QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents, 50);
+  return result.value_or(false);  // false too when a newer load or the window cancelled it
+}
+
+void MainWindow::startPolicyLoad(const QString& path, std::function<void(bool)> then) {
+  auto finish = [this, then](std::optional<PolicyActions::Loaded> loaded, const QString& why) {
+    const QString error = loaded && isTraining() ? tr("Stop training before loading a policy") : why;
+    if (!loaded || isTraining()) {
+      showError(tr("Cannot load the policy"), error);
+      if (then) then(false);
+      return;
+    }
+    resetResults();
+    store_.applyToPanel(panel_, loaded->settings);
+    applyMission(loaded->settings.mission);
+    training_->setGreedy(loaded->replay, loaded->settings.data);
+    emit policyLoaded();
+    map_->setGreedyPath(loaded->replay.path);
+    map_->setPolicyOverlay(loaded->overlay);
+    updateResultText();
+    showStatus(loaded->status);
+    scheduleRefresh();
+    if (then) then(true);
+  };
+  if (isTraining()) return finish(std::nullopt, tr("Stop training before loading a policy"));
+  showStatus(tr("Reading the policy %1…").arg(QFileInfo(path).fileName()));
+  policies_->startLoad(path, finish);
 }
 
 void MainWindow::rebuildRecentMenu() {
@@ -403,6 +420,7 @@ void MainWindow::saveSettings() const {
 
 void MainWindow::closeEvent(QCloseEvent* event) {
   if (!experiments_->confirmClose()) return event->ignore();
+  policies_->cancelLoad();
   training_->shutdown();
   experiments_->shutdown();
   saveSettings();

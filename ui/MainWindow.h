@@ -4,6 +4,7 @@
 #include <QElapsedTimer>
 #include <QMainWindow>
 #include <QTimer>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -118,7 +119,11 @@ class MainWindow : public QMainWindow {
   // Reads a policy.nc, shows its settings and mission, replays it greedily on the current
   // field and hour and offers it as the start of the next run. A damaged file, another
   // version or a mission that does not fit this field is reported and changes nothing.
+  // The file is read off the GUI thread: startPolicyLoad (File > Load policy) returns at once
+  // and calls `then` with the outcome; loadPolicy waits for it, the window responsive.
   bool loadPolicy(const QString& path);
+  void startPolicyLoad(const QString& path, std::function<void(bool loaded)> then);
+  bool loadingPolicy() const { return policies_->loading(); }
   const PolicyData* loadedPolicy() const { return policies_->policy(); }
   bool continuesFromPolicy() const { return policies_->continues(); }
   void setContinueFromPolicy(bool on) { policies_->setContinues(on); }

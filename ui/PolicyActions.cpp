@@ -7,9 +7,11 @@
 #include <QFileInfo>
 #include <QMenu>
 #include <QStandardPaths>
+#include <QThread>
 #include <exception>
 
 #include "FieldSession.h"
+#include "ocean/IsolatedRead.h"
 #include "TrainingWorker.h"
 #include "sim/Environment.h"
 
@@ -63,17 +65,63 @@ bool PolicyActions::save(const QString& path, QString* error) {
   return training_->savePolicy(path, error);
 }
 
-std::optional<PolicyActions::Loaded> PolicyActions::load(const QString& path, QString* error) {
+PolicyActions::~PolicyActions() { cancelLoad(); }
+
+void PolicyActions::cancelLoad() {
+  if (!reading_) return;
+  readCancelled_->store(true);  // kills the reading process (ocean/IsolatedRead)
+  reading_->wait();
+  delete reading_;
+  reading_ = nullptr;
+}
+
+void PolicyActions::startLoad(const QString& path, LoadDone done) {
+  cancelLoad();
+  if (!session_->field()) return done(std::nullopt, tr("Open a current field first"));
+  auto cancelled = std::make_shared<std::atomic<bool>>(false);
+  readCancelled_ = cancelled;
+  const std::uint64_t number = ++loadNumber_;
+  const std::string file = path.toStdString();
+  QThread* thread = QThread::create([this, file, path, cancelled, done, number] {
+    auto policy = std::make_shared<PolicyData>();
+    QString error;
+    try {
+      const ReadCancellation stopOnCancel(*cancelled);
+      *policy = readPolicyFile(file);
+    } catch (const std::exception& e) {
+      error = tr("%1: %2").arg(QFileInfo(path).fileName(), QString::fromStdString(e.what()));
+    }
+    if (cancelled->load()) return;
+    // Back on the GUI thread; dropped if this object is gone (it waits for this thread).
+    QMetaObject::invokeMethod(
+        this,
+        [this, number, path, policy, error, done] {
+          if (!reading_ || loadNumber_ != number) return;  // cancelled since
+          reading_->wait();
+          delete reading_;
+          reading_ = nullptr;
+          QString why = error;
+          auto loaded = why.isEmpty() ? finishLoad(path, policy, &why) : std::nullopt;
+          done(std::move(loaded), why);
+        },
+        Qt::QueuedConnection);
+  });
+  thread->setObjectName("policy-read");
+  reading_ = thread;
+  thread->start();
+}
+
+std::optional<PolicyActions::Loaded> PolicyActions::finishLoad(const QString& path,
+                                                               std::shared_ptr<PolicyData> policy,
+                                                               QString* error) {
   const auto& field = session_->field();
   if (!field) {
     *error = tr("Open a current field first");
     return std::nullopt;
   }
   // Everything that can fail happens before any state changes.
-  auto policy = std::make_shared<PolicyData>();
   Loaded out;
   try {
-    *policy = readPolicyFile(path.toStdString());
     // The policy's own mission, vehicle and learner on the session's field, slice and hour.
     out.settings = policy->settings;
     const RunSettings data = session_->withData(out.settings);

@@ -3,6 +3,9 @@
 
 #include <QObject>
 #include <QString>
+#include <atomic>
+#include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 
@@ -10,6 +13,7 @@
 #include "io/PolicyFile.h"
 
 class QAction;
+class QThread;
 class QMenu;
 class QWidget;
 
@@ -21,7 +25,8 @@ class FieldSession;
 // file, its full settings (also those the panel has no widget for) and its greedy replay on
 // the session's field and hour, and the run that continues training from its weights.
 //
-// Threading: GUI thread only.
+// Threading: GUI thread only, except the policy file's read, which runs on a thread of its
+// own (startLoad): a hostile file may take its reader's whole time limit.
 class PolicyActions : public QObject {
   Q_OBJECT
 
@@ -48,9 +53,15 @@ class PolicyActions : public QObject {
     PolicyOverlay overlay;    // its value and greedy actions over the field
     QString status;           // what was loaded, for the status bar
   };
-  // Reads a policy and replays it. A damaged file, another version or a mission that does
-  // not fit the field is an error (*error names the file) and changes nothing.
-  std::optional<Loaded> load(const QString& path, QString* error);
+  // Reads a policy off the GUI thread, then (on the GUI thread) replays it and calls `done`
+  // with the result, or nullopt and the error. A damaged file, another version or a mission
+  // that does not fit the field is an error (naming the file) and changes nothing. A load
+  // still reading is cancelled (its reading process killed) by a new one or by cancelLoad().
+  using LoadDone = std::function<void(std::optional<Loaded> loaded, const QString& error)>;
+  void startLoad(const QString& path, LoadDone done);
+  bool loading() const { return reading_ != nullptr; }
+  void cancelLoad();
+  ~PolicyActions() override;
   void forget();
 
   const PolicyData* policy() const { return policy_.get(); }
@@ -75,6 +86,12 @@ class PolicyActions : public QObject {
   std::optional<RunSettings> settings_;
   QString path_;
   QAction* continue_ = nullptr;
+  // The replay of a policy read off the GUI thread: `error` when the read failed.
+  std::optional<Loaded> finishLoad(const QString& path, std::shared_ptr<PolicyData> policy,
+                                   QString* error);
+  QThread* reading_ = nullptr;
+  std::uint64_t loadNumber_ = 0;
+  std::shared_ptr<std::atomic<bool>> readCancelled_;
 };
 
 }  // namespace oceanrl::ui

@@ -11,7 +11,10 @@
 #include <QSettings>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
+#include <filesystem>
 #include <memory>
+#include <optional>
 
 #include "../support/HostileFiles.h"
 #include "AppStart.h"
@@ -102,6 +105,54 @@ TEST_F(HostileLastFile, ADeflateBombShowsTheWindowAndLeavesTheAppUsable) {
   const QString f = dir.filePath("deflate-bomb.nc");
   testing::writeDeflateBomb(f.toStdString(), 16384, 8192);  // 1 GiB of values
   startsAndStaysUsable(f);
+}
+
+// File > Load policy reads the file off the GUI thread: a policy file that hangs the netCDF
+// library (a group cycle) leaves the window responsive, a newer load or closing the window
+// cancels it at once, and a crash file is one message naming it.
+TEST_F(HostileLastFile, AHangingPolicyFileLeavesTheWindowResponsiveAndClosable) {
+  OCEANRL_SKIP_WITHOUT_READER_PROCESS();
+  const QString hang = dir.filePath("policy-cycle.nc");
+  testing::writeGroupCycle(hang.toStdString(), true);
+  std::unique_ptr<MainWindow> window = openAppWindow({});
+  window->setQuietErrors(true);
+  ASSERT_TRUE(test::waitFor([&] { return !window->restoring() && window->field(); }, 60000));
+  QElapsedTimer t;
+  t.start();
+  std::optional<bool> outcome;
+  window->startPolicyLoad(hang, [&](bool ok) { outcome = ok; });
+  EXPECT_LT(t.elapsed(), 500);
+  EXPECT_TRUE(window->loadingPolicy());
+  // The event loop runs: a timer fires on time while the file is read.
+  QElapsedTimer tick;
+  tick.start();
+  bool fired = false;
+  QTimer::singleShot(100, [&] { fired = true; });
+  ASSERT_TRUE(test::waitFor([&] { return fired; }, 2000));
+  EXPECT_LT(tick.elapsed(), 1000);
+  EXPECT_TRUE(window->loadingPolicy());
+  EXPECT_FALSE(outcome.has_value());
+  // A second load replaces the hanging one at once; it is the crash file, one message.
+  const QString crash = QString::fromStdString(
+      (std::filesystem::path(OCEANRL_SOURCE_DIR) / "tests" / "fuzz-regressions" /
+       "policy" / "hdf5-crash-on-damaged-policy.nc")
+          .string());
+  if (QFileInfo::exists(crash)) {
+    t.restart();
+    EXPECT_FALSE(window->loadPolicy(crash));
+    EXPECT_LT(t.elapsed(), 30000);
+    EXPECT_TRUE(window->lastError().contains(QFileInfo(crash).fileName()))
+        << window->lastError().toStdString();
+    EXPECT_FALSE(hasLibraryText(window->lastError())) << window->lastError().toStdString();
+    EXPECT_FALSE(outcome.has_value());  // the cancelled load never reports
+    window->startPolicyLoad(hang, [&](bool ok) { outcome = ok; });
+  }
+  // Closing the window while it reads ends the read at once.
+  t.restart();
+  window->close();
+  EXPECT_LT(t.elapsed(), 2000);
+  EXPECT_FALSE(window->loadingPolicy());
+  EXPECT_EQ(window->loadedPolicy(), nullptr);
 }
 
 }  // namespace
