@@ -235,8 +235,8 @@ int trainSeeds(const Args& args, const RunSettings& settings, const RunExportOpt
     char meanText[32] = "n/a", worstText[32] = "fails";
     if (reached) std::snprintf(meanText, sizeof meanText, "%.3f", gapSum / reached);
     if (allReach) std::snprintf(worstText, sizeof worstText, "%.3f", gapWorst);
-    std::printf("%s%d seeds: the greedy policy reaches the goal for %d; gap mean %s, worst %s\n",
-                table.c_str(), n, reached, meanText, worstText);
+    std::printf("%s%d %s: the greedy policy reaches the goal for %d; gap mean %s, worst %s\n",
+                table.c_str(), n, n == 1 ? "seed" : "seeds", reached, meanText, worstText);
   }
   if (!quiet) std::fprintf(stderr, "wrote %s\n", out.target().string().c_str());
   return 0;
