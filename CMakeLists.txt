@@ -46,6 +46,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(NETCDF_CXX4 REQUIRED IMPORTED_TARGET netcdf-cxx4)
 pkg_check_modules(LIBCRYPTO REQUIRED IMPORTED_TARGET libcrypto)
 find_package(nlohmann_json 3.10 REQUIRED)
+# No-go polygons (GeoJSON, KML, GeoPackage, Shapefile) and paths to check are read by GDAL/OGR.
+find_package(GDAL CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 if(OCEANRL_GUI)
   find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets PrintSupport Test)

@@ -48,6 +48,8 @@ void printHelp() {
       "  --dt S                  seconds per decision step, for optimal_steps (default %g)\n"
       "  --coast C               the real shoreline as an obstacle: gshhg (the default, where\n"
       "                          installed), gshhg:f|h|i|l|c or none\n"
+      "  --no-go FILES           polygons the vehicle must not enter (GeoJSON, KML, GeoPackage,\n"
+      "                          Shapefile; A,B for several files), read by GDAL/OGR\n"
       "  --clearance M           distance kept from every obstacle, metres (default 200)\n"
       "  --resolution N          planner cells along the region's longer side (default %d)\n"
       "  --json                  print summary.json on stdout (messages go to stderr)\n",
@@ -62,7 +64,7 @@ int runOptimal(int argc, char** argv) {
     const Args args(
         argc, argv, 2,
         {"data", "depth", "time-index", "past-last-time", "start", "goal", "goal-radius",
-         "goal-radius-fraction", "vmax", "dt", "coast", "clearance", "resolution", "out"},
+         "goal-radius-fraction", "vmax", "dt", "coast", "no-go", "clearance", "resolution", "out"},
         {"surface", "time-varying", "overwrite", "quiet", "help", "json"});
     if (args.has("help")) {
       printHelp();

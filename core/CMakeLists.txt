@@ -7,7 +7,7 @@ target_include_directories(oceanrl_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 pkg_search_module(OCEANRL_HDF5 REQUIRED IMPORTED_TARGET hdf5 hdf5-serial)
 target_link_libraries(oceanrl_core
   PUBLIC nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE PkgConfig::NETCDF_CXX4 PkgConfig::OCEANRL_HDF5 PkgConfig::LIBCRYPTO)
+  PRIVATE PkgConfig::NETCDF_CXX4 PkgConfig::OCEANRL_HDF5 PkgConfig::LIBCRYPTO GDAL::GDAL)
 # The version in the marker of the folders oceanrl writes and in policy files.
 target_compile_definitions(oceanrl_core PRIVATE OCEANRL_VERSION="${PROJECT_VERSION}")
 # Where the bundled files are (ocean/DataFiles.cpp alone: a new prefix recompiles one file).

@@ -10,6 +10,7 @@ packages=(
   libnetcdf-c++4-dev netcdf-bin                 # NetCDF reading and writing (ncdump for checks)
   libhdf5-dev                                   # HDF5 under netCDF-4 (its error printing is silenced)
   nlohmann-json3-dev                            # JSON run files
+  libgdal-dev                                   # no-go polygons and paths read by GDAL/OGR
   libssl-dev                                    # SHA-256 of data files (libcrypto EVP)
   libgtest-dev libbenchmark-dev                 # tests and benchmarks
   gdal-bin python3-gdal                         # tests: GIS outputs read by GDAL/OGR

@@ -27,11 +27,11 @@ pkg_search_module(OCEANRL_TEST_HDF5 REQUIRED IMPORTED_TARGET hdf5 hdf5-serial)
 
 # Core tests link only the engine: no Qt at all.
 oceanrl_add_tests(oceanrl_core_tests core LIBS oceanrl_core GTest::gtest GTest::gtest_main
-  PkgConfig::OCEANRL_TEST_HDF5)
+  PkgConfig::OCEANRL_TEST_HDF5 GDAL::GDAL)
 if(OCEANRL_GUI)
   # Command-line tests run the real executable as a user would (with its pictures).
   oceanrl_add_tests(oceanrl_cli_tests cli RUNS_CLI
-    LIBS oceanrl_core GTest::gtest GTest::gtest_main PkgConfig::OCEANRL_TEST_HDF5)
+    LIBS oceanrl_core GTest::gtest GTest::gtest_main PkgConfig::OCEANRL_TEST_HDF5 GDAL::GDAL)
   # UI tests run offscreen; test_continue.cpp compares the app with the CLI.
   oceanrl_add_tests(oceanrl_ui_tests ui RUNS_CLI LIBS oceanrl_ui Qt6::Test GTest::gtest
     PkgConfig::OCEANRL_TEST_HDF5)

@@ -42,12 +42,22 @@ void requireClear(const ObstacleMap& obstacles, LonLat where, Vec2 xy, const cha
   } else if (kind == ObstacleKind::Coast) {
     s << " is on land by the GSHHG shoreline (" << obstacles.coastFile()
       << "); choose a point in open water, or --coast none";
+  } else if (kind == ObstacleKind::NoGo) {
+    const NoGoArea* area = obstacles.noGoAreaNear(xy.x, xy.y);
+    s << " is inside the no-go area '" << (area ? area->name : "?") << "' ("
+      << (area ? area->file : "?") << "); choose a point outside it";
   } else {
     double d = 0.0;
     const ObstacleKind near = obstacles.nearestHard(xy.x, xy.y, obstacles.clearance(), &d);
-    s << " is within the clearance of " << obstacles.clearance() << " m of "
-      << (near == ObstacleKind::Coast ? "the coast (GSHHG)" : "the model's land or no data")
-      << " (about " << std::lround(d) << " m away); choose a point farther out or a smaller "
+    s << " is within the clearance of " << obstacles.clearance() << " m of ";
+    if (near == ObstacleKind::NoGo) {
+      const NoGoArea* area = obstacles.noGoAreaNear(xy.x, xy.y);
+      s << "the no-go area '" << (area ? area->name : "?") << "' (" << (area ? area->file : "?")
+        << ")";
+    } else {
+      s << (near == ObstacleKind::Coast ? "the coast (GSHHG)" : "the model's land or no data");
+    }
+    s << " (about " << std::lround(d) << " m away); choose a point farther out or a smaller "
       << "--clearance";
   }
   throw SettingsError(s.str());

@@ -99,6 +99,8 @@ const char* toString(ObstacleKind k) {
       return "land by the GSHHG shoreline";
     case ObstacleKind::Clearance:
       return "within the clearance";
+    case ObstacleKind::NoGo:
+      return "inside a no-go area";
   }
   return "?";
 }
@@ -172,7 +174,18 @@ ObstacleMap::ObstacleMap(const FlowField& field, const EnvironmentSettings& sett
         }
     }
   }
-  exactModel_ = coastFile_.empty() && clearance_ == 0.0;
+  // The no-go polygons: a cell is blocked when its centre is inside one (even-odd over its
+  // rings, so holes stay open) or when a ring's edge passes through it.
+  noGo_ = readNoGoFiles(settings.noGo);
+  for (const NoGoArea& area : noGo_) {
+    auto& rings = noGoXY_.emplace_back();
+    for (const auto& ring : area.rings) {
+      auto& xy = rings.emplace_back();
+      for (const LonLat& p : ring) xy.push_back(field.projection().toXY(p));
+    }
+    rasterizePolygon(rings);
+  }
+  exactModel_ = coastFile_.empty() && clearance_ == 0.0 && noGo_.empty();
 
   // The clearance band around the hard obstacles.
   std::vector<std::uint8_t> hard(kind_.size());
@@ -211,6 +224,88 @@ ObstacleMap::ObstacleMap(const FlowField& field, const EnvironmentSettings& sett
     }
 }
 
+void ObstacleMap::rasterizePolygon(const std::vector<std::vector<Vec2>>& rings) {
+  auto mark = [&](long i, long j) {
+    if (i < 0 || j < 0 || i >= grid_.nx || j >= grid_.ny) return;
+    std::uint8_t& k = kind_[static_cast<size_t>(j) * grid_.nx + i];
+    if (k == 0) {
+      k = static_cast<std::uint8_t>(ObstacleKind::NoGo);
+      ++noGoCells_;
+    }
+  };
+  double yLo = std::numeric_limits<double>::infinity(), yHi = -yLo;
+  for (const auto& ring : rings)
+    for (const Vec2& p : ring) {
+      yLo = std::min(yLo, p.y);
+      yHi = std::max(yHi, p.y);
+    }
+  const long j0 = std::max(0L, static_cast<long>(std::floor((yLo - grid_.y0) * invCell_)));
+  const long j1 =
+      std::min(long(grid_.ny) - 1, static_cast<long>(std::floor((yHi - grid_.y0) * invCell_)));
+  std::vector<double> crossings;
+  for (long j = j0; j <= j1; ++j) {
+    const double y = grid_.y0 + (j + 0.5) * grid_.cell;
+    crossings.clear();
+    for (const auto& ring : rings)
+      for (size_t k = 0, n = ring.size(); k < n; ++k) {
+        const Vec2 a = ring[k], b = ring[(k + 1) % n];
+        if ((a.y > y) != (b.y > y)) crossings.push_back(a.x + (y - a.y) / (b.y - a.y) * (b.x - a.x));
+      }
+    std::sort(crossings.begin(), crossings.end());
+    for (size_t k = 0; k + 1 < crossings.size(); k += 2) {
+      // Cells whose centre lies between the two crossings.
+      const long i0 = static_cast<long>(std::ceil((crossings[k] - grid_.x0) * invCell_ - 0.5));
+      const long i1 = static_cast<long>(std::floor((crossings[k + 1] - grid_.x0) * invCell_ - 0.5));
+      for (long i = std::max(0L, i0); i <= std::min(long(grid_.nx) - 1, i1); ++i) mark(i, j);
+    }
+  }
+  // Every cell an edge passes through (sampled at a quarter cell, with the cells either side
+  // of each sample on a diagonal step).
+  for (const auto& ring : rings)
+    for (size_t k = 0, n = ring.size(); k < n; ++k) {
+      const Vec2 a = ring[k], b = ring[(k + 1) % n];
+      const double length = std::hypot(b.x - a.x, b.y - a.y);
+      const int steps = static_cast<int>(std::min(1e7, std::ceil(4.0 * length * invCell_))) + 1;
+      long pi = -1, pj = -1;
+      for (int s = 0; s <= steps; ++s) {
+        const double t = double(s) / steps;
+        const long i = static_cast<long>(std::floor((a.x + t * (b.x - a.x) - grid_.x0) * invCell_));
+        const long j = static_cast<long>(std::floor((a.y + t * (b.y - a.y) - grid_.y0) * invCell_));
+        mark(i, j);
+        if (pi >= 0 && i != pi && j != pj) {
+          mark(pi, j);
+          mark(i, pj);
+        }
+        pi = i;
+        pj = j;
+      }
+    }
+}
+
+const NoGoArea* ObstacleMap::noGoAreaNear(double x, double y) const {
+  const NoGoArea* best = nullptr;
+  double bestDistance = std::numeric_limits<double>::infinity();
+  for (size_t a = 0; a < noGoXY_.size(); ++a) {
+    bool inside = false;
+    double d = std::numeric_limits<double>::infinity();
+    for (const auto& ring : noGoXY_[a])
+      for (size_t k = 0, n = ring.size(); k < n; ++k) {
+        const Vec2 p = ring[k], q = ring[(k + 1) % n];
+        if ((p.y > y) != (q.y > y) && x < p.x + (y - p.y) / (q.y - p.y) * (q.x - p.x))
+          inside = !inside;
+        const double ex = q.x - p.x, ey = q.y - p.y, l2 = ex * ex + ey * ey;
+        const double t = l2 > 0 ? std::clamp(((x - p.x) * ex + (y - p.y) * ey) / l2, 0.0, 1.0) : 0.0;
+        d = std::min(d, std::hypot(x - p.x - t * ex, y - p.y - t * ey));
+      }
+    if (inside) return &noGo_[a];
+    if (d < bestDistance) {
+      bestDistance = d;
+      best = &noGo_[a];
+    }
+  }
+  return best;
+}
+
 long ObstacleMap::cellOf(double x, double y) const {
   if (!(x >= xMin_ && x <= xMax_ && y >= yMin_ && y <= yMax_)) return -1;
   const int i = std::min(grid_.nx - 1, static_cast<int>((x - grid_.x0) * invCell_));
@@ -247,7 +342,8 @@ ObstacleKind ObstacleMap::nearestHard(double x, double y, double radius, double*
   for (int j = std::max(0, cj - r); j <= std::min(grid_.ny - 1, cj + r); ++j)
     for (int i = std::max(0, ci - r); i <= std::min(grid_.nx - 1, ci + r); ++i) {
       const auto k = static_cast<ObstacleKind>(kind_[static_cast<size_t>(j) * grid_.nx + i]);
-      if (k != ObstacleKind::Model && k != ObstacleKind::Coast) continue;
+      if (k != ObstacleKind::Model && k != ObstacleKind::Coast && k != ObstacleKind::NoGo)
+        continue;
       const double d = std::hypot(i - ci, j - cj) * grid_.cell;
       if (d < *distance) {
         *distance = d;
@@ -350,6 +446,15 @@ std::string ObstacleMap::describe() const {
   else
     s << "GSHHG " << resolutionName(coastResolution_) << " resolution ("
       << std::filesystem::path(coastFile_).filename().string() << ")";
+  if (!noGo_.empty()) {
+    std::string files;
+    for (const NoGoArea& a : noGo_) {
+      const std::string name = std::filesystem::path(a.file).filename().string();
+      if (files.find(name) == std::string::npos) files += (files.empty() ? "" : ", ") + name;
+    }
+    s << ", " << noGo_.size() << (noGo_.size() == 1 ? " no-go area (" : " no-go areas (") << files
+      << ")";
+  }
   s << ", clearance " << clearance_ << " m";
   if (!exactModel_) s << ", cells of " << std::lround(grid_.cell) << " m";
   return s.str();
@@ -358,7 +463,15 @@ std::string ObstacleMap::describe() const {
 std::shared_ptr<const ObstacleMap> ObstacleMap::forMission(
     const std::shared_ptr<const FlowField>& field, const EnvironmentSettings& settings) {
   static RecentCache<FlowField, std::pair<std::string, double>, ObstacleMap> cache;
-  return cache.get(field, {settings.coast, settings.clearanceMetres},
+  // A no-go file is part of the key with its size and time, so an edited file is read anew.
+  std::string noGo = settings.noGo;
+  for (const std::string& file : noGoFileList(settings.noGo)) {
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(file, ec);
+    const auto time = std::filesystem::last_write_time(file, ec).time_since_epoch().count();
+    noGo += "|" + std::to_string(size) + ":" + std::to_string(time);
+  }
+  return cache.get(field, {settings.coast + "\n" + noGo, settings.clearanceMetres},
                    [&] { return std::make_shared<const ObstacleMap>(*field, settings); });
 }
 

@@ -10,6 +10,7 @@
 
 #include "ocean/FlowField.h"
 #include "ocean/GshhgLand.h"
+#include "ocean/NoGoAreas.h"
 #include "sim/Settings.h"
 
 namespace oceanrl {
@@ -20,11 +21,12 @@ enum class ObstacleKind : std::uint8_t {
   Model = 1,      // the model's land or no data
   Coast = 2,      // land by the GSHHG shoreline
   Clearance = 3,  // closer to an obstacle than the clearance
+  NoGo = 4,       // inside a no-go polygon (--no-go)
 };
 const char* toString(ObstacleKind k);
 
 // The one obstacle set of a mission: the union of the model's land and no data, the real
-// shoreline (GSHHG) and the clearance around both, rasterised once onto square cells in the
+// shoreline (GSHHG), the no-go polygons (--no-go) and the clearance around all of them, rasterised once onto square cells in the
 // field's plane, fine enough for the clearance (a sixth of it; a quarter of the field's cells
 // when there is none; at most 16 million cells). Every cell that any obstacle touches is
 // blocked, and every cell any point of which may lie within the clearance of a blocked one
@@ -75,8 +77,8 @@ class ObstacleMap {
   // cell (the distance from the point's cell centre to the nearest blocked cell's edge);
   // infinite when the region has none.
   double clearanceAt(double x, double y) const;
-  // The kind of the hard obstacle (Model or Coast) nearest to (x, y) within `radius` metres,
-  // and its distance; Clear when there is none.
+  // The kind of the hard obstacle (Model, Coast or NoGo) nearest to (x, y) within `radius`
+  // metres, and its distance; Clear when there is none.
   ObstacleKind nearestHard(double x, double y, double radius, double* distance) const;
   // a and b are clear and joined through clear cells (side to side, as chords pass).
   bool connected(Vec2 a, Vec2 b) const;
@@ -91,11 +93,17 @@ class ObstacleMap {
   const std::string& coastFile() const { return coastFile_; }  // empty: no coast
   char coastResolution() const { return coastResolution_; }
   long coastCells() const { return coastCells_; }
+  // The no-go polygons (lon/lat, as read) and the one that holds (x, y), else the nearest
+  // to it (nullptr when there are none).
+  const std::vector<NoGoArea>& noGoAreas() const { return noGo_; }
+  const NoGoArea* noGoAreaNear(double x, double y) const;
+  long noGoCells() const { return noGoCells_; }
   // "GSHHG full resolution (binned_GSHHS_f.nc), clearance 200 m, cells of 50 m".
   std::string describe() const;
 
  private:
   bool walk(double fax, double fay, double fbx, double fby) const;
+  void rasterizePolygon(const std::vector<std::vector<Vec2>>& rings);
   long cellOf(double x, double y) const;  // -1 outside
 
   const FlowField* field_ = nullptr;
@@ -112,6 +120,9 @@ class ObstacleMap {
   std::string coastFile_;
   char coastResolution_ = 0;
   long coastCells_ = 0;
+  std::vector<NoGoArea> noGo_;
+  std::vector<std::vector<std::vector<Vec2>>> noGoXY_;  // the polygons' rings in the plane
+  long noGoCells_ = 0;
   mutable std::once_flag componentsOnce_;
   mutable std::vector<int> component_;  // connected clear cells share a number; -1 blocked
 };

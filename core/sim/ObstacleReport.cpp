@@ -15,6 +15,10 @@ nlohmann::json obstaclesToJson(const ObstacleMap& map, const EnvironmentSettings
   j["coast_file"] = map.coastOn() ? nlohmann::json(map.coastFile()) : nullptr;
   j["coast_resolution"] =
       map.coastOn() ? nlohmann::json(std::string(1, map.coastResolution())) : nullptr;
+  nlohmann::json noGo = nlohmann::json::array();
+  for (const NoGoArea& a : map.noGoAreas()) noGo.push_back({{"file", a.file}, {"name", a.name}});
+  j["no_go_files"] = noGoFileList(settings.noGo);
+  j["no_go_areas"] = noGo;
   j["clearance_m"] = map.clearance();
   j["raster_cell_m"] = map.grid().cell;
   j["description"] = map.describe();

@@ -61,6 +61,9 @@ struct EnvironmentSettings {
   // full speed, and about what an AUV navigating by dead reckoning between surface GPS fixes
   // drifts in the hour it spends under water (a few percent of 5 km travelled).
   double clearanceMetres = 200.0;
+  // Polygon files of areas the vehicle must not enter (shipping lanes, protected or exercise
+  // areas), read by GDAL/OGR: "A.geojson,B.kml"; empty for none (ocean/NoGoAreas).
+  std::string noGo;
 };
 
 struct LearnerSettings {

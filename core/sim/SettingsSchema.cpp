@@ -219,6 +219,7 @@ const std::vector<SettingDescriptor>& settingsSchema() {
       field<&ES::maxSteps>("max_steps", "--max-steps N", "max steps", "Step limit", "episode step limit").in(1, L::kMaxSteps),
       field<&ES::obstacleRule>("obstacle_rule", "--obstacle R", "obstacle rule", "Obstacle", "what a step into land or out of the region does").names({"stay", "end"}, {"stay in place", "end the episode"}),
       field<&ES::coast>("coast", "--coast C", "coast", "Real coast", "the real shoreline as an obstacle: gshhg (GSHHG at the resolution the cells need, where installed), gshhg:f|h|i|l|c, or none"),
+      field<&ES::noGo>("no_go", "--no-go FILES", "no-go areas", "No-go areas", "polygons the vehicle must not enter, read by GDAL/OGR (GeoJSON, KML, GeoPackage, Shapefile); A,B for several files"),
       field<&ES::clearanceMetres>("clearance_m", "--clearance M", "clearance", "Clearance", "distance kept from the coast, the model's land and every other obstacle").unit("m").in(0, 100000).ui(0, 50),
       field<&DS::timeVarying>("time_varying", "--time-varying", "time varying", "Currents change with time", "currents change with time, linear between model steps").group(G::Episode),
       field<&DS::pastLastTime>("past_last_time", "--past-last-time R", "past last time", "After the last hour", "what the currents do after the last model time").group(G::Episode).names({"hold", "loop"}, {"hold the last hour", "loop"}),

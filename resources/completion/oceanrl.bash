@@ -6,7 +6,7 @@
 
 _oceanrl_run_values='--data --grid --time-range --depth --time-index --past-last-time --start --goal --goal-radius
   --goal-radius-fraction --vmax --dt --turn --substeps --heading-mode --max-steps --obstacle
-  --coast --clearance
+  --coast --no-go --clearance
   --episodes --epsilon --alpha --lambda --gamma --seed --initial-value --epsilon-final
   --alpha-final --preset --tilings --tiles --time-tiles --config --tile-region --tile-margin'
 _oceanrl_run_switches='--surface --time-varying --tile-heading --tile-time --random-start-hour'
@@ -21,7 +21,7 @@ _oceanrl_options() {
     render) echo --data --out --run --depth --time-index --width --height --surface \
       --overwrite --help ;;
     optimal) echo --data --depth --time-index --past-last-time --start --goal --goal-radius \
-      --goal-radius-fraction --vmax --dt --coast --clearance --resolution --out --surface --time-varying \
+      --goal-radius-fraction --vmax --dt --coast --no-go --clearance --resolution --out --surface --time-varying \
       --overwrite --quiet --json --help ;;
     evaluate) echo --policy --out --data --time-index --depth --past-last-time --max-steps \
       --waypoint-spacing --time-varying --surface --overwrite --quiet --all-hours --json --help ;;
@@ -53,6 +53,7 @@ _oceanrl() {
   case $prev in
     --data | --grid | --policy | --init-policy) _oceanrl_files nc nc4; return ;;
     --config) _oceanrl_files json; return ;;
+    --no-go) _oceanrl_files geojson json kml gpkg shp; return ;;
     --run) compopt -o filenames 2>/dev/null; COMPREPLY=($(compgen -d -- "$cur")); return ;;
     --out)
       if [[ $cmd == render ]]; then _oceanrl_files png svg pdf; else
