@@ -12,8 +12,8 @@
 
 #include "Errors.h"
 #include "HandOver.h"
-#include "ocean/IsolatedRead.h"
 #include "WorkerThread.h"
+#include "ocean/IsolatedRead.h"
 
 namespace oceanrl::ui {
 namespace {

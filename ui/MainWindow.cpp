@@ -4,9 +4,9 @@
 #include <QAction>
 #include <QCloseEvent>
 #include <QCoreApplication>
-#include <QEventLoop>
 #include <QDir>
 #include <QDockWidget>
+#include <QEventLoop>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
@@ -286,6 +286,7 @@ bool MainWindow::proposeMission(const MissionSettings& m, const QString& what) {
 bool MainWindow::startTraining() {
   if (isTraining()) return false;
   const RunSettings s = currentRunSettings();
+  map_->setNoGoFiles(s.environment.noGo);
   if (const QString problem = session_->runProblem(s); !problem.isEmpty()) {
     showError(tr("Cannot train"), problem);
     return false;
@@ -381,7 +382,8 @@ bool MainWindow::loadPolicy(const QString& path) {
 
 void MainWindow::startPolicyLoad(const QString& path, std::function<void(bool)> then) {
   auto finish = [this, then](std::optional<PolicyActions::Loaded> loaded, const QString& why) {
-    const QString error = loaded && isTraining() ? tr("Stop training before loading a policy") : why;
+    const QString error =
+        loaded && isTraining() ? tr("Stop training before loading a policy") : why;
     if (!loaded || isTraining()) {
       showError(tr("Cannot load the policy"), error);
       if (then) then(false);
@@ -394,6 +396,7 @@ void MainWindow::startPolicyLoad(const QString& path, std::function<void(bool)> 
     emit policyLoaded();
     map_->setGreedyPath(loaded->replay.path);
     map_->setPolicyOverlay(loaded->overlay);
+    map_->setNoGoFiles(loaded->settings.environment.noGo);
     updateResultText();
     showStatus(loaded->status);
     scheduleRefresh();

@@ -14,6 +14,7 @@
 #include "map/MapCaption.h"
 #include "map/MapLegend.h"
 #include "map/VectorColorMap.h"
+#include "ocean/NoGoAreas.h"
 
 namespace oceanrl::ui {
 namespace {
@@ -469,6 +470,28 @@ void MapView::setShorelineVisible(bool on) {
 }
 
 bool MapView::hasShoreline() const { return !coast_->shoreline().empty(); }
+
+void MapView::setNoGoFiles(const std::string& list) {
+  if (list == noGoList_) return;
+  noGoList_ = list;
+  std::vector<std::vector<QPolygonF>> areas;
+  try {
+    for (const NoGoArea& a : readNoGoFiles(list)) {
+      auto& rings = areas.emplace_back();
+      for (const auto& ring : a.rings) {
+        QPolygonF poly;
+        for (const LonLat& p : ring) poly << QPointF(p.lon, p.lat);
+        rings.push_back(poly);
+      }
+    }
+  } catch (const std::exception&) {
+    areas.clear();
+  }
+  coast_->setNoGo(std::move(areas));
+  QCustomPlot::replot(rpQueuedReplot);
+}
+
+int MapView::noGoAreasShown() const { return static_cast<int>(coast_->noGo().size()); }
 
 void MapView::setPolicyArrowsVisible(bool on) {
   policyArrows_->setVisible(on);

@@ -74,6 +74,11 @@ class MapView : public QCustomPlot {
   void setShorelineVisible(bool on);
   const QString& shorelineSource() const { return shorelineSource_; }
   bool hasShoreline() const;
+  // The no-go areas of the settings' files (environment.no_go), read again only when the
+  // list changes; a file that cannot be read draws nothing (the run refuses it with the
+  // reason). The number of areas drawn.
+  void setNoGoFiles(const std::string& list);
+  int noGoAreasShown() const;
   void setPolicyArrowsVisible(bool on);
   void setValueMapVisible(bool on);
   bool valueMapVisible() const { return valueMapVisible_; }
@@ -168,6 +173,7 @@ class MapView : public QCustomPlot {
   bool valueMapVisible_ = false;
   bool optimalPathVisible_ = true;
   QString shorelineSource_;
+  std::string noGoList_;
   bool userNavigated_ = false;
   bool hasOverlay_ = false;
   int overlayEpisode_ = 0;

@@ -11,8 +11,8 @@
 #include <exception>
 
 #include "FieldSession.h"
-#include "ocean/IsolatedRead.h"
 #include "TrainingWorker.h"
+#include "ocean/IsolatedRead.h"
 #include "sim/Environment.h"
 
 namespace oceanrl::ui {

@@ -282,8 +282,7 @@ int openPidFd(pid_t pid) {
 
 }  // namespace
 
-ReadCancellation::ReadCancellation(const std::atomic<bool>& cancelled)
-    : previous_(readCancelled) {
+ReadCancellation::ReadCancellation(const std::atomic<bool>& cancelled) : previous_(readCancelled) {
   readCancelled = &cancelled;
 }
 
@@ -331,7 +330,8 @@ void requireReadMemory(const std::string& file, double bytes, const std::string&
   const double onDisk = std::min(double(st.st_blocks) * 512.0, double(st.st_size));
   if (bytes > kMaxInflation * onDisk)
     throw DataError(file + ": reading " + what + " needs " + formatBytes(bytes) + " from " +
-                    formatBytes(onDisk) + " on disk, " + std::to_string(std::llround(bytes / std::max(onDisk, 1.0))) +
+                    formatBytes(onDisk) + " on disk, " +
+                    std::to_string(std::llround(bytes / std::max(onDisk, 1.0))) +
                     " times as much (a deflate bomb, or a sparse file whose holes read as "
                     "zeros): refused (OCEANRL_READ_MEMORY_MB=N reads it within N MiB)");
 }

@@ -124,8 +124,8 @@ class Reader {
         const LonLat p{ring->getX(k), ring->getY(k)};
         if (!(std::isfinite(p.lon) && std::isfinite(p.lat) && p.lon >= -360 && p.lon <= 360 &&
               p.lat >= -90 && p.lat <= 90))
-          throw DataError(path_ + ": " + name + " has a point at " + std::to_string(p.lon) +
-                          ", " + std::to_string(p.lat) +
+          throw DataError(path_ + ": " + name + " has a point at " + std::to_string(p.lon) + ", " +
+                          std::to_string(p.lat) +
                           ", which is not a longitude and latitude (is the file's coordinate "
                           "system given?)");
         points.push_back(p);

@@ -249,7 +249,8 @@ void ObstacleMap::rasterizePolygon(const std::vector<std::vector<Vec2>>& rings) 
     for (const auto& ring : rings)
       for (size_t k = 0, n = ring.size(); k < n; ++k) {
         const Vec2 a = ring[k], b = ring[(k + 1) % n];
-        if ((a.y > y) != (b.y > y)) crossings.push_back(a.x + (y - a.y) / (b.y - a.y) * (b.x - a.x));
+        if ((a.y > y) != (b.y > y))
+          crossings.push_back(a.x + (y - a.y) / (b.y - a.y) * (b.x - a.x));
       }
     std::sort(crossings.begin(), crossings.end());
     for (size_t k = 0; k + 1 < crossings.size(); k += 2) {
@@ -294,7 +295,8 @@ const NoGoArea* ObstacleMap::noGoAreaNear(double x, double y) const {
         if ((p.y > y) != (q.y > y) && x < p.x + (y - p.y) / (q.y - p.y) * (q.x - p.x))
           inside = !inside;
         const double ex = q.x - p.x, ey = q.y - p.y, l2 = ex * ex + ey * ey;
-        const double t = l2 > 0 ? std::clamp(((x - p.x) * ex + (y - p.y) * ey) / l2, 0.0, 1.0) : 0.0;
+        const double t =
+            l2 > 0 ? std::clamp(((x - p.x) * ex + (y - p.y) * ey) / l2, 0.0, 1.0) : 0.0;
         d = std::min(d, std::hypot(x - p.x - t * ex, y - p.y - t * ey));
       }
     if (inside) return &noGo_[a];
@@ -342,8 +344,7 @@ ObstacleKind ObstacleMap::nearestHard(double x, double y, double radius, double*
   for (int j = std::max(0, cj - r); j <= std::min(grid_.ny - 1, cj + r); ++j)
     for (int i = std::max(0, ci - r); i <= std::min(grid_.nx - 1, ci + r); ++i) {
       const auto k = static_cast<ObstacleKind>(kind_[static_cast<size_t>(j) * grid_.nx + i]);
-      if (k != ObstacleKind::Model && k != ObstacleKind::Coast && k != ObstacleKind::NoGo)
-        continue;
+      if (k != ObstacleKind::Model && k != ObstacleKind::Coast && k != ObstacleKind::NoGo) continue;
       const double d = std::hypot(i - ci, j - cj) * grid_.cell;
       if (d < *distance) {
         *distance = d;

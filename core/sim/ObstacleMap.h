@@ -26,15 +26,15 @@ enum class ObstacleKind : std::uint8_t {
 const char* toString(ObstacleKind k);
 
 // The one obstacle set of a mission: the union of the model's land and no data, the real
-// shoreline (GSHHG), the no-go polygons (--no-go) and the clearance around all of them, rasterised once onto square cells in the
-// field's plane, fine enough for the clearance (a sixth of it; a quarter of the field's cells
-// when there is none; at most 16 million cells). Every cell that any obstacle touches is
-// blocked, and every cell any point of which may lie within the clearance of a blocked one
-// (centre distance - diagonal < clearance): the set errs on the safe side, by at most one
-// cell at an obstacle's edge and 1.5 cells (a quarter of the clearance) at the clearance's.
-// The environment's steps and the planner's edges both test their chords with
-// segmentIsClear(), an exact traversal of the cells the chord crosses, so
-// neither a learned nor a planned path can touch land.
+// shoreline (GSHHG), the no-go polygons (--no-go) and the clearance around all of them, rasterised
+// once onto square cells in the field's plane, fine enough for the clearance (a sixth of it; a
+// quarter of the field's cells when there is none; at most 16 million cells). Every cell that any
+// obstacle touches is blocked, and every cell any point of which may lie within the clearance of a
+// blocked one (centre distance - diagonal < clearance): the set errs on the safe side, by at most
+// one cell at an obstacle's edge and 1.5 cells (a quarter of the clearance) at the clearance's. The
+// environment's steps and the planner's edges both test their chords with segmentIsClear(), an
+// exact traversal of the cells the chord crosses, so neither a learned nor a planned path can touch
+// land.
 //
 // With no coast and no clearance the set is the model's land alone and segmentIsClear() is
 // FlowField::segmentIsClear itself (the same numbers as without this class).

@@ -383,7 +383,8 @@ TEST_F(HostileFile, UnderTheDefaultLimitASparseFileOrABombIsRefusedByItsInflatio
   EXPECT_NE(message.find("times as much (a deflate bomb, or a sparse file"), std::string::npos)
       << message;
   // A real field is read: the largest bundled file inflates far less.
-  EXPECT_NO_THROW(loadFlowField((kData / "roms_arctic20km_zlevels_polarstereo_20160201.nc").string(), SliceRequest{}));
+  EXPECT_NO_THROW(loadFlowField(
+      (kData / "roms_arctic20km_zlevels_polarstereo_20160201.nc").string(), SliceRequest{}));
 }
 
 TEST_F(HostileFile, ADeflateBombIsRefusedAtTheMemoryLimit) {

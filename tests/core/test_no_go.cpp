@@ -76,8 +76,9 @@ EnvironmentSettings withNoGo(const std::string& files, double clearance = 0.0) {
 TEST(NoGo, ABoxBlocksItsInsideAndItsHoleStaysOpen) {
   const auto f = openField();
   Scratch dir("nogo_box");
-  const std::string file = writeGeojson(dir, "box.geojson", *f, "exercise area",
-                                        {box(-5000, -5000, 5000, 5000), box(-2000, -2000, 2000, 2000)});
+  const std::string file =
+      writeGeojson(dir, "box.geojson", *f, "exercise area",
+                   {box(-5000, -5000, 5000, 5000), box(-2000, -2000, 2000, 2000)});
   const ObstacleMap map(*f, withNoGo(file));
   ASSERT_EQ(map.noGoAreas().size(), 1u);
   EXPECT_EQ(map.noGoAreas()[0].name, "exercise area");
@@ -92,8 +93,7 @@ TEST(NoGo, ABoxBlocksItsInsideAndItsHoleStaysOpen) {
   // Inside, the area is the one that holds the point; outside, the nearest.
   ASSERT_NE(map.noGoAreaNear(3500, 0), nullptr);
   EXPECT_EQ(map.noGoAreaNear(3500, 0)->name, "exercise area");
-  EXPECT_NE(map.describe().find("1 no-go area (box.geojson)"), std::string::npos)
-      << map.describe();
+  EXPECT_NE(map.describe().find("1 no-go area (box.geojson)"), std::string::npos) << map.describe();
   const auto j = obstaclesToJson(map, withNoGo(file));
   EXPECT_EQ(j["no_go_areas"][0]["name"], "exercise area");
   EXPECT_EQ(j["no_go_files"][0], file);
@@ -174,8 +174,9 @@ TEST(NoGo, RefusalsNameTheAreaAndItsFile) {
     Environment env(f, inside);
     FAIL() << "a start inside a no-go area";
   } catch (const SettingsError& e) {
-    EXPECT_NE(std::string(e.what()).find("is inside the no-go area 'marine reserve' (" + file + ")"),
-              std::string::npos)
+    EXPECT_NE(
+        std::string(e.what()).find("is inside the no-go area 'marine reserve' (" + file + ")"),
+        std::string::npos)
         << e.what();
   }
   RunSettings near = missionOnField(*f, {-15000, 0}, {3600, 0});
@@ -218,8 +219,9 @@ TEST(NoGo, ThePlanGoesRoundAWallAndAGoalInsideARingIsNotConnected) {
   }
   EXPECT_GT(farthest, 12000.0);  // round an end of the wall
 
-  const std::string ring = writeGeojson(dir, "ring.geojson", *f, "ring",
-                                        {box(-8000, -8000, 8000, 8000), box(-4000, -4000, 4000, 4000)});
+  const std::string ring =
+      writeGeojson(dir, "ring.geojson", *f, "ring",
+                   {box(-8000, -8000, 8000, 8000), box(-4000, -4000, 4000, 4000)});
   RunSettings closed = missionOnField(*f, {15000, 0}, {0, 0});
   closed.environment.noGo = ring;
   const Environment enclosed(f, closed);
@@ -236,13 +238,17 @@ TEST(NoGo, ABadFileIsOneMessageNamingIt) {
   const auto f = openField();
   Scratch dir("nogo_bad");
   const std::string point = writeText(
-      dir, "point.geojson", R"({"type":"Feature","properties":{"name":"buoy"},"geometry":{"type":"Point","coordinates":[-140,30]}})");
+      dir, "point.geojson",
+      R"({"type":"Feature","properties":{"name":"buoy"},"geometry":{"type":"Point","coordinates":[-140,30]}})");
   const std::string line = writeText(
-      dir, "line.geojson", R"({"type":"Feature","properties":{},"geometry":{"type":"LineString","coordinates":[[-140,30],[-139.9,30.1]]}})");
+      dir, "line.geojson",
+      R"({"type":"Feature","properties":{},"geometry":{"type":"LineString","coordinates":[[-140,30],[-139.9,30.1]]}})");
   const std::string garbage = writeText(dir, "garbage.geojson", "this is not a polygon file\n");
-  const std::string empty = writeText(dir, "empty.geojson", R"({"type":"FeatureCollection","features":[]})");
+  const std::string empty =
+      writeText(dir, "empty.geojson", R"({"type":"FeatureCollection","features":[]})");
   const std::string metres = writeText(
-      dir, "metres.geojson", R"({"type":"Feature","properties":{},"geometry":{"type":"Polygon","coordinates":[[[500000,4000000],[510000,4000000],[510000,4010000],[500000,4000000]]]}})");
+      dir, "metres.geojson",
+      R"({"type":"Feature","properties":{},"geometry":{"type":"Polygon","coordinates":[[[500000,4000000],[510000,4000000],[510000,4010000],[500000,4000000]]]}})");
   const struct {
     std::string file, says;
   } cases[] = {

@@ -223,5 +223,47 @@ TEST_F(AppBaselineTest, ADamagedPolicyIsRefusedAndChangesNothing) {
   EXPECT_TRUE(error.contains("train")) << error.toStdString();
 }
 
+// The no-go areas of the settings (environment.no_go) are drawn on the map when a run
+// starts: a shipping lane south of Catalina shows as a red hatched area where a person
+// looks, and the run keeps out of it.
+TEST_F(AppBaselineTest, ANoGoAreaIsDrawnWhereItIsAndTheRunKeepsOutOfIt) {
+  QTemporaryDir dir;
+  const QString lane = dir.filePath("lane.geojson");
+  {
+    QFile f(lane);
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write(
+        R"({"type":"FeatureCollection","features":[{"type":"Feature","properties":)"
+        R"({"name":"shipping lane"},"geometry":{"type":"Polygon","coordinates":[[)"
+        R"([-118.45,33.2],[-118.35,33.2],[-118.35,33.31],[-118.45,33.31],[-118.45,33.2]]]}}]})");
+  }
+  MapView* map = window->map();
+  const QPoint inLane(static_cast<int>(map->xAxis->coordToPixel(-118.40)),
+                      static_cast<int>(map->yAxis->coordToPixel(33.27)));
+  map->replot(QCustomPlot::rpImmediateRefresh);
+  const QColor before = map->toPixmap(0, 0, 1.0).toImage().pixelColor(inLane);
+  RunSettings s = window->panel()->settings();
+  s.environment.noGo = lane.toStdString();
+  window->panel()->setSettings(s);
+  ASSERT_EQ(window->panel()->settings().environment.noGo, lane.toStdString());
+  ASSERT_TRUE(train(30));
+  EXPECT_EQ(map->noGoAreasShown(), 1);
+  map->replot(QCustomPlot::rpImmediateRefresh);
+  const QImage image = map->toPixmap(0, 0, 1.0).toImage();
+  ASSERT_TRUE(image.rect().contains(inLane));
+  // The same pixel turned red: the currents' blue under the lane's red.
+  const QColor c = image.pixelColor(inLane);
+  EXPECT_GT(c.red() - before.red(), 40)
+      << before.name().toStdString() << " -> " << c.name().toStdString();
+  EXPECT_LT(c.blue() - before.blue(), 0)
+      << before.name().toStdString() << " -> " << c.name().toStdString();
+  ASSERT_TRUE(window->lastGreedy());
+  for (const PathPoint& p : window->lastGreedy()->path) {
+    const LonLat ll = window->field()->projection().toLonLat({p.x, p.y});
+    EXPECT_FALSE(ll.lon > -118.45 && ll.lon < -118.35 && ll.lat > 33.2 && ll.lat < 33.31)
+        << ll.lon << "," << ll.lat;
+  }
+}
+
 }  // namespace
 }  // namespace oceanrl::ui

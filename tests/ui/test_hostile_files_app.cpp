@@ -133,10 +133,10 @@ TEST_F(HostileLastFile, AHangingPolicyFileLeavesTheWindowResponsiveAndClosable) 
   EXPECT_TRUE(window->loadingPolicy());
   EXPECT_FALSE(outcome.has_value());
   // A second load replaces the hanging one at once; it is the crash file, one message.
-  const QString crash = QString::fromStdString(
-      (std::filesystem::path(OCEANRL_SOURCE_DIR) / "tests" / "fuzz-regressions" /
-       "policy" / "hdf5-crash-on-damaged-policy.nc")
-          .string());
+  const QString crash =
+      QString::fromStdString((std::filesystem::path(OCEANRL_SOURCE_DIR) / "tests" /
+                              "fuzz-regressions" / "policy" / "hdf5-crash-on-damaged-policy.nc")
+                                 .string());
   if (QFileInfo::exists(crash)) {
     t.restart();
     EXPECT_FALSE(window->loadPolicy(crash));

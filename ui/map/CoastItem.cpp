@@ -159,7 +159,7 @@ void CoastItem::paintNoData(QPainter* p, const QPainterPath& area) {
 
 void CoastItem::draw(QCPPainter* painter) {
   if (!(painter->modes() & (QCPPainter::pmVectorized | QCPPainter::pmNoCaching))) ++screenPaints_;
-  if (land_.empty() && noData_.empty() && !shorelineShown()) return;
+  if (land_.empty() && noData_.empty() && !shorelineShown() && noGo_.empty()) return;
   // The outlines close on the half-cell border around the grid: clip there.
   QCPAxis* xa = parentPlot()->xAxis;
   QCPAxis* ya = parentPlot()->yAxis;
@@ -187,6 +187,19 @@ void CoastItem::draw(QCPPainter* painter) {
         px[k] = QPointF(x->coordToPixel(line[k].x()), y->coordToPixel(line[k].y()));
       painter->drawPolyline(px);
     }
+  }
+  for (const auto& area : noGo_) {
+    const QPainterPath path = toPixels(area);  // odd-even: holes stay open
+    QColor fill = noGoColor();
+    fill.setAlpha(100);
+    painter->setPen(Qt::NoPen);
+    painter->setBrush(fill);
+    painter->drawPath(path);
+    painter->setBrush(QBrush(noGoColor(), Qt::BDiagPattern));
+    painter->drawPath(path);
+    painter->setPen(QPen(noGoColor(), 1.6));
+    painter->setBrush(Qt::NoBrush);
+    painter->drawPath(path);
   }
   painter->restore();
 }

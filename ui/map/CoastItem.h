@@ -36,6 +36,10 @@ class CoastItem : public QCPAbstractItem {
   void setShoreline(std::vector<QPolygonF> lines) { shoreline_ = std::move(lines); }
   const std::vector<QPolygonF>& shoreline() const { return shoreline_; }
   void setShorelineVisible(bool on) { shorelineVisible_ = on; }
+  // No-go areas (--no-go): each its outer ring and holes in lon/lat, hatched in red.
+  void setNoGo(std::vector<std::vector<QPolygonF>> areas) { noGo_ = std::move(areas); }
+  const std::vector<std::vector<QPolygonF>>& noGo() const { return noGo_; }
+  static QColor noGoColor() { return QColor(196, 32, 38); }
   bool shorelineShown() const { return shorelineVisible_ && !shoreline_.empty(); }
   double selectTest(const QPointF&, bool, QVariant*) const override { return -1; }
   // Paints into the screen buffer (not exports): the field layer's redraws.
@@ -54,10 +58,11 @@ class CoastItem : public QCPAbstractItem {
 
  private:
   QPainterPath toPixels(const std::vector<QPolygonF>& loops) const;
-  std::vector<QPolygonF> land_, noData_;  // in lon/lat
-  std::vector<QPolygonF> shoreline_;      // open polylines, lon/lat
-  bool shorelineVisible_ = false;         // View > GSHHG shoreline
-  QRectF bounds_;                         // lon/lat of the half-cell border
+  std::vector<QPolygonF> land_, noData_;      // in lon/lat
+  std::vector<QPolygonF> shoreline_;          // open polylines, lon/lat
+  std::vector<std::vector<QPolygonF>> noGo_;  // rings per area, lon/lat
+  bool shorelineVisible_ = false;             // View > GSHHG shoreline
+  QRectF bounds_;                             // lon/lat of the half-cell border
   int screenPaints_ = 0;
 };
 

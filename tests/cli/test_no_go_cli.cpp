@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// No-go polygons as the user meets them: a shipping lane across the default mission's way
+// south of Catalina, from the island's south shore to the edge of the field. The greedy (--preset best) and time-optimal paths are checked against
+// the polygon by OGR's own geometry test (GEOS), an independent client; the areas are
+// recorded in summary.json and config.json; a start inside one is refused naming it.
+#include <gtest/gtest.h>
+#include <ogrsf_frmts.h>
+
+#include <fstream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "CliRunner.h"
+
+namespace oceanrl {
+namespace {
+
+using namespace testing;  // CliRunner.h
+
+constexpr const char* kLane =
+    R"({"type":"FeatureCollection","features":[{"type":"Feature","properties":{"name":"shipping lane"},)"
+    R"("geometry":{"type":"Polygon","coordinates":[[[-118.45,33.2],[-118.35,33.2],[-118.35,33.31],)"
+    R"([-118.45,33.31],[-118.45,33.2]]]}}]})";
+
+// Whether OGR finds the line of a path GeoJSON (its LineString feature) meeting the polygon.
+bool pathMeetsPolygon(const std::string& pathFile, const std::string& polygonFile) {
+  GDALAllRegister();
+  auto geometryOf = [](const std::string& file, OGRwkbGeometryType type) {
+    std::unique_ptr<OGRGeometry> found;
+    GDALDatasetUniquePtr ds(GDALDataset::Open(file.c_str(), GDAL_OF_VECTOR));
+    if (!ds) return found;
+    for (OGRLayer* layer : ds->GetLayers())
+      for (const auto& feature : layer)
+        if (feature->GetGeometryRef() &&
+            wkbFlatten(feature->GetGeometryRef()->getGeometryType()) == type && !found)
+          found.reset(feature->GetGeometryRef()->clone());
+    return found;
+  };
+  const auto line = geometryOf(pathFile, wkbLineString);
+  const auto polygon = geometryOf(polygonFile, wkbPolygon);
+  EXPECT_TRUE(line && polygon) << pathFile;
+  return line && polygon && line->Intersects(polygon.get());
+}
+
+TEST(CliNoGo, TheDefaultMissionsPathsKeepOutOfALaneAndTheAreasAreRecorded) {
+  TempDir tmp("no_go_paths");
+  const std::string lane = tmp / "lane.geojson";
+  std::ofstream(lane) << kLane;
+  // Without the lane, the way south of Catalina crosses it.
+  const auto bare = runCli("optimal --quiet --out " + (tmp / "bare"));
+  ASSERT_EQ(bare.exitCode, 0) << bare.output;
+  EXPECT_TRUE(pathMeetsPolygon(tmp / "bare/optimal_path.geojson", lane));
+
+  const auto train = runCli("train --preset best --quiet --no-go " + lane + " --out " + (tmp / "run"));
+  ASSERT_EQ(train.exitCode, 0) << train.output;
+  const auto opt = runCli("optimal --quiet --no-go " + lane + " --out " + (tmp / "opt"));
+  ASSERT_EQ(opt.exitCode, 0) << opt.output;
+  EXPECT_FALSE(pathMeetsPolygon(tmp / "run/greedy_path.geojson", lane));
+  EXPECT_FALSE(pathMeetsPolygon(tmp / "opt/optimal_path.geojson", lane));
+
+  const auto s = nlohmann::json::parse(readFile(tmp / "run/summary.json"));
+  EXPECT_EQ(s["obstacles"]["no_go_areas"][0]["name"], "shipping lane");
+  EXPECT_EQ(s["obstacles"]["no_go_files"][0], lane);
+  const auto config = nlohmann::json::parse(readFile(tmp / "run/config.json"));
+  EXPECT_EQ(config["environment"]["no_go"], lane);
+
+  const auto inside = runCli("optimal --quiet --no-go " + lane + " --start -118.4,33.28 --out " +
+                             (tmp / "inside"));
+  EXPECT_EQ(inside.exitCode, 1);
+  EXPECT_NE(inside.output.find("start -118.4,33.28 is inside the no-go area 'shipping lane' (" +
+                               lane + ")"),
+            std::string::npos)
+      << inside.output;
+  const auto bad = runCli("optimal --quiet --no-go " + (tmp / "none.kml") + " --out " + (tmp / "bad"));
+  EXPECT_EQ(bad.exitCode, 1);
+  EXPECT_NE(bad.output.find("none.kml: file not found"), std::string::npos) << bad.output;
+}
+
+}  // namespace
+}  // namespace oceanrl
