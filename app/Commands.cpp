@@ -22,6 +22,7 @@ const Command kCommands[] = {
     {"bench", runBench, "measure training speed in environment steps per second"},
     {"render", runRender, "draw the map of a current field (and a run's paths) as an image"},
     {"optimal", runOptimal, "time-optimal path and travel time for a mission (the baseline)"},
+    {"check", runCheck, "check a path from any tool against the obstacles and the currents"},
     {"evaluate", runEvaluate, "replay a saved policy (policy.nc) greedily and write its path"},
     {"sweep", runSweep, "parameter study over seeds on all cores (the paper's Fig. 7)"},
     {"merge", runMerge, "combine a study's run folders into summary, curves and plots"},

@@ -28,6 +28,7 @@ int runDesktop(int argc, char** argv);  // the window (ui/); argc/argv as given 
 int runSweep(int argc, char** argv);
 int runEvaluate(int argc, char** argv);
 int runMerge(int argc, char** argv);
+int runCheck(int argc, char** argv);
 
 // `merge` as the last step of `sweep` (app/cmd_merge.cpp): tables and plots of a study
 // folder. Returns the exit code; throws SettingsError/DataError like the commands do.

@@ -23,6 +23,8 @@ _oceanrl_options() {
     optimal) echo --data --depth --time-index --past-last-time --start --goal --goal-radius \
       --goal-radius-fraction --vmax --dt --coast --no-go --clearance --resolution --out --surface --time-varying \
       --overwrite --quiet --json --help ;;
+    check) echo --data --depth --time-index --past-last-time --vmax --coast --no-go --clearance \
+      --surface --time-varying --json --help ;;
     evaluate) echo --policy --out --data --time-index --depth --past-last-time --max-steps \
       --waypoint-spacing --time-varying --surface --overwrite --quiet --all-hours --json --help ;;
     sweep) echo --config --preset --out --only --threads --episodes --seeds --list --resume \
@@ -43,7 +45,7 @@ _oceanrl_files() {
 
 _oceanrl() {
   local cur=${COMP_WORDS[COMP_CWORD]} prev=${COMP_WORDS[COMP_CWORD - 1]}
-  local commands='info train bench render optimal evaluate sweep merge'
+  local commands='info train bench render optimal check evaluate sweep merge'
   COMPREPLY=()
   if [[ $COMP_CWORD -eq 1 ]]; then
     COMPREPLY=($(compgen -W "$commands --help --version --clean-start --reset" -- "$cur"))
@@ -80,6 +82,8 @@ _oceanrl() {
     COMPREPLY=($(compgen -W "$(_oceanrl_options "$cmd")" -- "$cur"))
   elif [[ $cmd == info ]]; then
     _oceanrl_files nc nc4
+  elif [[ $cmd == check ]]; then
+    _oceanrl_files gpx geojson json kml csv plan
   elif [[ $cmd == merge ]]; then
     compopt -o filenames 2>/dev/null; COMPREPLY=($(compgen -d -- "$cur"))
   fi

@@ -141,5 +141,55 @@ TEST(CliCoast, RefusalsNameThePart) {
   EXPECT_EQ(bare.exitCode, 0) << bare.output;
 }
 
+// `oceanrl check` on a path another tool drew straight across Catalina: exit 1, and every
+// point GMT puts on GSHHG land lies inside a crossing it reports. The time-optimal path passes,
+// and check times it as the planner did.
+TEST(CliCheck, APathAcrossCatalinaFailsAndEveryLandPointGmtFindsIsInACrossing) {
+  REQUIRE_GMT();
+  TempDir tmp("check_catalina");
+  const std::string gpx = tmp / "across.gpx";
+  std::ofstream(gpx) << R"(<?xml version="1.0"?>
+<gpx version="1.1" creator="another tool" xmlns="http://www.topografix.com/GPX/1/1">
+<rte><name>straight across</name><rtept lat="33.38" lon="-118.70"/>
+<rtept lat="33.42" lon="-118.45"/><rtept lat="33.36" lon="-118.17"/></rte></gpx>)";
+  const auto r = runCli("check --json " + gpx);
+  ASSERT_EQ(r.exitCode, 1) << r.output;
+  const auto j = nlohmann::json::parse(r.output.substr(r.output.find('{')));
+  EXPECT_EQ(j["format"], "GPX line");
+  ASSERT_GE(j["crossings"].size(), 1u);
+  EXPECT_FALSE(j["clear"].get<bool>());
+  bool coast = false;
+  for (const auto& c : j["crossings"])
+    coast |= c["what"].get<std::string>().find("GSHHG") != std::string::npos;
+  EXPECT_TRUE(coast) << j["crossings"].dump();
+  // The path runs east all the way: a land point is inside a crossing when its longitude
+  // lies between the crossing's ends.
+  std::ofstream(tmp / "across.csv") << "lon,lat\n-118.70,33.38\n-118.45,33.42\n-118.17,33.36\n";
+  const auto points = densePath(readFile(tmp / "across.csv"));
+  std::string first;
+  ASSERT_GT(pointsOnLand(points, tmp, &first), 10u);
+  const CliResult land =
+      runShell("gmt select " + (tmp / "points.txt") + " -Ns/k -Df -fg 2>/dev/null");
+  std::istringstream in(land.output);
+  int outside = 0;
+  for (double lon, lat; in >> lon >> lat;) {
+    bool inside = false;
+    for (const auto& c : j["crossings"])
+      inside |= lon >= c["from"][0].get<double>() - 1e-4 && lon <= c["to"][0].get<double>() + 1e-4;
+    outside += !inside;
+  }
+  EXPECT_EQ(outside, 0);
+
+  const auto opt = runCli("optimal --quiet --out " + (tmp / "opt"));
+  ASSERT_EQ(opt.exitCode, 0) << opt.output;
+  const auto plan = runCli("check --json " + (tmp / "opt/optimal_path.geojson"));
+  ASSERT_EQ(plan.exitCode, 0) << plan.output;
+  const auto p = nlohmann::json::parse(plan.output.substr(plan.output.find('{')));
+  const auto s = nlohmann::json::parse(readFile(tmp / "opt/summary.json"));
+  EXPECT_NEAR(p["travel_time_s"].get<double>(), s["optimal_travel_time_s"].get<double>(),
+              0.01 * s["optimal_travel_time_s"].get<double>());
+  EXPECT_GE(p["min_clearance_m"].get<double>(), 200.0 - 40.0);
+}
+
 }  // namespace
 }  // namespace oceanrl

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // No-go polygons as the user meets them: a shipping lane across the default mission's way
-// south of Catalina, from the island's south shore to the edge of the field. The greedy (--preset best) and time-optimal paths are checked against
-// the polygon by OGR's own geometry test (GEOS), an independent client; the areas are
-// recorded in summary.json and config.json; a start inside one is refused naming it.
+// south of Catalina, from the island's south shore to the edge of the field. The greedy (--preset
+// best) and time-optimal paths are checked against the polygon by OGR's own geometry test (GEOS),
+// an independent client; the areas are recorded in summary.json and config.json; a start inside one
+// is refused naming it.
 #include <gtest/gtest.h>
 #include <ogrsf_frmts.h>
 
@@ -52,7 +53,8 @@ TEST(CliNoGo, TheDefaultMissionsPathsKeepOutOfALaneAndTheAreasAreRecorded) {
   ASSERT_EQ(bare.exitCode, 0) << bare.output;
   EXPECT_TRUE(pathMeetsPolygon(tmp / "bare/optimal_path.geojson", lane));
 
-  const auto train = runCli("train --preset best --quiet --no-go " + lane + " --out " + (tmp / "run"));
+  const auto train =
+      runCli("train --preset best --quiet --no-go " + lane + " --out " + (tmp / "run"));
   ASSERT_EQ(train.exitCode, 0) << train.output;
   const auto opt = runCli("optimal --quiet --no-go " + lane + " --out " + (tmp / "opt"));
   ASSERT_EQ(opt.exitCode, 0) << opt.output;
@@ -65,14 +67,15 @@ TEST(CliNoGo, TheDefaultMissionsPathsKeepOutOfALaneAndTheAreasAreRecorded) {
   const auto config = nlohmann::json::parse(readFile(tmp / "run/config.json"));
   EXPECT_EQ(config["environment"]["no_go"], lane);
 
-  const auto inside = runCli("optimal --quiet --no-go " + lane + " --start -118.4,33.28 --out " +
-                             (tmp / "inside"));
+  const auto inside =
+      runCli("optimal --quiet --no-go " + lane + " --start -118.4,33.28 --out " + (tmp / "inside"));
   EXPECT_EQ(inside.exitCode, 1);
   EXPECT_NE(inside.output.find("start -118.4,33.28 is inside the no-go area 'shipping lane' (" +
                                lane + ")"),
             std::string::npos)
       << inside.output;
-  const auto bad = runCli("optimal --quiet --no-go " + (tmp / "none.kml") + " --out " + (tmp / "bad"));
+  const auto bad =
+      runCli("optimal --quiet --no-go " + (tmp / "none.kml") + " --out " + (tmp / "bad"));
   EXPECT_EQ(bad.exitCode, 1);
   EXPECT_NE(bad.output.find("none.kml: file not found"), std::string::npos) << bad.output;
 }

@@ -80,6 +80,8 @@ const FlagCase kFlags[] = {
     {"max-steps", "300", "environment", "max_steps", "300", 0},
     {"obstacle", "end", "environment", "obstacle_rule", R"("end")", 0},
     {"coast", "gshhg:h", "environment", "coast", R"("gshhg:h")", 0},
+    {"no-go", OCEANRL_SOURCE_DIR "/tests/support/lane-south-of-catalina.geojson", "environment",
+     "no_go", "\"" OCEANRL_SOURCE_DIR "/tests/support/lane-south-of-catalina.geojson\"", 0},
     {"clearance", "350", "environment", "clearance_m", "350.0", 0},
     {"episodes", "12", "learner", "episodes", "12", 0},
     {"epsilon", "0.2", "learner", "epsilon", "0.2", 0},
