@@ -240,6 +240,8 @@ int runEvaluate(int argc, char** argv) {
     const Optimum optimum = optimumFor(field, settings);
     const double gap = optimalityGap(rollout.steps, rollout.reachedGoal, optimum.steps);
 
+    const auto runObstacles = ObstacleMap::forMission(field, settings.environment);
+    exportOptions.obstacles = runObstacles.get();
     writePathExports(out.file(""), rollout, *field, settings, exportOptions);
     nlohmann::json config = settingsToJson(settings);
     config["version"] = 1;

@@ -100,8 +100,11 @@ int runOptimal(int argc, char** argv) {
     const int steps = requireOptimalSteps(plan.travelTime, settings.vehicle.dt);
     writePlanCsv(out.file("optimal_path.csv"), plan.path);
     const std::vector<PathPoint> line = pathOfPlan(plan.path, settings.vehicle.vmax);
-    writePathGeoJson(out.file("optimal_path.geojson"), line, settings.mission,
-                     optimalPathProperties(plan.travelTime, settings), "");
+    nlohmann::json properties = optimalPathProperties(plan.travelTime, settings);
+    properties["obstacles"] = obstacleDescription(env.obstacles(), planLine(plan));
+    properties["min_clearance_m"] =
+        pathClearanceJson(env.obstacles(), planLine(plan))["min_clearance_m"];
+    writePathGeoJson(out.file("optimal_path.geojson"), line, settings.mission, properties, "");
 
     const MissionXY& m = env.mission();
     const nlohmann::json summary = {

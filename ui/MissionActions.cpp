@@ -14,6 +14,7 @@
 #include "MainWindow.h"
 #include "MissionPanel.h"
 #include "io/MissionExport.h"
+#include "sim/ObstacleMap.h"
 
 namespace oceanrl::ui {
 namespace {
@@ -157,10 +158,21 @@ bool MissionActions::exportTo(const QString& folder, QString* error, QStringList
   options.waypointSpacingMetres = kWaypointSpacingMetres;
   try {
     const auto names = writeFilesInto(folder.toStdString(), [&](const std::filesystem::path& dir) {
-      if (greedy) writePathExports(dir, *window_->lastGreedy(), field, *greedySettings_, options);
+      // The obstacle set each path was made in, recorded in its files.
+      if (greedy) {
+        const auto obstacles =
+            ObstacleMap::forMission(window_->field(), greedySettings_->environment);
+        RunExportOptions withObstacles = options;
+        withObstacles.obstacles = obstacles.get();
+        writePathExports(dir, *window_->lastGreedy(), field, *greedySettings_, withObstacles);
+      }
       if (optimal) {
         const OptimalBaseline& plan = *window_->baseline();
-        writeOptimalPathExports(dir, plan.path, plan.travelTime, field, plan.settings, options);
+        const auto obstacles = ObstacleMap::forMission(window_->field(), plan.settings.environment);
+        RunExportOptions withObstacles = options;
+        withObstacles.obstacles = obstacles.get();
+        writeOptimalPathExports(dir, plan.path, plan.travelTime, field, plan.settings,
+                                withObstacles);
       }
     });
     if (written) *written = qtNames(names);

@@ -6,11 +6,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <system_error>
 
 #include "io/AtomicFile.h"
 #include "io/RunFolder.h"
 #include "ocean/CfTime.h"
+#include "sim/ObstacleReport.h"
 
 namespace oceanrl {
 namespace fs = std::filesystem;
@@ -112,14 +114,15 @@ void writeWaypointsCsv(const fs::path& file, const std::vector<Waypoint>& waypoi
 }
 
 void writePathKml(const fs::path& file, const std::vector<PathPoint>& path,
-                  const MissionSettings& mission, double startUnixSeconds,
-                  const std::string& name) {
+                  const MissionSettings& mission, double startUnixSeconds, const std::string& name,
+                  const std::string& description) {
   std::string s;
   char buf[160];
   s += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   s += "<kml xmlns=\"http://www.opengis.net/kml/2.2\" "
        "xmlns:gx=\"http://www.google.com/kml/ext/2.2\">\n";
   s += "<Document>\n  <name>" + xmlEscape(name) + "</name>\n";
+  if (!description.empty()) s += "  <description>" + xmlEscape(description) + "</description>\n";
   s += "  <Style "
        "id=\"path\"><LineStyle><color>ff00a5ff</color><width>3</width></LineStyle></Style>\n";
   s += "  <Placemark>\n    <name>greedy path</name>\n    <styleUrl>#path</styleUrl>\n";
@@ -153,7 +156,7 @@ void writePathKml(const fs::path& file, const std::vector<PathPoint>& path,
 
 void writePathGpx(const fs::path& file, const std::vector<PathPoint>& path,
                   const MissionSettings& mission, double startUnixSeconds, double depthMetres,
-                  const std::string& name) {
+                  const std::string& name, const std::string& description) {
   std::string s;
   char buf[200];
   s += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
@@ -161,8 +164,10 @@ void writePathGpx(const fs::path& file, const std::vector<PathPoint>& path,
        "xmlns:xsi=\"http://www.w3.org/2001/XMLSchema-instance\" "
        "xsi:schemaLocation=\"http://www.topografix.com/GPX/1/1 "
        "http://www.topografix.com/GPX/1/1/gpx.xsd\">\n";
-  s += "  <metadata>\n    <name>" + xmlEscape(name) + "</name>\n    <time>" +
-       isoUtc(startUnixSeconds) + "</time>\n  </metadata>\n";
+  // The schema's order within metadata: name, desc, ..., time.
+  s += "  <metadata>\n    <name>" + xmlEscape(name) + "</name>\n";
+  if (!description.empty()) s += "    <desc>" + xmlEscape(description) + "</desc>\n";
+  s += "    <time>" + isoUtc(startUnixSeconds) + "</time>\n  </metadata>\n";
   // The schema's order: metadata, wpt*, rte*, trk*.
   auto waypoint = [&](const char* label, LonLat p) {
     std::snprintf(buf, sizeof buf, "  <wpt lat=\"%.6f\" lon=\"%.6f\">\n", p.lat, p.lon);
@@ -225,7 +230,9 @@ nlohmann::json missionPlanJson(const std::vector<Waypoint>& waypoints,
             {"plannedHomePosition", home},
             {"items", items}}},
           {"geoFence", {{"version", 2}, {"circles", json::array()}, {"polygons", json::array()}}},
-          {"rallyPoints", {{"version", 2}, {"points", json::array()}}}};
+          {"rallyPoints", {{"version", 2}, {"points", json::array()}}},
+          {"oceanrl",
+           {{"obstacles", options.obstacles}, {"min_clearance_m", options.minClearanceMetres}}}};
 }
 
 void writeMissionPlan(const fs::path& file, const std::vector<Waypoint>& waypoints,
@@ -241,6 +248,25 @@ double missionStartTime(const FlowField& field, const RunSettings& s) {
 
 namespace {
 
+// What the exports record of the obstacles: the set's settings and the path's least
+// clearance ("obstacles: GSHHG full resolution (...), clearance 200 m, cells of 33 m; least
+// clearance of the path 654 m"), and that clearance in metres (null when unknown).
+struct ObstacleNote {
+  std::string text;
+  nlohmann::json minClearance;
+};
+ObstacleNote obstacleNote(const RunExportOptions& options, const std::vector<PathPoint>& path) {
+  ObstacleNote note;
+  if (options.obstacles == nullptr) return note;
+  std::vector<Vec2> xy;
+  for (const PathPoint& p : path) xy.push_back({p.x, p.y});
+  note.text = obstacleDescription(*options.obstacles, xy);
+  const double least =
+      xy.empty() ? std::numeric_limits<double>::infinity() : options.obstacles->minClearance(xy);
+  if (std::isfinite(least)) note.minClearance = least;
+  return note;
+}
+
 // waypoints.csv and mission.plan (with `prefix`) of a path.
 void writeWaypointFiles(const fs::path& folder, const std::string& prefix,
                         const std::vector<PathPoint>& path, const FlowField& field,
@@ -254,6 +280,9 @@ void writeWaypointFiles(const fs::path& folder, const std::string& prefix,
   plan.acceptanceRadiusMetres = options.waypointSpacingMetres / 2;
   plan.goalRadiusMetres = resolveMission(field, settings.mission).goalRadius;
   plan.depthMetres = depth;
+  const ObstacleNote note = obstacleNote(options, path);
+  plan.obstacles = note.text;
+  plan.minClearanceMetres = note.minClearance;
   writeMissionPlan(folder / (prefix + "mission.plan"), waypoints, plan);
 }
 
@@ -262,18 +291,25 @@ void writeWaypointFiles(const fs::path& folder, const std::string& prefix,
 void writePathExports(const fs::path& folder, const RolloutResult& rollout, const FlowField& field,
                       const RunSettings& settings, const RunExportOptions& options) {
   const double start = missionStartTime(field, settings);
+  const ObstacleNote note = obstacleNote(options, rollout.path);
   writePathCsv(folder / "greedy_path.csv", rollout.path);
-  writePathGeoJson(folder / "greedy_path.geojson", rollout.path, settings.mission,
-                   {{"reached_goal", rollout.reachedGoal},
-                    {"steps", rollout.steps},
-                    {"travel_time_s", rollout.travelTime},
-                    {"stuck_at", greedyJson(rollout, settings.environment.maxSteps)["stuck_at"]}},
+  nlohmann::json properties = {
+      {"reached_goal", rollout.reachedGoal},
+      {"steps", rollout.steps},
+      {"travel_time_s", rollout.travelTime},
+      {"stuck_at", greedyJson(rollout, settings.environment.maxSteps)["stuck_at"]}};
+  if (options.obstacles) {
+    properties["obstacles"] = note.text;
+    properties["min_clearance_m"] = note.minClearance;
+  }
+  writePathGeoJson(folder / "greedy_path.geojson", rollout.path, settings.mission, properties,
                    isoUtc(start));
   const std::string name =
       "oceanrl greedy path: " + greedyOutcome(rollout, settings.environment.maxSteps);
-  writePathKml(folder / "greedy_path.kml", rollout.path, settings.mission, start, name);
+  writePathKml(folder / "greedy_path.kml", rollout.path, settings.mission, start, name, note.text);
   const double depth = settings.data.surface ? 0.0 : settings.data.depthMetres;
-  writePathGpx(folder / "greedy_path.gpx", rollout.path, settings.mission, start, depth, name);
+  writePathGpx(folder / "greedy_path.gpx", rollout.path, settings.mission, start, depth, name,
+               note.text);
   writeWaypointFiles(folder, "", rollout.path, field, settings, options);
 }
 
@@ -353,13 +389,18 @@ void writeOptimalPathExports(const fs::path& folder, const std::vector<PlanPoint
   const int steps = optimalSteps(travelTime, settings.vehicle.dt);
   writePlanCsv(folder / "optimal_path.csv", plan);
   const std::vector<PathPoint> line = pathOfPlan(plan, settings.vehicle.vmax);
-  writePathGeoJson(folder / "optimal_path.geojson", line, settings.mission,
-                   optimalPathProperties(travelTime, settings), "");
+  const ObstacleNote note = obstacleNote(options, line);
+  nlohmann::json properties = optimalPathProperties(travelTime, settings);
+  if (options.obstacles) {
+    properties["obstacles"] = note.text;
+    properties["min_clearance_m"] = note.minClearance;
+  }
+  writePathGeoJson(folder / "optimal_path.geojson", line, settings.mission, properties, "");
   const std::string name =
       "oceanrl time-optimal path: " + std::to_string(steps) + " steps of the vehicle";
-  writePathKml(folder / "optimal_path.kml", line, settings.mission, start, name);
+  writePathKml(folder / "optimal_path.kml", line, settings.mission, start, name, note.text);
   const double depth = settings.data.surface ? 0.0 : settings.data.depthMetres;
-  writePathGpx(folder / "optimal_path.gpx", line, settings.mission, start, depth, name);
+  writePathGpx(folder / "optimal_path.gpx", line, settings.mission, start, depth, name, note.text);
   // A plan point's heading is steered on the leg from it; a path point's into it.
   std::vector<PathPoint> steered = line;
   for (size_t k = 1; k < steered.size(); ++k) steered[k].heading = line[k - 1].heading;

@@ -24,6 +24,9 @@ struct RunExportOptions {
   // config.json's data_sha256 (io/DataChecksums.h), when the caller has it; null: the run
   // folder hashes its data files itself.
   nlohmann::json dataSha256;
+  // The run's obstacle set, when the caller has it: its settings and the path's least
+  // clearance go into the GPX and KML descriptions, the GeoJSON properties and the plan.
+  const ObstacleMap* obstacles = nullptr;
 };
 
 // Compass bearing in degrees, clockwise from north in [0, 360), of a mathematical angle in
@@ -55,14 +58,16 @@ void writeWaypointsCsv(const std::filesystem::path& file, const std::vector<Wayp
 // KML 2.2 for Google Earth: a Document with the path as a LineString Placemark
 // (lon,lat,0 tuples), start and goal Placemarks, and a gx:Track with a <when> per point.
 void writePathKml(const std::filesystem::path& file, const std::vector<PathPoint>& path,
-                  const MissionSettings& mission, double startUnixSeconds, const std::string& name);
+                  const MissionSettings& mission, double startUnixSeconds, const std::string& name,
+                  const std::string& description = "");
 
 // GPX 1.1 (OpenCPN, QGIS, GPS tools): the start and the goal as <wpt>s, and the path as one
 // <trk> with a <trkseg> of <trkpt>s, each with its <time> (start + elapsed) and, below the
 // surface, <ele> = -depthMetres.
+// `description` (when not empty) is the metadata's <desc>.
 void writePathGpx(const std::filesystem::path& file, const std::vector<PathPoint>& path,
                   const MissionSettings& mission, double startUnixSeconds, double depthMetres,
-                  const std::string& name);
+                  const std::string& name, const std::string& description = "");
 
 // What a QGroundControl plan needs besides the waypoints.
 struct VehiclePlanOptions {
@@ -70,6 +75,10 @@ struct VehiclePlanOptions {
   double acceptanceRadiusMetres = 0;  // of every waypoint but the last (0: autopilot default)
   double goalRadiusMetres = 0;        // acceptance radius of the last waypoint
   double depthMetres = 0.0;           // positive down; altitude -depth relative to the surface
+  // The obstacles the path keeps out of and its least clearance (null: not known), kept in
+  // the plan's "oceanrl" object (QGroundControl reads the keys it knows).
+  std::string obstacles;
+  nlohmann::json minClearanceMetres;
 };
 
 // MAVLink codes the plan uses.

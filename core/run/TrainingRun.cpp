@@ -171,7 +171,9 @@ void TrainingRun::writeRunFolder(const OutputFolder& out, const RunExportOptions
   const RunSettings& s = settings();
   // greedy_path.csv/.geojson/.kml/.gpx, waypoints.csv and mission.plan, written the same way
   // by `evaluate`.
-  writePathExports(out.file(""), greedy_, *field_, s, options);
+  RunExportOptions exports = options;
+  exports.obstacles = &trainer_.environment().obstacles();
+  writePathExports(out.file(""), greedy_, *field_, s, exports);
   if (options.writePolicy)
     writePolicyFile(out.file("policy.nc"), trainer_,
                     "oceanrl " OCEANRL_VERSION " trained " + std::to_string(episodes_.size()) +

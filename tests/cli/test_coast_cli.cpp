@@ -109,6 +109,22 @@ TEST(CliCoast, TheDefaultMissionsPathsStayOffGshhgLand) {
   EXPECT_EQ(s["obstacles"]["clearance_m"], 200.0);
   EXPECT_GE(s["greedy"]["clearance"]["min_clearance_m"].get<double>(), 200.0);
   EXPECT_GE(s["optimal_clearance"]["min_clearance_m"].get<double>(), 200.0);
+  // The exports a vehicle is sent record the obstacles and the path's least clearance.
+  const std::string gpx = readFile(tmp / "run/greedy_path.gpx");
+  EXPECT_NE(gpx.find("<desc>obstacles: GSHHG full resolution (binned_GSHHS_f.nc), clearance 200 m"),
+            std::string::npos)
+      << gpx.substr(0, 800);
+  EXPECT_NE(gpx.find("least clearance of the path"), std::string::npos);
+  const auto plan = nlohmann::json::parse(readFile(tmp / "run/mission.plan"));
+  EXPECT_GE(plan["oceanrl"]["min_clearance_m"].get<double>(), 200.0);
+  EXPECT_NE(plan["oceanrl"]["obstacles"].get<std::string>().find("clearance 200 m"),
+            std::string::npos);
+  const auto geojson = nlohmann::json::parse(readFile(tmp / "opt/optimal_path.geojson"));
+  bool recorded = false;
+  for (const auto& f : geojson["features"])
+    recorded |= f["properties"].contains("min_clearance_m") &&
+                f["properties"]["min_clearance_m"].get<double>() >= 200.0;
+  EXPECT_TRUE(recorded);
   const auto config = nlohmann::json::parse(readFile(tmp / "run/config.json"));
   EXPECT_EQ(config["environment"]["coast"], "gshhg");
   EXPECT_EQ(config["environment"]["clearance_m"], 200.0);
