@@ -27,8 +27,10 @@ const char* kHelp =
     "usage: oceanrl render --out MAP.png [--data FILE.nc] [--run DIR] [--depth M | --surface]\n"
     "                      [--time-index N] [--width PX] [--height PX] [--overwrite]\n\n"
     "Draws the app's map without a display: current speed with a colour bar, direction\n"
-    "arrows, land, and, with --run, the run's episode end points (episodes.csv: white reached\n"
-    "the goal, red did not), its greedy path (greedy_path.csv) and mission (config.json).\n"
+    "arrows, land, the real shoreline (GSHHG, where installed, unless the run's coast is\n"
+    "none), and, with --run, the run's no-go areas, its episode end points (episodes.csv:\n"
+    "white reached the goal, red did not), its greedy path (greedy_path.csv) and mission\n"
+    "(config.json).\n"
     "The format follows the suffix of --out: .png, .svg or .pdf.\n"
     "--data defaults to the run's data file, else the bundled Southern California Bight file.\n"
     "--width/--height default to 1400 x 1000 pixels.\n"
@@ -149,6 +151,9 @@ int runRender(int argc, char** argv) {
       map.setMission(s.mission.start, s.mission.goal, radius);
       map.setMissionVisible(true);
     }
+    // The obstacles the run kept out of: the real shoreline and its no-go areas.
+    map.setShorelineVisible(s.environment.coast != "none");
+    if (run.settings) map.setNoGoFiles(s.environment.noGo);
     map.addEndPoints(run.episodes);
     map.setGreedyPath(run.greedyPath);
     map.replot();

@@ -263,6 +263,7 @@ void MapView::setField(std::shared_ptr<const FlowField> field, int timeIndex) {
   shorelineSource_.clear();
   coast_->setShoreline(field_ ? gshhgShorelineOf(*field_, &shorelineSource_)
                               : std::vector<QPolygonF>{});
+  updateLegend();
   rebuildSpeedMap();
   userNavigated_ = false;
   fitToField();
@@ -399,6 +400,7 @@ void MapView::updateLegend() {
     if (c->visible() && !c->data()->isEmpty()) c->addToLegend();
   if (!endPoints_->empty()) addEndPointEntries(legend);
   if (policyArrows_->visible() && !policyArrows_->empty()) addGreedyActionEntries(legend);
+  addObstacleEntries(legend, coast_->shorelineShown(), !coast_->noGo().empty());
   legend->setVisible(legend->itemCount() > 0);
 }
 
@@ -466,6 +468,7 @@ void MapView::setCurrentArrowsVisible(bool on) {
 
 void MapView::setShorelineVisible(bool on) {
   coast_->setShorelineVisible(on);
+  updateLegend();
   redrawField();
 }
 
@@ -488,6 +491,7 @@ void MapView::setNoGoFiles(const std::string& list) {
     areas.clear();
   }
   coast_->setNoGo(std::move(areas));
+  updateLegend();
   QCustomPlot::replot(rpQueuedReplot);
 }
 

@@ -80,5 +80,29 @@ TEST(CliNoGo, TheDefaultMissionsPathsKeepOutOfALaneAndTheAreasAreRecorded) {
   EXPECT_NE(bad.output.find("none.kml: file not found"), std::string::npos) << bad.output;
 }
 
+// `render` draws what the run kept out of: the GSHHG shoreline (unless its coast was none) and
+// its no-go areas, in their colours in the SVG (the shoreline #26344a, no-go areas #c42026).
+TEST(CliNoGo, RenderDrawsTheShorelineAndTheRunsNoGoAreas) {
+  TempDir tmp("no_go_render");
+  const std::string lane = tmp / "lane.geojson";
+  std::ofstream(lane) << kLane;
+  const auto run =
+      runCli("train --episodes 20 --quiet --no-go " + lane + " --out " + (tmp / "run"));
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  const auto drawn = runCli("render --run " + (tmp / "run") + " --out " + (tmp / "map.svg"));
+  ASSERT_EQ(drawn.exitCode, 0) << drawn.output;
+  const std::string svg = readFile(tmp / "map.svg");
+  EXPECT_NE(svg.find("#c42026"), std::string::npos) << "no no-go area drawn";
+  const bool gshhg = readFile(tmp / "run/summary.json").find("binned_GSHHS") != std::string::npos;
+  if (gshhg) EXPECT_NE(svg.find("#26344a"), std::string::npos) << "no shoreline drawn";
+  const auto bare = runCli("train --episodes 20 --quiet --coast none --out " + (tmp / "bare"));
+  ASSERT_EQ(bare.exitCode, 0) << bare.output;
+  const auto plain = runCli("render --run " + (tmp / "bare") + " --out " + (tmp / "plain.svg"));
+  ASSERT_EQ(plain.exitCode, 0) << plain.output;
+  const std::string plainSvg = readFile(tmp / "plain.svg");
+  EXPECT_EQ(plainSvg.find("#26344a"), std::string::npos);
+  EXPECT_EQ(plainSvg.find("#c42026"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace oceanrl

@@ -2,6 +2,7 @@
 #include "map/MapLegend.h"
 
 #include "map/ArrowItems.h"
+#include "map/CoastItem.h"
 #include "map/EndPointsItem.h"
 
 namespace oceanrl::ui {
@@ -69,6 +70,28 @@ void addEndPointEntries(QCPLegend* legend) {
             [](QCPPainter* p, const QRectF& r) { EndPointsItem::paintDot(p, r.center(), true); });
   addSymbol(legend, "End: goal missed",
             [](QCPPainter* p, const QRectF& r) { EndPointsItem::paintDot(p, r.center(), false); });
+}
+
+void addObstacleEntries(QCPLegend* legend, bool shoreline, bool noGo) {
+  if (shoreline)
+    addSymbol(legend, "Shoreline (GSHHG)", [](QCPPainter* p, const QRectF& r) {
+      p->setPen(QPen(CoastItem::shorelineColor(), 1.2));
+      p->drawLine(QPointF(r.left() + 2, r.center().y()), QPointF(r.right() - 2, r.center().y()));
+    });
+  if (noGo)
+    addSymbol(legend, "No-go area", [](QCPPainter* p, const QRectF& r) {
+      const QRectF box = r.adjusted(3, 2, -3, -2);
+      QColor fill = CoastItem::noGoColor();
+      fill.setAlpha(100);
+      p->setPen(Qt::NoPen);
+      p->setBrush(fill);
+      p->drawRect(box);
+      p->setBrush(QBrush(CoastItem::noGoColor(), Qt::BDiagPattern));
+      p->drawRect(box);
+      p->setPen(QPen(CoastItem::noGoColor(), 1.6));
+      p->setBrush(Qt::NoBrush);
+      p->drawRect(box);
+    });
 }
 
 void addGreedyActionEntries(QCPLegend* legend) {
