@@ -36,6 +36,9 @@ void printHelp() {
       "                          installed), gshhg:f|h|i|l|c or none\n"
       "  --no-go FILES           polygons the vehicle must not enter (GeoJSON, KML, GeoPackage,\n"
       "                          Shapefile; A,B for several files), read by GDAL/OGR\n"
+      "  --bathymetry FILE.nc    a bathymetry grid on lon/lat (GEBCO): water shallower than the\n"
+      "                          vehicle's depth plus --bottom-clearance M (default 5) is an "
+      "obstacle\n"
       "  --clearance M           distance kept from every obstacle, metres (default %g)\n"
       "  --json                  print the check as JSON on stdout\n",
       d.vehicle.vmax, d.environment.clearanceMetres);
@@ -45,10 +48,10 @@ void printHelp() {
 
 int runCheck(int argc, char** argv) {
   try {
-    const Args args(
-        argc, argv, 2,
-        {"data", "depth", "time-index", "past-last-time", "vmax", "coast", "no-go", "clearance"},
-        {"surface", "time-varying", "help", "json"});
+    const Args args(argc, argv, 2,
+                    {"data", "depth", "time-index", "past-last-time", "vmax", "coast", "no-go",
+                     "bathymetry", "bottom-clearance", "clearance"},
+                    {"surface", "time-varying", "help", "json"});
     if (args.has("help")) {
       printHelp();
       return 0;

@@ -50,6 +50,9 @@ void printHelp() {
       "                          installed), gshhg:f|h|i|l|c or none\n"
       "  --no-go FILES           polygons the vehicle must not enter (GeoJSON, KML, GeoPackage,\n"
       "                          Shapefile; A,B for several files), read by GDAL/OGR\n"
+      "  --bathymetry FILE.nc    a bathymetry grid on lon/lat (GEBCO): water shallower than the\n"
+      "                          vehicle's depth plus --bottom-clearance M (default 5) is an "
+      "obstacle\n"
       "  --clearance M           distance kept from every obstacle, metres (default 200)\n"
       "  --resolution N          planner cells along the region's longer side (default %d)\n"
       "  --json                  print summary.json on stdout (messages go to stderr)\n",
@@ -61,11 +64,11 @@ void printHelp() {
 
 int runOptimal(int argc, char** argv) {
   try {
-    const Args args(
-        argc, argv, 2,
-        {"data", "depth", "time-index", "past-last-time", "start", "goal", "goal-radius",
-         "goal-radius-fraction", "vmax", "dt", "coast", "no-go", "clearance", "resolution", "out"},
-        {"surface", "time-varying", "overwrite", "quiet", "help", "json"});
+    const Args args(argc, argv, 2,
+                    {"data", "depth", "time-index", "past-last-time", "start", "goal",
+                     "goal-radius", "goal-radius-fraction", "vmax", "dt", "coast", "no-go",
+                     "bathymetry", "bottom-clearance", "clearance", "resolution", "out"},
+                    {"surface", "time-varying", "overwrite", "quiet", "help", "json"});
     if (args.has("help")) {
       printHelp();
       return 0;

@@ -18,9 +18,7 @@ std::string lonLatText(LonLat p) {
   return text;
 }
 
-bool isHard(ObstacleKind k) {
-  return k == ObstacleKind::Model || k == ObstacleKind::Coast || k == ObstacleKind::NoGo;
-}
+bool isHard(ObstacleKind k) { return k != ObstacleKind::Clear && k != ObstacleKind::Clearance; }
 
 std::string whatOf(const ObstacleMap& map, ObstacleKind kind, double x, double y) {
   switch (kind) {
@@ -31,6 +29,12 @@ std::string whatOf(const ObstacleMap& map, ObstacleKind kind, double x, double y
     case ObstacleKind::NoGo: {
       const NoGoArea* a = map.noGoAreaNear(x, y);
       return a ? "the no-go area '" + a->name + "' (" + a->file + ")" : "a no-go area";
+    }
+    case ObstacleKind::Shallow: {
+      std::ostringstream s;
+      s << "water shallower than " << map.shallowLimit() << " m ("
+        << (map.bathymetry() ? map.bathymetry()->file : "?") << ")";
+      return s.str();
     }
     case ObstacleKind::Clearance: {
       std::ostringstream s;

@@ -15,7 +15,7 @@ namespace oceanrl {
 
 // Where a path runs through an obstacle: from where it enters to where it leaves.
 struct PathCrossing {
-  ObstacleKind kind = ObstacleKind::Clear;  // Model, Coast, NoGo or Clearance
+  ObstacleKind kind = ObstacleKind::Clear;  // Model, Coast, NoGo, Shallow or Clearance
   // "land by the GSHHG shoreline", "the no-go area 'A' (FILE)", "the clearance of 200 m";
   // every hard obstacle the run meets, joined by " and ".
   std::string what;

@@ -42,6 +42,12 @@ void requireClear(const ObstacleMap& obstacles, LonLat where, Vec2 xy, const cha
   } else if (kind == ObstacleKind::Coast) {
     s << " is on land by the GSHHG shoreline (" << obstacles.coastFile()
       << "); choose a point in open water, or --coast none";
+  } else if (kind == ObstacleKind::Shallow) {
+    const Bathymetry* b = obstacles.bathymetry();
+    s << " is in water " << std::lround(b ? b->depthAt(where) : 0.0) << " m deep by "
+      << (b ? b->file : "?") << ", shallower than the " << obstacles.shallowLimit()
+      << " m the vehicle needs (its depth plus the bottom clearance); choose deeper water or a "
+      << "smaller --bottom-clearance";
   } else if (kind == ObstacleKind::NoGo) {
     const NoGoArea* area = obstacles.noGoAreaNear(xy.x, xy.y);
     s << " is inside the no-go area '" << (area ? area->name : "?") << "' ("
@@ -50,7 +56,10 @@ void requireClear(const ObstacleMap& obstacles, LonLat where, Vec2 xy, const cha
     double d = 0.0;
     const ObstacleKind near = obstacles.nearestHard(xy.x, xy.y, obstacles.clearance(), &d);
     s << " is within the clearance of " << obstacles.clearance() << " m of ";
-    if (near == ObstacleKind::NoGo) {
+    if (near == ObstacleKind::Shallow) {
+      s << "water shallower than " << obstacles.shallowLimit() << " m ("
+        << (obstacles.bathymetry() ? obstacles.bathymetry()->file : "?") << ")";
+    } else if (near == ObstacleKind::NoGo) {
       const NoGoArea* area = obstacles.noGoAreaNear(xy.x, xy.y);
       s << "the no-go area '" << (area ? area->name : "?") << "' (" << (area ? area->file : "?")
         << ")";

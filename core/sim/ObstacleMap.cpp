@@ -101,6 +101,8 @@ const char* toString(ObstacleKind k) {
       return "within the clearance";
     case ObstacleKind::NoGo:
       return "inside a no-go area";
+    case ObstacleKind::Shallow:
+      return "in water too shallow for the vehicle";
   }
   return "?";
 }
@@ -185,7 +187,27 @@ ObstacleMap::ObstacleMap(const FlowField& field, const EnvironmentSettings& sett
     }
     rasterizePolygon(rings);
   }
-  exactModel_ = coastFile_.empty() && clearance_ == 0.0 && noGo_.empty();
+  // Water too shallow: a cell whose centre is shallower than the vehicle's depth plus the
+  // bottom clearance by the bathymetry (bilinear; where it has no value, nothing).
+  if (!settings.bathymetry.empty()) {
+    if (!(settings.bottomClearanceMetres >= 0.0) || !std::isfinite(settings.bottomClearanceMetres))
+      throw SettingsError("bottom clearance must be a depth >= 0 m");
+    bathymetry_ = std::make_shared<const Bathymetry>(readBathymetry(settings.bathymetry));
+    const FieldOrigin& o = field.origin();
+    shallowLimit_ = (o.surface ? 0.0 : o.depthMetres) + settings.bottomClearanceMetres;
+    for (int j = 0; j < grid_.ny; ++j)
+      for (int i = 0; i < grid_.nx; ++i) {
+        std::uint8_t& k = kind_[static_cast<size_t>(j) * grid_.nx + i];
+        if (k != 0) continue;
+        const double d = bathymetry_->depthAt(field.projection().toLonLat(
+            {grid_.x0 + (i + 0.5) * grid_.cell, grid_.y0 + (j + 0.5) * grid_.cell}));
+        if (d < shallowLimit_) {
+          k = static_cast<std::uint8_t>(ObstacleKind::Shallow);
+          ++shallowCells_;
+        }
+      }
+  }
+  exactModel_ = coastFile_.empty() && clearance_ == 0.0 && noGo_.empty() && !bathymetry_;
 
   // The clearance band around the hard obstacles.
   std::vector<std::uint8_t> hard(kind_.size());
@@ -456,6 +478,9 @@ std::string ObstacleMap::describe() const {
     s << ", " << noGo_.size() << (noGo_.size() == 1 ? " no-go area (" : " no-go areas (") << files
       << ")";
   }
+  if (bathymetry_)
+    s << ", water under " << shallowLimit_ << " m deep ("
+      << std::filesystem::path(bathymetry_->file).filename().string() << ")";
   s << ", clearance " << clearance_ << " m";
   if (!exactModel_) s << ", cells of " << std::lround(grid_.cell) << " m";
   return s.str();
@@ -464,9 +489,13 @@ std::string ObstacleMap::describe() const {
 std::shared_ptr<const ObstacleMap> ObstacleMap::forMission(
     const std::shared_ptr<const FlowField>& field, const EnvironmentSettings& settings) {
   static RecentCache<FlowField, std::pair<std::string, double>, ObstacleMap> cache;
-  // A no-go file is part of the key with its size and time, so an edited file is read anew.
-  std::string noGo = settings.noGo;
-  for (const std::string& file : noGoFileList(settings.noGo)) {
+  // A no-go or bathymetry file is part of the key with its size and time, so an edited file
+  // is read anew; so is the bottom clearance.
+  std::string noGo = settings.noGo + "\n" + settings.bathymetry + "\n" +
+                     std::to_string(settings.bottomClearanceMetres);
+  std::vector<std::string> files = noGoFileList(settings.noGo);
+  if (!settings.bathymetry.empty()) files.push_back(settings.bathymetry);
+  for (const std::string& file : files) {
     std::error_code ec;
     const auto size = std::filesystem::file_size(file, ec);
     const auto time = std::filesystem::last_write_time(file, ec).time_since_epoch().count();

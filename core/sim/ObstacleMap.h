@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "ocean/Bathymetry.h"
 #include "ocean/FlowField.h"
 #include "ocean/GshhgLand.h"
 #include "ocean/NoGoAreas.h"
@@ -22,11 +23,13 @@ enum class ObstacleKind : std::uint8_t {
   Coast = 2,      // land by the GSHHG shoreline
   Clearance = 3,  // closer to an obstacle than the clearance
   NoGo = 4,       // inside a no-go polygon (--no-go)
+  Shallow = 5,    // shallower than the vehicle's depth plus the bottom clearance (--bathymetry)
 };
 const char* toString(ObstacleKind k);
 
 // The one obstacle set of a mission: the union of the model's land and no data, the real
-// shoreline (GSHHG), the no-go polygons (--no-go) and the clearance around all of them, rasterised
+// shoreline (GSHHG), the no-go polygons (--no-go), water too shallow for the vehicle
+// (--bathymetry) and the clearance around all of them, rasterised
 // once onto square cells in the field's plane, fine enough for the clearance (a sixth of it; a
 // quarter of the field's cells when there is none; at most 16 million cells). Every cell that any
 // obstacle touches is blocked, and every cell any point of which may lie within the clearance of a
@@ -98,6 +101,11 @@ class ObstacleMap {
   const std::vector<NoGoArea>& noGoAreas() const { return noGo_; }
   const NoGoArea* noGoAreaNear(double x, double y) const;
   long noGoCells() const { return noGoCells_; }
+  // The bathymetry (nullptr without one), the least depth a vehicle needs (its depth plus
+  // the bottom clearance) and the cells shallower than that.
+  const Bathymetry* bathymetry() const { return bathymetry_.get(); }
+  double shallowLimit() const { return shallowLimit_; }
+  long shallowCells() const { return shallowCells_; }
   // "GSHHG full resolution (binned_GSHHS_f.nc), clearance 200 m, cells of 50 m".
   std::string describe() const;
 
@@ -123,6 +131,9 @@ class ObstacleMap {
   std::vector<NoGoArea> noGo_;
   std::vector<std::vector<std::vector<Vec2>>> noGoXY_;  // the polygons' rings in the plane
   long noGoCells_ = 0;
+  std::shared_ptr<const Bathymetry> bathymetry_;
+  double shallowLimit_ = 0.0;
+  long shallowCells_ = 0;
   mutable std::once_flag componentsOnce_;
   mutable std::vector<int> component_;  // connected clear cells share a number; -1 blocked
 };

@@ -19,6 +19,10 @@ nlohmann::json obstaclesToJson(const ObstacleMap& map, const EnvironmentSettings
   for (const NoGoArea& a : map.noGoAreas()) noGo.push_back({{"file", a.file}, {"name", a.name}});
   j["no_go_files"] = noGoFileList(settings.noGo);
   j["no_go_areas"] = noGo;
+  j["bathymetry"] =
+      settings.bathymetry.empty() ? nlohmann::json(nullptr) : nlohmann::json(settings.bathymetry);
+  j["bottom_clearance_m"] = settings.bottomClearanceMetres;
+  j["shallow_limit_m"] = map.bathymetry() ? nlohmann::json(map.shallowLimit()) : nullptr;
   j["clearance_m"] = map.clearance();
   j["raster_cell_m"] = map.grid().cell;
   j["description"] = map.describe();

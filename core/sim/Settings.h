@@ -64,6 +64,11 @@ struct EnvironmentSettings {
   // Polygon files of areas the vehicle must not enter (shipping lanes, protected or exercise
   // areas), read by GDAL/OGR: "A.geojson,B.kml"; empty for none (ocean/NoGoAreas).
   std::string noGo;
+  // A bathymetry grid (CF netCDF on lon/lat: a GEBCO subset): water shallower than the
+  // vehicle's depth plus bottomClearanceMetres is an obstacle; empty for none
+  // (ocean/Bathymetry).
+  std::string bathymetry;
+  double bottomClearanceMetres = 5.0;  // water kept under the vehicle (metres)
 };
 
 struct LearnerSettings {

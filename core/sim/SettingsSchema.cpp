@@ -220,6 +220,8 @@ const std::vector<SettingDescriptor>& settingsSchema() {
       field<&ES::obstacleRule>("obstacle_rule", "--obstacle R", "obstacle rule", "Obstacle", "what a step into land or out of the region does").names({"stay", "end"}, {"stay in place", "end the episode"}),
       field<&ES::coast>("coast", "--coast C", "coast", "Real coast", "the real shoreline as an obstacle: gshhg (GSHHG at the resolution the cells need, where installed), gshhg:f|h|i|l|c, or none"),
       field<&ES::noGo>("no_go", "--no-go FILES", "no-go areas", "No-go areas", "polygons the vehicle must not enter, read by GDAL/OGR (GeoJSON, KML, GeoPackage, Shapefile); A,B for several files"),
+      field<&ES::bathymetry>("bathymetry", "--bathymetry FILE.nc", "bathymetry", "Bathymetry", "a bathymetry grid on lon/lat (a GEBCO subset: elevation, or depth positive down): water shallower than the vehicle's depth plus the bottom clearance is an obstacle"),
+      field<&ES::bottomClearanceMetres>("bottom_clearance_m", "--bottom-clearance M", "bottom clearance", "Bottom clearance", "water kept under the vehicle where --bathymetry gives the depth").unit("m").in(0, 11000).ui(1, 1),
       field<&ES::clearanceMetres>("clearance_m", "--clearance M", "clearance", "Clearance", "distance kept from the coast, the model's land and every other obstacle").unit("m").in(0, 100000).ui(0, 50),
       field<&DS::timeVarying>("time_varying", "--time-varying", "time varying", "Currents change with time", "currents change with time, linear between model steps").group(G::Episode),
       field<&DS::pastLastTime>("past_last_time", "--past-last-time R", "past last time", "After the last hour", "what the currents do after the last model time").group(G::Episode).names({"hold", "loop"}, {"hold the last hour", "loop"}),

@@ -6,7 +6,7 @@
 
 _oceanrl_run_values='--data --grid --time-range --depth --time-index --past-last-time --start --goal --goal-radius
   --goal-radius-fraction --vmax --dt --turn --substeps --heading-mode --max-steps --obstacle
-  --coast --no-go --clearance
+  --coast --no-go --bathymetry --bottom-clearance --clearance
   --episodes --epsilon --alpha --lambda --gamma --seed --initial-value --epsilon-final
   --alpha-final --preset --tilings --tiles --time-tiles --config --tile-region --tile-margin'
 _oceanrl_run_switches='--surface --time-varying --tile-heading --tile-time --random-start-hour'
@@ -21,9 +21,10 @@ _oceanrl_options() {
     render) echo --data --out --run --depth --time-index --width --height --surface \
       --overwrite --help ;;
     optimal) echo --data --depth --time-index --past-last-time --start --goal --goal-radius \
-      --goal-radius-fraction --vmax --dt --coast --no-go --clearance --resolution --out --surface --time-varying \
+      --goal-radius-fraction --vmax --dt --coast --no-go --bathymetry --bottom-clearance --clearance --resolution --out --surface --time-varying \
       --overwrite --quiet --json --help ;;
-    check) echo --data --depth --time-index --past-last-time --vmax --coast --no-go --clearance \
+    check) echo --data --depth --time-index --past-last-time --vmax --coast --no-go --bathymetry \
+      --bottom-clearance --clearance \
       --surface --time-varying --json --help ;;
     evaluate) echo --policy --out --data --time-index --depth --past-last-time --max-steps \
       --waypoint-spacing --time-varying --surface --overwrite --quiet --all-hours --json --help ;;
@@ -53,7 +54,7 @@ _oceanrl() {
   fi
   local cmd=${COMP_WORDS[1]}
   case $prev in
-    --data | --grid | --policy | --init-policy) _oceanrl_files nc nc4; return ;;
+    --data | --grid | --policy | --init-policy | --bathymetry) _oceanrl_files nc nc4 grd; return ;;
     --config) _oceanrl_files json; return ;;
     --no-go) _oceanrl_files geojson json kml gpkg shp; return ;;
     --run) compopt -o filenames 2>/dev/null; COMPREPLY=($(compgen -d -- "$cur")); return ;;
@@ -74,7 +75,7 @@ _oceanrl() {
     --at | --depth | --time-index | --time-range | --start | --goal | --goal-radius | --goal-radius-fraction | \
       --vmax | --dt | --turn | --substeps | --max-steps | --episodes | --epsilon | --alpha | \
       --lambda | --gamma | --seed | --initial-value | --epsilon-final | --alpha-final | \
-      --tilings | --tiles | --time-tiles | --tile-margin | --clearance | --waypoint-spacing | --repeat | --width | --height | \
+      --tilings | --tiles | --time-tiles | --tile-margin | --clearance | --bottom-clearance | --waypoint-spacing | --repeat | --width | --height | \
       --resolution | --only | --threads | --seeds | --smoothing)
       return ;;  # a number or a point: nothing to offer
   esac

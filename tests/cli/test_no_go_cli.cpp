@@ -7,9 +7,11 @@
 #include <gtest/gtest.h>
 #include <ogrsf_frmts.h>
 
+#include <cmath>
 #include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 
 #include "CliRunner.h"
@@ -102,6 +104,50 @@ TEST(CliNoGo, RenderDrawsTheShorelineAndTheRunsNoGoAreas) {
   const std::string plainSvg = readFile(tmp / "plain.svg");
   EXPECT_EQ(plainSvg.find("#26344a"), std::string::npos);
   EXPECT_EQ(plainSvg.find("#c42026"), std::string::npos);
+}
+
+// A bathymetry grid (tests/support/bathymetry-scb-bank.nc: 500 m deep, a bank 3 m deep
+// within 0.03 degrees of -118.0, 33.5): a mission across the bank goes round it, checked
+// against the bank's nodes by hand; a start on it is refused naming the depth.
+TEST(CliShallow, AMissionAcrossABankGoesRoundItAndAStartOnItIsRefused) {
+  TempDir tmp("shallow_bank");
+  const std::string bank =
+      std::string(OCEANRL_SOURCE_DIR) + "/tests/support/bathymetry-scb-bank.nc";
+  const std::string mission = " --start -118.12,33.5 --goal -117.88,33.5 --goal-radius 500";
+  const auto bare = runCli("optimal --quiet" + mission + " --out " + (tmp / "bare"));
+  ASSERT_EQ(bare.exitCode, 0) << bare.output;
+  const auto opt =
+      runCli("optimal --quiet --bathymetry " + bank + mission + " --out " + (tmp / "opt"));
+  ASSERT_EQ(opt.exitCode, 0) << opt.output;
+  auto nearestToBank = [](const std::string& csv) {
+    std::istringstream in(csv);
+    std::string line;
+    std::getline(in, line);  // index,time_s,lon,lat,...
+    double least = 1e9;
+    while (std::getline(in, line)) {
+      double index, time, lon, lat;
+      char c;
+      std::istringstream row(line);
+      if (row >> index >> c >> time >> c >> lon >> c >> lat)
+        least = std::min(least, std::hypot((lon + 118.0) * 0.834, lat - 33.5));  // cos 33.5
+    }
+    return least;
+  };
+  // Without the bathymetry the straight way crosses the bank; with it, the path keeps out of
+  // every node 3 m deep (0.02 degrees of longitude from the centre at the nearest).
+  EXPECT_LT(nearestToBank(readFile(tmp / "bare/optimal_path.csv")), 0.02 * 0.834);
+  EXPECT_GT(nearestToBank(readFile(tmp / "opt/optimal_path.csv")), 0.02 * 0.834);
+  const auto s = nlohmann::json::parse(readFile(tmp / "opt/summary.json"));
+  EXPECT_EQ(s["obstacles"]["bathymetry"], bank);
+  EXPECT_EQ(s["obstacles"]["shallow_limit_m"], 5.0);
+
+  const auto on = runCli("optimal --quiet --bathymetry " + bank +
+                         " --start -118.0,33.5 --goal -117.88,33.5 --out " + (tmp / "on"));
+  EXPECT_EQ(on.exitCode, 1);
+  EXPECT_NE(on.output.find("start -118,33.5 is in water 3 m deep by " + bank +
+                           ", shallower than the 5 m the vehicle needs"),
+            std::string::npos)
+      << on.output;
 }
 
 }  // namespace
