@@ -112,6 +112,9 @@ void MainWindow::buildActions() {
   file->addSeparator();
   policies_->addActions(file, this);
   missions_->addActions(file);
+  pathChecks_ = new PathCheckActions([this] { return field(); },
+                                     [this] { return currentRunSettings(); }, map_, this);
+  pathChecks_->addActions(file, this);
   connect(policies_, &PolicyActions::loadChosen, this,
           [this](const QString& path) { startPolicyLoad(path, {}); });
   connect(policies_, &PolicyActions::saveChosen, this, [this](const QString& p) {
@@ -219,6 +222,7 @@ void MainWindow::showError(const QString& title, const QString& text) {
 void MainWindow::setQuietErrors(bool quiet) {
   quietErrors_ = quiet;
   experiments_->setQuietErrors(quiet);
+  if (pathChecks_) pathChecks_->setQuiet(quiet);
 }
 
 void MainWindow::showStatus(const QString& text) { statusBar()->showMessage(text, 10000); }
@@ -424,6 +428,7 @@ void MainWindow::saveSettings() const {
 void MainWindow::closeEvent(QCloseEvent* event) {
   if (!experiments_->confirmClose()) return event->ignore();
   policies_->cancelLoad();
+  pathChecks_->cancel();
   training_->shutdown();
   experiments_->shutdown();
   saveSettings();

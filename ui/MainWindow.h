@@ -13,6 +13,7 @@
 #include "DataToolBar.h"
 #include "FieldLoader.h"
 #include "FieldSession.h"
+#include "PathCheckActions.h"
 #include "PolicyActions.h"
 #include "RunView.h"
 #include "SettingsStore.h"
@@ -141,6 +142,7 @@ class MainWindow : public QMainWindow {
   QMenu* viewMenu() const { return viewMenu_; }
 
   MapView* map() const { return map_; }
+  PathCheckActions* pathChecks() const { return pathChecks_; }
   MissionActions* missions() const { return missions_; }
   TrainingPanel* panel() const { return panel_; }
   TrainingPlots* plots() const { return plots_; }
@@ -207,6 +209,7 @@ class MainWindow : public QMainWindow {
   LoadIndicator* loadIndicator_ = nullptr;
   TrainingController* training_;
   PolicyActions* policies_;
+  PathCheckActions* pathChecks_ = nullptr;
   MissionActions* missions_;
   BaselinePlanner* planner_;
   RunView* view_;

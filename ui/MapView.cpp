@@ -135,6 +135,11 @@ MapView::MapView(QWidget* parent) : QCustomPlot(parent) {
   optimalPath_->setPen(QPen(QColor(0, 229, 255), 2.5, Qt::DashLine));
   optimalPath_->setName(QStringLiteral("Time-optimal path"));
   optimalPath_->setSelectable(QCP::stNone);
+  // A path File > Check a path read (another tool's route): black, dotted.
+  checkedPath_ = new QCPCurve(xAxis, yAxis);
+  checkedPath_->setPen(QPen(QColor(20, 20, 20), 2.0, Qt::DotLine));
+  checkedPath_->setName(QStringLiteral("Checked path"));
+  checkedPath_->setSelectable(QCP::stNone);
   currentPath_ = new QCPCurve(xAxis, yAxis);
   currentPath_->setPen(QPen(QColor(255, 159, 28), 2.0));
   currentPath_->setName(QStringLiteral("Latest episode"));
@@ -385,6 +390,13 @@ void MapView::setOptimalPath(const std::vector<PlanPoint>& path) {
   setPathData(optimalPath_, nullptr, p);
 }
 
+void MapView::setCheckedPath(const std::vector<LonLat>& points) {
+  setPathData(checkedPath_, nullptr, points);
+  QCustomPlot::replot(rpQueuedReplot);
+}
+
+int MapView::checkedPathPoints() const { return checkedPath_->data()->size(); }
+
 void MapView::setOptimalPathVisible(bool on) {
   optimalPathVisible_ = on;
   optimalPath_->setVisible(on);
@@ -396,7 +408,7 @@ void MapView::updateLegend() {
   // Only what is drawn is listed.
   markStaticChanged();
   legend->clearItems();
-  for (QCPCurve* c : {optimalPath_, greedyPath_, currentPath_})
+  for (QCPCurve* c : {optimalPath_, greedyPath_, currentPath_, checkedPath_})
     if (c->visible() && !c->data()->isEmpty()) c->addToLegend();
   if (!endPoints_->empty()) addEndPointEntries(legend);
   if (policyArrows_->visible() && !policyArrows_->empty()) addGreedyActionEntries(legend);

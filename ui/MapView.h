@@ -61,6 +61,9 @@ class MapView : public QCustomPlot {
   // setField and by an empty path).
   void setOptimalPath(const std::vector<PlanPoint>& path);
   void setOptimalPathVisible(bool on);
+  // A path read by File > Check a path (empty: none); kept until another is checked.
+  void setCheckedPath(const std::vector<LonLat>& points);
+  int checkedPathPoints() const;
   bool optimalPathVisible() const { return optimalPathVisible_; }
   void addEndPoints(const std::vector<EpisodeStats>& episodes);
   void clearTrainingResults();
@@ -161,6 +164,7 @@ class MapView : public QCustomPlot {
   QCPCurve* currentPath_ = nullptr;
   QCPCurve* greedyPath_ = nullptr;
   QCPCurve* optimalPath_ = nullptr;
+  QCPCurve* checkedPath_ = nullptr;
   QCPItemTracer* startMarker_ = nullptr;
   QCPItemTracer* goalMarker_ = nullptr;
   QCPItemText* startLabel_ = nullptr;

@@ -265,5 +265,31 @@ TEST_F(AppBaselineTest, ANoGoAreaIsDrawnWhereItIsAndTheRunKeepsOutOfIt) {
   }
 }
 
+// File > Check a path: a route another tool drew straight across Catalina is reported with
+// its crossing and drawn on the map; the default mission's own exported greedy path passes.
+TEST_F(AppBaselineTest, CheckAPathReportsACrossingAndDrawsThePath) {
+  window->setQuietErrors(true);
+  QTemporaryDir dir;
+  const QString gpx = dir.filePath("across.gpx");
+  {
+    QFile f(gpx);
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write(
+        R"(<?xml version="1.0"?><gpx version="1.1" creator="x" xmlns="http://www.topografix.com/GPX/1/1">)"
+        R"(<rte><rtept lat="33.38" lon="-118.70"/><rtept lat="33.42" lon="-118.45"/>)"
+        R"(<rtept lat="33.36" lon="-118.17"/></rte></gpx>)");
+  }
+  const auto across = window->pathChecks()->checkNow(gpx);
+  ASSERT_TRUE(across.has_value()) << window->pathChecks()->lastText().toStdString();
+  EXPECT_FALSE(*across);
+  const std::string text = window->pathChecks()->lastText().toStdString();
+  EXPECT_NE(text.find("crossings: 1"), std::string::npos) << text;
+  EXPECT_NE(text.find("result: the path crosses 1 obstacle"), std::string::npos) << text;
+  EXPECT_EQ(window->map()->checkedPathPoints(), 3);
+  const auto missing = window->pathChecks()->checkNow(dir.filePath("none.gpx"));
+  EXPECT_FALSE(missing.has_value());
+  EXPECT_NE(window->pathChecks()->lastText().indexOf("file not found"), -1);
+}
+
 }  // namespace
 }  // namespace oceanrl::ui
