@@ -54,6 +54,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   training_ = new TrainingController(this);
   policies_ = new PolicyActions(session_, training_, this);
   planner_ = new BaselinePlanner(this);
+  // The no-go areas a plan kept out of are drawn with it (the start, an opened file, a new
+  // mission), as well as when a run starts.
+  connect(planner_, &BaselinePlanner::planned, this,
+          [this](const OptimalBaseline& b) { map_->setNoGoFiles(b.settings.environment.noGo); });
   map_ = new MapView(this);
   panel_ = new TrainingPanel;
   plots_ = new TrainingPlots;

@@ -89,7 +89,11 @@ void PolicyActions::startLoad(const QString& path, LoadDone done) {
       const ReadCancellation stopOnCancel(*cancelled);
       *policy = readPolicyFile(file);
     } catch (const std::exception& e) {
-      error = tr("%1: %2").arg(QFileInfo(path).fileName(), QString::fromStdString(e.what()));
+      // The reader's messages start with the file already.
+      const std::string what = e.what();
+      error = what.rfind(file, 0) == 0
+                  ? QString::fromStdString(what)
+                  : tr("%1: %2").arg(QFileInfo(path).fileName(), QString::fromStdString(what));
     }
     if (cancelled->load()) return;
     // Back on the GUI thread; dropped if this object is gone (it waits for this thread).

@@ -143,7 +143,12 @@ TEST_F(HostileLastFile, AHangingPolicyFileLeavesTheWindowResponsiveAndClosable) 
     EXPECT_LT(t.elapsed(), 30000);
     EXPECT_TRUE(window->lastError().contains(QFileInfo(crash).fileName()))
         << window->lastError().toStdString();
-    EXPECT_FALSE(hasLibraryText(window->lastError())) << window->lastError().toStdString();
+    // The program's own words ("the NetCDF/HDF5 library crashed reading this file"), never
+    // the library's text.
+    for (const char* text : {"NetCDF:", "HDF error", "line:", ".c line", "H5"})
+      EXPECT_FALSE(window->lastError().contains(text)) << window->lastError().toStdString();
+    EXPECT_EQ(window->lastError().count(QFileInfo(crash).fileName()), 1)
+        << window->lastError().toStdString();
     EXPECT_FALSE(outcome.has_value());  // the cancelled load never reports
     window->startPolicyLoad(hang, [&](bool ok) { outcome = ok; });
   }
