@@ -10,6 +10,7 @@
 #include <QThread>
 #include <exception>
 
+#include "HandOver.h"
 #include "MapView.h"
 #include "ocean/IsolatedRead.h"
 #include "sim/ObstacleMap.h"
@@ -47,6 +48,7 @@ void PathCheckActions::cancel() {
   if (!thread_) return;
   cancelled_->store(true);  // kills a reading process (ocean/IsolatedRead)
   thread_->wait();
+  settleHandOvers();
   delete thread_;
   thread_ = nullptr;
 }
@@ -59,6 +61,7 @@ void PathCheckActions::start(const QString& path, Done done) {
     return done(lastText_, false, true);
   }
   const RunSettings settings = settings_();
+  orderHandOvers();
   auto cancelled = std::make_shared<std::atomic<bool>>(false);
   cancelled_ = cancelled;
   const std::uint64_t number = ++number_;
@@ -81,19 +84,23 @@ void PathCheckActions::start(const QString& path, Done done) {
       text = QString::fromStdString(e.what());
       failed = true;
     }
-    if (cancelled->load()) return;
-    QMetaObject::invokeMethod(
-        this,
-        [this, number, text, clear, failed, points, done] {
-          if (!thread_ || number_ != number) return;  // cancelled since
-          thread_->wait();
-          delete thread_;
-          thread_ = nullptr;
-          lastText_ = text.trimmed();
-          if (!failed) map_->setCheckedPath(points);
-          done(lastText_, clear, failed);
-        },
-        Qt::QueuedConnection);
+    // Handed over under the lock the thread checkers see (ui/HandOver.h), even when
+    // cancelled: what this thread touched is ordered before the GUI thread deletes it.
+    if (cancelled->load()) return handOver([] {});
+    handOver([&] {
+      QMetaObject::invokeMethod(
+          this,
+          [this, number, text, clear, failed, points, done] {
+            if (!thread_ || number_ != number) return;  // cancelled since
+            thread_->wait();
+            delete thread_;
+            thread_ = nullptr;
+            lastText_ = text.trimmed();
+            if (!failed) map_->setCheckedPath(points);
+            done(lastText_, clear, failed);
+          },
+          Qt::QueuedConnection);
+    });
   });
   thread->setObjectName("path-check");
   thread_ = thread;

@@ -11,6 +11,7 @@
 #include <exception>
 
 #include "FieldSession.h"
+#include "HandOver.h"
 #include "TrainingWorker.h"
 #include "ocean/IsolatedRead.h"
 #include "sim/Environment.h"
@@ -71,6 +72,7 @@ void PolicyActions::cancelLoad() {
   if (!reading_) return;
   readCancelled_->store(true);  // kills the reading process (ocean/IsolatedRead)
   reading_->wait();
+  settleHandOvers();
   delete reading_;
   reading_ = nullptr;
 }
@@ -78,6 +80,7 @@ void PolicyActions::cancelLoad() {
 void PolicyActions::startLoad(const QString& path, LoadDone done) {
   cancelLoad();
   if (!session_->field()) return done(std::nullopt, tr("Open a current field first"));
+  orderHandOvers();
   auto cancelled = std::make_shared<std::atomic<bool>>(false);
   readCancelled_ = cancelled;
   const std::uint64_t number = ++loadNumber_;
@@ -95,20 +98,24 @@ void PolicyActions::startLoad(const QString& path, LoadDone done) {
                   ? QString::fromStdString(what)
                   : tr("%1: %2").arg(QFileInfo(path).fileName(), QString::fromStdString(what));
     }
-    if (cancelled->load()) return;
+    // Handed over under the lock the thread checkers see (ui/HandOver.h), even when
+    // cancelled: what this thread touched is ordered before the GUI thread deletes it.
+    if (cancelled->load()) return handOver([] {});
     // Back on the GUI thread; dropped if this object is gone (it waits for this thread).
-    QMetaObject::invokeMethod(
-        this,
-        [this, number, path, policy, error, done] {
-          if (!reading_ || loadNumber_ != number) return;  // cancelled since
-          reading_->wait();
-          delete reading_;
-          reading_ = nullptr;
-          QString why = error;
-          auto loaded = why.isEmpty() ? finishLoad(path, policy, &why) : std::nullopt;
-          done(std::move(loaded), why);
-        },
-        Qt::QueuedConnection);
+    handOver([&] {
+      QMetaObject::invokeMethod(
+          this,
+          [this, number, path, policy, error, done] {
+            if (!reading_ || loadNumber_ != number) return;  // cancelled since
+            reading_->wait();
+            delete reading_;
+            reading_ = nullptr;
+            QString why = error;
+            auto loaded = why.isEmpty() ? finishLoad(path, policy, &why) : std::nullopt;
+            done(std::move(loaded), why);
+          },
+          Qt::QueuedConnection);
+    });
   });
   thread->setObjectName("policy-read");
   reading_ = thread;
