@@ -88,6 +88,7 @@ void TrainingController::stop() {
 
 void TrainingController::shutdown() {
   if (!thread_) return;
+  if (control_) control_->abandon.store(true);  // no greedy rollout for a run left behind
   stop();
   thread_->quit();
   thread_->wait();

@@ -235,9 +235,11 @@ void TrainingWorker::run() {
   }
   const bool completed = trainer->episodesDone() >= total;
   emitSnapshot(Clock::now(), true);
-  emitOverlay(*trainer);
-  const RolloutResult greedy = trainer->greedyRollout();
-  handOver([&] { emit greedyPath(greedy); });
+  if (!control.abandon.load()) {
+    emitOverlay(*trainer);
+    const RolloutResult greedy = trainer->greedyRollout();
+    handOver([&] { emit greedyPath(greedy); });
+  }
   savePolicyIfAsked();
   std::shared_ptr<const Trainer> released(std::move(trainer_));
   handOver([&] {

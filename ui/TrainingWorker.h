@@ -52,6 +52,9 @@ struct PolicyOverlay {
 struct TrainingControl {
   std::atomic<bool> paused{false};
   std::atomic<bool> stop{false};
+  // Set with stop when the run is abandoned (the window closing, another file or hour): its
+  // end then skips the greedy rollout and the overlay nobody will see.
+  std::atomic<bool> abandon{false};
   std::atomic<bool> overlaysWanted{false};
   std::atomic<int> inFlight{0};  // snapshots sent and not yet acknowledged
   std::atomic<bool> saveWanted{false};
