@@ -18,6 +18,7 @@
 #include "io/InputFile.h"
 #include "io/JsonText.h"
 #include "ocean/IsolatedRead.h"
+#include "ocean/OgrSupport.h"
 
 namespace oceanrl {
 namespace {
@@ -128,36 +129,24 @@ PathFile readCsv(const std::string& path) {
 
 // Through GDAL/OGR: the first line, else the points in order.
 PathFile readOgr(const std::string& path) {
-  static std::once_flag registered;
-  std::call_once(registered, [] { GDALAllRegister(); });
-  CPLPushErrorHandler(CPLQuietErrorHandler);
-  struct Pop {
-    ~Pop() { CPLPopErrorHandler(); }
-  } pop;
-  GDALDatasetUniquePtr ds(GDALDataset::Open(path.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY,
-                                            nullptr, nullptr, nullptr));
+  const QuietGdal quiet;
+  GDALDatasetUniquePtr ds = openVectorFile(path);
   if (!ds)
     throw DataError(path +
                     ": not a path file oceanrl can read (GPX, GeoJSON, KML, a waypoint CSV or a "
                     "QGroundControl plan)");
-  OGRSpatialReference wgs84;
-  wgs84.SetWellKnownGeogCS("WGS84");
-  wgs84.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
   const std::string driver = ds->GetDriver() ? ds->GetDriver()->GetDescription() : "OGR";
   PathFile line, points;
   for (OGRLayer* layer : ds->GetLayers()) {
-    std::unique_ptr<OGRCoordinateTransformation> toWgs84;
-    if (const OGRSpatialReference* srs = layer->GetSpatialRef()) {
-      OGRSpatialReference from(*srs);
-      from.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-      if (!from.IsSame(&wgs84)) toWgs84.reset(OGRCreateCoordinateTransformation(&from, &wgs84));
-    }
+    bool failed = false;
+    const std::unique_ptr<OGRCoordinateTransformation> toWgs84Transform = toWgs84(*layer, &failed);
     for (const auto& feature : layer) {
       const OGRGeometry* g = feature->GetGeometryRef();
       if (g == nullptr || g->IsEmpty()) continue;
       std::unique_ptr<OGRGeometry> linear(g->getLinearGeometry());
       if (!linear) continue;
-      if (toWgs84 && linear->transform(toWgs84.get()) != OGRERR_NONE)
+      if ((failed || toWgs84Transform) &&
+          (failed || linear->transform(toWgs84Transform.get()) != OGRERR_NONE))
         throw DataError(path + ": its coordinates cannot be transformed to WGS 84");
       const OGRwkbGeometryType type = wkbFlatten(linear->getGeometryType());
       auto addLine = [&](const OGRLineString& l) {

@@ -14,6 +14,7 @@
 #include "Errors.h"
 #include "io/InputFile.h"
 #include "ocean/IsolatedRead.h"
+#include "ocean/OgrSupport.h"
 
 namespace oceanrl {
 namespace {
@@ -41,23 +42,12 @@ class Reader {
   explicit Reader(const std::string& path) : path_(path) {}
 
   std::vector<NoGoArea> run() {
-    {
-      static std::once_flag registered;
-      std::call_once(registered, [] { GDALAllRegister(); });
-    }
-    // GDAL's own messages (with its file names and lines) never reach the user.
-    CPLPushErrorHandler(CPLQuietErrorHandler);
-    struct Pop {
-      ~Pop() { CPLPopErrorHandler(); }
-    } pop;
-    GDALDatasetUniquePtr ds(GDALDataset::Open(path_.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY,
-                                              nullptr, nullptr, nullptr));
+    const QuietGdal quiet;
+    GDALDatasetUniquePtr ds = openVectorFile(path_);
     if (!ds)
       throw DataError(path_ +
                       ": not a polygon file GDAL/OGR can read (GeoJSON, KML, GeoPackage, "
                       "Shapefile ...)");
-    wgs84_.SetWellKnownGeogCS("WGS84");
-    wgs84_.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
     for (OGRLayer* layer : ds->GetLayers()) readLayer(*layer);
     if (areas_.empty())
       throw DataError(path_ + ": holds no polygon; a no-go file needs at least one polygon");
@@ -66,17 +56,11 @@ class Reader {
 
  private:
   void readLayer(OGRLayer& layer) {
-    std::unique_ptr<OGRCoordinateTransformation> toWgs84;
-    if (const OGRSpatialReference* srs = layer.GetSpatialRef()) {
-      OGRSpatialReference from(*srs);
-      from.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-      if (!from.IsSame(&wgs84_)) {
-        toWgs84.reset(OGRCreateCoordinateTransformation(&from, &wgs84_));
-        if (!toWgs84)
-          throw DataError(path_ + ": layer '" + layer.GetName() +
-                          "': its coordinate system cannot be turned into WGS 84");
-      }
-    }
+    bool failed = false;
+    const std::unique_ptr<OGRCoordinateTransformation> toWgs84Transform = toWgs84(layer, &failed);
+    if (failed)
+      throw DataError(path_ + ": layer '" + layer.GetName() +
+                      "': its coordinate system cannot be turned into WGS 84");
     const int nameField = nameFieldOf(layer);
     for (const auto& feature : layer) {
       const OGRGeometry* geometry = feature->GetGeometryRef();
@@ -87,7 +71,7 @@ class Reader {
               : "feature " + std::to_string(static_cast<long long>(feature->GetFID()));
       std::unique_ptr<OGRGeometry> linear(geometry->getLinearGeometry());
       if (!linear) throw DataError(path_ + ": " + name + ": its geometry cannot be read");
-      if (toWgs84 && linear->transform(toWgs84.get()) != OGRERR_NONE)
+      if (toWgs84Transform && linear->transform(toWgs84Transform.get()) != OGRERR_NONE)
         throw DataError(path_ + ": " + name + ": cannot be transformed to WGS 84");
       addGeometry(*linear, name);
     }
@@ -139,7 +123,6 @@ class Reader {
   }
 
   const std::string& path_;
-  OGRSpatialReference wgs84_;
   std::vector<NoGoArea> areas_;
   std::size_t points_ = 0;
 };
