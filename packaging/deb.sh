@@ -12,7 +12,11 @@ packaging/install-deps.sh
 t0=$(date +%s)
 jobs=$(nproc 2>/dev/null || echo 2)
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DCMAKE_INSTALL_PREFIX=/usr >/dev/null
-cmake --build build -j"$jobs"
+# Only what the package ships: a new prefix recompiles one file and relinks the app; the
+# tests and benchmarks are not relinked for it.
+targets=(oceanrl)
+if grep -q '^HELP2MAN_EXECUTABLE:FILEPATH=/' build/CMakeCache.txt; then targets+=(oceanrl_manpage); fi
+cmake --build build -j"$jobs" --target "${targets[@]}"
 version=$(sed -n 's/^CMAKE_PROJECT_VERSION:STATIC=//p' build/CMakeCache.txt)
 arch=$(dpkg --print-architecture)
 deb=build/oceanrl_${version}_${arch}.deb
