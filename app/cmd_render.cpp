@@ -28,7 +28,8 @@ const char* kHelp =
     "                      [--time-index N] [--width PX] [--height PX] [--overwrite]\n\n"
     "Draws the app's map without a display: current speed with a colour bar, direction\n"
     "arrows, land, the real shoreline (GSHHG, where installed, unless the run's coast is\n"
-    "none), and, with --run, the run's no-go areas, its episode end points (episodes.csv:\n"
+    "none), and, with --run, the obstacles the run kept out of (land by the shoreline, the\n"
+    "clearance band, shallow water, no-go areas), its episode end points (episodes.csv:\n"
     "white reached the goal, red did not), its greedy path (greedy_path.csv) and mission\n"
     "(config.json).\n"
     "The format follows the suffix of --out: .png, .svg or .pdf.\n"
@@ -151,9 +152,16 @@ int runRender(int argc, char** argv) {
       map.setMission(s.mission.start, s.mission.goal, radius);
       map.setMissionVisible(true);
     }
-    // The obstacles the run kept out of: the real shoreline and its no-go areas.
+    // The obstacles the run kept out of: the real shoreline, and its obstacle set (the land
+    // by the shoreline, the clearance band, shallow water, no-go areas).
     map.setShorelineVisible(s.environment.coast != "none");
-    if (run.settings) map.setNoGoFiles(s.environment.noGo);
+    if (run.settings) {
+      try {
+        map.setObstacles(ui::obstacleOutlinesOf(ObstacleMap::forMission(field, s.environment)));
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "oceanrl render: the run's obstacles are not drawn: %s\n", e.what());
+      }
+    }
     map.addEndPoints(run.episodes);
     map.setGreedyPath(run.greedyPath);
     map.replot();

@@ -18,7 +18,12 @@ bool samePlan(const RunSettings& a, const RunSettings& b) {
          a.vehicle.vmax == b.vehicle.vmax && a.vehicle.dt == b.vehicle.dt &&
          a.data.timeIndex == b.data.timeIndex && a.data.timeVarying == b.data.timeVarying &&
          a.data.pastLastTime == b.data.pastLastTime && a.data.surface == b.data.surface &&
-         a.data.depthMetres == b.data.depthMetres && a.data.path == b.data.path;
+         a.data.depthMetres == b.data.depthMetres && a.data.path == b.data.path &&
+         a.environment.coast == b.environment.coast &&
+         a.environment.clearanceMetres == b.environment.clearanceMetres &&
+         a.environment.noGo == b.environment.noGo &&
+         a.environment.bathymetry == b.environment.bathymetry &&
+         a.environment.bottomClearanceMetres == b.environment.bottomClearanceMetres;
 }
 
 std::optional<double> optimalityGapOf(const std::optional<RolloutResult>& greedy, int greedyHour,
@@ -96,6 +101,12 @@ void PlannerWorker::run() {
   OptimalBaseline out;
   out.request = request_;
   out.settings = settings_;
+  try {
+    // Drawn even when the mission cannot be planned (a start on land, say); an obstacle
+    // setting that cannot be read leaves nothing to draw and is the error below.
+    out.obstacles = obstacleOutlinesOf(ObstacleMap::forMission(field_, settings_.environment));
+  } catch (const std::exception&) {
+  }
   try {
     const Environment environment = planningEnvironment(field_, settings_);
     const OptimalPath best = planTimeOptimal(environment, PlannerOptions{});

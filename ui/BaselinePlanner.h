@@ -10,6 +10,7 @@
 #include <optional>
 #include <vector>
 
+#include "map/ObstacleOutlines.h"
 #include "ocean/FlowField.h"
 #include "plan/OptimalPlanner.h"
 #include "rl/Trainer.h"
@@ -28,9 +29,12 @@ struct OptimalBaseline {
   int steps = -1;           // optimalSteps(travelTime, dt); -1 when not reachable
   std::vector<PlanPoint> path;
   QString error;  // the mission could not be planned (bad mission, ...)
+  // The obstacle set it was planned in, for the map (nullptr when it cannot be built).
+  std::shared_ptr<const ObstacleOutlines> obstacles;
 };
 
-// Whether a plan for `a` also answers `b` (same mission, vehicle, hour and current rule).
+// Whether a plan for `a` also answers `b` (same mission, vehicle, hour, current rule and
+// obstacle settings).
 bool samePlan(const RunSettings& a, const RunSettings& b);
 
 // Greedy steps / optimal steps when the greedy path (rolled out in model hour `greedyHour`)

@@ -54,10 +54,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   training_ = new TrainingController(this);
   policies_ = new PolicyActions(session_, training_, this);
   planner_ = new BaselinePlanner(this);
-  // The no-go areas a plan kept out of are drawn with it (the start, an opened file, a new
-  // mission), as well as when a run starts.
+  // The obstacle set a plan kept out of is drawn with it (the start, an opened file, a new
+  // mission or obstacle setting, a run's start).
   connect(planner_, &BaselinePlanner::planned, this,
-          [this](const OptimalBaseline& b) { map_->setNoGoFiles(b.settings.environment.noGo); });
+          [this](const OptimalBaseline& b) { map_->setObstacles(b.obstacles); });
   map_ = new MapView(this);
   panel_ = new TrainingPanel;
   plots_ = new TrainingPlots;
@@ -85,6 +85,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(panel_, &TrainingPanel::stopRequested, this, &MainWindow::stopTraining);
   connect(panel_, &TrainingPanel::resetRequested, this, &MainWindow::resetResults);
   connect(panel_, &TrainingPanel::missionEdited, this, &MainWindow::onMissionEdited);
+  connect(panel_, &TrainingPanel::planSettingEdited, this, [this] {
+    if (!isTraining()) requestBaseline();
+  });
   // 1500x950, or the screen's free area where that is smaller (a 1024x700 screen).
   const QRect free = screen() ? screen()->availableGeometry() : QRect(0, 0, 1500, 950);
   resize(std::min(1500, free.width()), std::min(950, free.height()));
@@ -294,7 +297,7 @@ bool MainWindow::proposeMission(const MissionSettings& m, const QString& what) {
 bool MainWindow::startTraining() {
   if (isTraining()) return false;
   const RunSettings s = currentRunSettings();
-  map_->setNoGoFiles(s.environment.noGo);
+  requestBaseline();  // the plan, and the obstacles drawn, of what is trained
   if (const QString problem = session_->runProblem(s); !problem.isEmpty()) {
     showError(tr("Cannot train"), problem);
     return false;
@@ -404,7 +407,6 @@ void MainWindow::startPolicyLoad(const QString& path, std::function<void(bool)> 
     emit policyLoaded();
     map_->setGreedyPath(loaded->replay.path);
     map_->setPolicyOverlay(loaded->overlay);
-    map_->setNoGoFiles(loaded->settings.environment.noGo);
     updateResultText();
     showStatus(loaded->status);
     scheduleRefresh();

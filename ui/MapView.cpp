@@ -14,7 +14,6 @@
 #include "map/MapCaption.h"
 #include "map/MapLegend.h"
 #include "map/VectorColorMap.h"
-#include "ocean/NoGoAreas.h"
 
 namespace oceanrl::ui {
 namespace {
@@ -412,7 +411,7 @@ void MapView::updateLegend() {
     if (c->visible() && !c->data()->isEmpty()) c->addToLegend();
   if (!endPoints_->empty()) addEndPointEntries(legend);
   if (policyArrows_->visible() && !policyArrows_->empty()) addGreedyActionEntries(legend);
-  addObstacleEntries(legend, coast_->shorelineShown(), !coast_->noGo().empty());
+  addObstacleEntries(legend, *coast_);
   legend->setVisible(legend->itemCount() > 0);
 }
 
@@ -486,28 +485,22 @@ void MapView::setShorelineVisible(bool on) {
 
 bool MapView::hasShoreline() const { return !coast_->shoreline().empty(); }
 
-void MapView::setNoGoFiles(const std::string& list) {
-  if (list == noGoList_) return;
-  noGoList_ = list;
-  std::vector<std::vector<QPolygonF>> areas;
-  try {
-    for (const NoGoArea& a : readNoGoFiles(list)) {
-      auto& rings = areas.emplace_back();
-      for (const auto& ring : a.rings) {
-        QPolygonF poly;
-        for (const LonLat& p : ring) poly << QPointF(p.lon, p.lat);
-        rings.push_back(poly);
-      }
-    }
-  } catch (const std::exception&) {
-    areas.clear();
-  }
-  coast_->setNoGo(std::move(areas));
+void MapView::setObstacles(std::shared_ptr<const ObstacleOutlines> obstacles) {
+  if (obstacles.get() == coast_->obstacles()) return;
+  coast_->setObstacles(std::move(obstacles));
   updateLegend();
-  QCustomPlot::replot(rpQueuedReplot);
+  redrawField();
 }
 
-int MapView::noGoAreasShown() const { return static_cast<int>(coast_->noGo().size()); }
+void MapView::setObstaclesVisible(bool on) {
+  coast_->setObstaclesVisible(on);
+  updateLegend();
+  redrawField();
+}
+
+const CoastItem& MapView::coastLayer() const { return *coast_; }
+
+int MapView::noGoAreasShown() const { return coast_->noGoShown(); }
 
 void MapView::setPolicyArrowsVisible(bool on) {
   policyArrows_->setVisible(on);

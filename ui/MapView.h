@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "TrainingWorker.h"
+#include "map/ObstacleOutlines.h"
 #include "ocean/FlowField.h"
 #include "plan/OptimalPlanner.h"
 #include "rl/Episode.h"
@@ -77,10 +78,12 @@ class MapView : public QCustomPlot {
   void setShorelineVisible(bool on);
   const QString& shorelineSource() const { return shorelineSource_; }
   bool hasShoreline() const;
-  // The no-go areas of the settings' files (environment.no_go), read again only when the
-  // list changes; a file that cannot be read draws nothing (the run refuses it with the
-  // reason). The number of areas drawn.
-  void setNoGoFiles(const std::string& list);
+  // The mission's obstacle set beyond the model's land (map/ObstacleOutlines: land by the
+  // real shoreline, the clearance band, shallow water, no-go areas); nullptr: none. Shown
+  // unless View > Obstacles is off. What is drawn, for the tests and the legend.
+  void setObstacles(std::shared_ptr<const ObstacleOutlines> obstacles);
+  void setObstaclesVisible(bool on);
+  const CoastItem& coastLayer() const;
   int noGoAreasShown() const;
   void setPolicyArrowsVisible(bool on);
   void setValueMapVisible(bool on);
@@ -177,7 +180,6 @@ class MapView : public QCustomPlot {
   bool valueMapVisible_ = false;
   bool optimalPathVisible_ = true;
   QString shorelineSource_;
-  std::string noGoList_;
   bool userNavigated_ = false;
   bool hasOverlay_ = false;
   int overlayEpisode_ = 0;

@@ -175,6 +175,12 @@ const RunView::Layers& RunView::addLayerActions(QMenu* menu) {
                 "grid is coarser than the coast"));
   connect(layers_.shoreline, &QAction::toggled, map_, &MapView::setShorelineVisible);
   map_->setShorelineVisible(true);
+  layers_.obstacles =
+      toggle(tr("&Obstacles"), true,
+             tr("What the vehicle and the planner keep out of besides the model's land: land by "
+                "the real shoreline, the clearance band (orange), water too shallow for the "
+                "vehicle (blue, with a bathymetry) and the no-go areas (red)"));
+  connect(layers_.obstacles, &QAction::toggled, map_, &MapView::setObstaclesVisible);
   layers_.policy =
       toggle(tr("&Greedy actions"), false, tr("Arrows of the learned policy's greedy action"));
   layers_.value = toggle(tr("&Value function"), false,

@@ -43,6 +43,7 @@ class RunView : public QObject {
     QAction* value = nullptr;
     QAction* optimal = nullptr;
     QAction* shoreline = nullptr;  // GSHHG's, where installed
+    QAction* obstacles = nullptr;  // the obstacle set beyond the model's land
   };
   // The map's layer toggles, added to `menu`.
   const Layers& addLayerActions(QMenu* menu);

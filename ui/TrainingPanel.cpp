@@ -50,6 +50,14 @@ QString compact(double v) {
 
 // What the panel shows: everything but the data settings, which the window chooses.
 bool inPanel(const SettingDescriptor& d) { return d.group != SettingGroup::Data; }
+
+// The settings besides the mission that the time-optimal plan and the obstacles drawn
+// depend on (ui/BaselinePlanner.h samePlan).
+bool changesThePlan(const std::string& path) {
+  return path == "vehicle.vmax_mps" || path == "vehicle.dt_s" || path == "environment.coast" ||
+         path == "environment.clearance_m" || path == "environment.no_go" ||
+         path == "environment.bathymetry" || path == "environment.bottom_clearance_m";
+}
 // What a preset file holds: the panel's settings but the mission.
 bool inPresetFile(const SettingDescriptor& d) {
   return inPanel(d) && d.group != SettingGroup::Mission;
@@ -187,6 +195,8 @@ QWidget* TrainingPanel::buildSettings() {
         connect(e, &SettingEditor::edited, this, &TrainingPanel::missionEdited);
       else
         connect(e, &SettingEditor::edited, this, &TrainingPanel::showMatchingPreset);
+      if (changesThePlan(d.path()))
+        connect(e, &SettingEditor::edited, this, &TrainingPanel::planSettingEdited);
     }
     if (group == SettingGroup::Mission) {
       auto* hint =

@@ -74,6 +74,9 @@ class TrainingPanel : public QWidget {
   void stopRequested();
   void resetRequested();
   void missionEdited();  // a mission setting was edited by hand
+  // A setting the time-optimal plan depends on besides the mission (the vehicle's speed and
+  // step, the obstacle settings) was edited by hand.
+  void planSettingEdited();
   void presetFailed(const QString& message);
 
  private:

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <QAction>
+#include <QDoubleSpinBox>
 #include <QFile>
 #include <QSignalSpy>
 #include <QSlider>
@@ -14,13 +15,17 @@
 
 #include "MainWindow.h"
 #include "MapView.h"
+#include "SettingEditors.h"
 #include "TrainingPanel.h"
 #include "TrainingPlots.h"
 #include "UiTestSupport.h"
 #include "WindowTest.h"
 #include "io/PolicyFile.h"
+#include "map/CoastItem.h"
+#include "map/MapLegend.h"
 #include "plan/OptimalPlanner.h"
 #include "sim/Environment.h"
+#include "sim/ObstacleMap.h"
 
 namespace oceanrl::ui {
 namespace {
@@ -263,6 +268,97 @@ TEST_F(AppBaselineTest, ANoGoAreaIsDrawnWhereItIsAndTheRunKeepsOutOfIt) {
     EXPECT_FALSE(ll.lon > -118.45 && ll.lon < -118.35 && ll.lat > 33.2 && ll.lat < 33.31)
         << ll.lon << "," << ll.lat;
   }
+}
+
+// The obstacle set is drawn as the environment and the planner test it: on the default
+// settings the clearance band shows in orange over the currents where the set has it (the
+// pixel is the currents' colour under the band's, as a person sees it) and the legend names
+// it; a clearance edited by hand in the panel is planned and drawn again without a run;
+// View > Obstacles hides the layer.
+TEST_F(AppBaselineTest, TheClearanceBandIsDrawnWhereTheSetHasItAndFollowsAnEdit) {
+  MapView* map = window->map();
+  ASSERT_TRUE(map->coastLayer().obstacles());
+  EXPECT_TRUE(map->coastLayer().clearanceShown());
+  EXPECT_TRUE(map->coastLayer().coastLandShown());  // Catalina's west end, water in the model
+  auto legendNames = [&] {
+    QStringList names;
+    for (int i = 0; i < map->legend->itemCount(); ++i)
+      if (auto* item = dynamic_cast<SymbolLegendItem*>(map->legend->item(i))) names << item->name();
+    return names;
+  };
+  EXPECT_TRUE(legendNames().contains("Clearance (200 m)"))
+      << legendNames().join(", ").toStdString();
+
+  // A cell of the band whose neighbours two cells around are band too.
+  const auto set = ObstacleMap::forMission(window->field(), windowSettings().environment);
+  const RasterGrid& g = set->grid();
+  auto band = [&](int i, int j) {
+    return i >= 0 && j >= 0 && i < g.nx && j < g.ny &&
+           set->kinds()[static_cast<size_t>(j) * g.nx + i] ==
+               static_cast<std::uint8_t>(ObstacleKind::Clearance);
+  };
+  std::optional<LonLat> spot;
+  for (int j = 0; j < g.ny && !spot; ++j)
+    for (int i = 0; i < g.nx && !spot; ++i) {
+      bool wide = true;
+      for (int b = -2; b <= 2 && wide; ++b)
+        for (int a = -2; a <= 2 && wide; ++a) wide = band(i + a, j + b);
+      if (wide)
+        spot = window->field()->projection().toLonLat(
+            {g.x0 + (i + 0.5) * g.cell, g.y0 + (j + 0.5) * g.cell});
+    }
+  ASSERT_TRUE(spot);
+  map->setCurrentArrowsVisible(false);
+  map->xAxis->setRange(spot->lon - 0.006, spot->lon + 0.006);
+  map->yAxis->setRange(spot->lat - 0.005, spot->lat + 0.005);
+  auto pixel = [&] {
+    map->replot(QCustomPlot::rpImmediateRefresh);
+    const QPoint at(static_cast<int>(map->xAxis->coordToPixel(spot->lon)),
+                    static_cast<int>(map->yAxis->coordToPixel(spot->lat)));
+    const QImage image = map->toPixmap(0, 0, 1.0).toImage();
+    EXPECT_TRUE(image.rect().contains(at));
+    return image.pixelColor(at);
+  };
+  QAction* obstacles = nullptr;
+  for (QAction* a : window->findChildren<QAction*>())
+    if (a->text() == "&Obstacles") obstacles = a;
+  ASSERT_TRUE(obstacles);
+  ASSERT_TRUE(obstacles->isChecked());
+  const QColor withBand = pixel();
+  obstacles->trigger();
+  EXPECT_FALSE(map->coastLayer().clearanceShown());
+  EXPECT_FALSE(legendNames().contains("Clearance (200 m)"));
+  const QColor under = pixel();
+  obstacles->trigger();
+  ASSERT_TRUE(map->coastLayer().clearanceShown());
+  // Source-over of the band's colour on the currents' own.
+  const QColor o = CoastItem::clearanceColor();
+  const double a = o.alphaF();
+  auto blend = [&](int src, int dst) { return src * a + dst * (1.0 - a); };
+  EXPECT_NEAR(withBand.red(), blend(o.red(), under.red()), 6);
+  EXPECT_NEAR(withBand.green(), blend(o.green(), under.green()), 6);
+  EXPECT_NEAR(withBand.blue(), blend(o.blue(), under.blue()), 6);
+  EXPECT_EQ(pixel(), withBand);
+
+  // Clearance 0, typed in the panel: planned again, the band gone (the plan's time changes
+  // little: the band is narrow beside this mission's route).
+  const double travel200 = window->baseline()->travelTime;
+  SettingEditor* editor = window->panel()->editor("environment.clearance_m");
+  ASSERT_TRUE(editor);
+  auto* box = editor->findChild<QDoubleSpinBox*>();
+  ASSERT_TRUE(box);
+  box->setValue(0.0);
+  emit box->editingFinished();
+  ASSERT_TRUE(test::waitFor([&] {
+    return !window->baselinePending() && window->baseline() &&
+           window->baseline()->settings.environment.clearanceMetres == 0.0;
+  }));
+  EXPECT_FALSE(map->coastLayer().clearanceShown());
+  EXPECT_TRUE(map->coastLayer().coastLandShown());
+  EXPECT_EQ(pixel(), under);
+  ASSERT_TRUE(window->baseline()->reachable);
+  EXPECT_NE(window->baseline()->travelTime, travel200);
+  EXPECT_NEAR(window->baseline()->travelTime, travel200, 0.01 * travel200);
 }
 
 // File > Check a path: a route another tool drew straight across Catalina is reported with

@@ -349,3 +349,48 @@ TEST(MapView, CaptionNamesFileHourDepthMissionAndNote) {
 
 }  // namespace
 }  // namespace oceanrl::ui
+
+namespace oceanrl::ui {
+namespace {
+
+// The outlines of one value of a raster (the obstacle set's kinds): a 3 x 3 block of the
+// value is one loop with its corners cut (8 vertices, every straight run one edge), a second
+// value beside it is not included, and a hole of another value inside a block is a second
+// loop (odd-even).
+TEST(MapView, ValueOutlinesAreTheCellsOfOneValueWithStraightRunsMerged) {
+  const int nx = 9, ny = 7;
+  std::vector<std::uint8_t> v(nx * ny, 0);
+  auto at = [&](int i, int j) -> std::uint8_t& { return v[static_cast<size_t>(j) * nx + i]; };
+  for (int j = 1; j <= 3; ++j)
+    for (int i = 1; i <= 3; ++i) at(i, j) = 3;
+  at(4, 2) = 5;  // another kind beside the block
+  std::vector<QPolygonF> loops = valueOutlines(v, nx, ny, 3);
+  ASSERT_EQ(loops.size(), 1u);
+  EXPECT_EQ(loops[0].size(), 8);
+  // The area of the loop: the 3 x 3 square of half-cell borders, less four corner triangles.
+  auto area = [](const QPolygonF& p) {
+    double s = 0;
+    for (int k = 0; k < p.size(); ++k) {
+      const QPointF a = p[k], b = p[(k + 1) % p.size()];
+      s += a.x() * b.y() - b.x() * a.y();
+    }
+    return std::abs(s) / 2;
+  };
+  EXPECT_DOUBLE_EQ(area(loops[0]), 9.0 - 4 * 0.125);
+  for (const QPointF& p : loops[0]) {
+    EXPECT_GE(p.x(), 0.5);
+    EXPECT_LE(p.x(), 3.5);
+  }
+  // A 5 x 5 block with its centre of another value: an outer loop and a hole.
+  std::fill(v.begin(), v.end(), 0);
+  for (int j = 1; j <= 5; ++j)
+    for (int i = 2; i <= 6; ++i) at(i, j) = 3;
+  at(4, 3) = 1;
+  loops = valueOutlines(v, nx, ny, 3);
+  ASSERT_EQ(loops.size(), 2u);
+  EXPECT_EQ(valueOutlines(v, nx, ny, 1).size(), 1u);
+  EXPECT_TRUE(valueOutlines(v, nx, ny, 7).empty());
+}
+
+}  // namespace
+}  // namespace oceanrl::ui

@@ -10,12 +10,16 @@
 
 namespace oceanrl::ui {
 
-std::vector<QPolygonF> maskOutlines(const std::vector<std::uint8_t>& mask, int nx, int ny) {
+namespace {
+
+// Marching squares over the nodes where inside(k) holds for the node's index k = j * nx + i.
+template <class Inside>
+std::vector<QPolygonF> outlinesWhere(int nx, int ny, Inside inside) {
   // Nodes outside the grid count as outside the region, so every outline closes. Edge
   // midpoints are keyed in doubled coordinates shifted by 2: (2i+1, 2j) lies between nodes
   // (i, j) and (i+1, j), (2i, 2j+1) between (i, j) and (i, j+1).
   auto in = [&](int i, int j) {
-    return i >= 0 && j >= 0 && i < nx && j < ny && mask[static_cast<size_t>(j) * nx + i] != 0;
+    return i >= 0 && j >= 0 && i < nx && j < ny && inside(static_cast<size_t>(j) * nx + i);
   };
   const long width = 2L * nx + 6;
   auto key = [&](int X, int Y) { return static_cast<long>(Y + 2) * width + (X + 2); };
@@ -70,6 +74,31 @@ std::vector<QPolygonF> maskOutlines(const std::vector<std::uint8_t>& mask, int n
       at = next;
     } while (at != first && at >= 0);
     if (loop.size() >= 3) loops.push_back(loop);
+  }
+  return loops;
+}
+
+}  // namespace
+
+std::vector<QPolygonF> maskOutlines(const std::vector<std::uint8_t>& mask, int nx, int ny) {
+  return outlinesWhere(nx, ny, [&](size_t k) { return mask[k] != 0; });
+}
+
+std::vector<QPolygonF> valueOutlines(const std::vector<std::uint8_t>& values, int nx, int ny,
+                                     std::uint8_t value) {
+  std::vector<QPolygonF> loops =
+      outlinesWhere(nx, ny, [&](size_t k) { return values[k] == value; });
+  // Straight runs (along a row, a column or a 45-degree stair) as one edge: the vertices
+  // are half-integers, so collinearity is exact.
+  for (QPolygonF& loop : loops) {
+    QPolygonF kept;
+    const int n = loop.size();
+    for (int k = 0; k < n; ++k) {
+      const QPointF a = loop[(k + n - 1) % n], b = loop[k], c = loop[(k + 1) % n];
+      const double cross = (b.x() - a.x()) * (c.y() - b.y()) - (b.y() - a.y()) * (c.x() - b.x());
+      if (cross != 0.0) kept << b;
+    }
+    if (kept.size() >= 3) loop = std::move(kept);
   }
   return loops;
 }
@@ -157,9 +186,32 @@ void CoastItem::paintNoData(QPainter* p, const QPainterPath& area) {
   p->drawPath(area);
 }
 
+void CoastItem::paintNoGo(QPainter* p, const QPainterPath& area) {
+  QColor fill = noGoColor();
+  fill.setAlpha(100);
+  p->setPen(Qt::NoPen);
+  p->setBrush(fill);
+  p->drawPath(area);
+  p->setBrush(QBrush(noGoColor(), Qt::BDiagPattern));
+  p->drawPath(area);
+  p->setPen(QPen(noGoColor(), 1.6));
+  p->setBrush(Qt::NoBrush);
+  p->drawPath(area);
+}
+
+void CoastItem::paintShallow(QPainter* p, const QPainterPath& area) {
+  p->setPen(Qt::NoPen);
+  p->setBrush(shallowColor());
+  p->drawPath(area);
+  QColor dots = shallowColor();
+  dots.setAlpha(220);
+  p->setBrush(QBrush(dots, Qt::Dense6Pattern));
+  p->drawPath(area);
+}
+
 void CoastItem::draw(QCPPainter* painter) {
   if (!(painter->modes() & (QCPPainter::pmVectorized | QCPPainter::pmNoCaching))) ++screenPaints_;
-  if (land_.empty() && noData_.empty() && !shorelineShown() && noGo_.empty()) return;
+  if (land_.empty() && noData_.empty() && !shorelineShown() && !shown()) return;
   // The outlines close on the half-cell border around the grid: clip there.
   QCPAxis* xa = parentPlot()->xAxis;
   QCPAxis* ya = parentPlot()->yAxis;
@@ -176,31 +228,33 @@ void CoastItem::draw(QCPPainter* painter) {
     painter->setBrush(landColor());
     painter->drawPath(toPixels(land_));
   }
+  if (shown()) {
+    const ObstacleOutlines& o = *obstacles_;
+    if (!o.coast.empty()) {
+      painter->setPen(Qt::NoPen);
+      painter->setBrush(landColor());
+      painter->drawPath(toPixels(o.coast));
+    }
+    if (!o.shallow.empty()) paintShallow(painter, toPixels(o.shallow));
+    if (!o.clearance.empty()) {
+      painter->setPen(Qt::NoPen);
+      painter->setBrush(clearanceColor());
+      painter->drawPath(toPixels(o.clearance));
+    }
+  }
   if (shorelineShown()) {
-    QCPAxis* const x = parentPlot()->xAxis;
-    QCPAxis* const y = parentPlot()->yAxis;
     painter->setPen(QPen(shorelineColor(), 1.2));
     painter->setBrush(Qt::NoBrush);
     for (const QPolygonF& line : shoreline_) {
       QPolygonF px(line.size());
       for (int k = 0; k < line.size(); ++k)
-        px[k] = QPointF(x->coordToPixel(line[k].x()), y->coordToPixel(line[k].y()));
+        px[k] = QPointF(xa->coordToPixel(line[k].x()), ya->coordToPixel(line[k].y()));
       painter->drawPolyline(px);
     }
   }
-  for (const auto& area : noGo_) {
-    const QPainterPath path = toPixels(area);  // odd-even: holes stay open
-    QColor fill = noGoColor();
-    fill.setAlpha(100);
-    painter->setPen(Qt::NoPen);
-    painter->setBrush(fill);
-    painter->drawPath(path);
-    painter->setBrush(QBrush(noGoColor(), Qt::BDiagPattern));
-    painter->drawPath(path);
-    painter->setPen(QPen(noGoColor(), 1.6));
-    painter->setBrush(Qt::NoBrush);
-    painter->drawPath(path);
-  }
+  if (shown())
+    for (const auto& area : obstacles_->noGo)
+      paintNoGo(painter, toPixels(area));  // odd-even: holes stay open
   painter->restore();
 }
 

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "map/ObstacleOutlines.h"
 #include "ocean/FlowField.h"
 
 namespace oceanrl::ui {
@@ -18,6 +19,10 @@ namespace oceanrl::ui {
 // node units (node (i, j) at (i, j)). Filled with the odd-even rule, the loops give the
 // region with its holes (lakes, islands).
 std::vector<QPolygonF> maskOutlines(const std::vector<std::uint8_t>& mask, int nx, int ny);
+// The same outlines for the nodes where values[j * nx + i] == value, with the vertices of
+// straight runs dropped (one edge per run).
+std::vector<QPolygonF> valueOutlines(const std::vector<std::uint8_t>& values, int nx, int ny,
+                                     std::uint8_t value);
 
 // The GSHHG shoreline (ocean/Shoreline.h) over the field's lon/lat box, from the installed
 // file that suits its size; empty when none is installed or the file cannot be read, and
@@ -36,10 +41,22 @@ class CoastItem : public QCPAbstractItem {
   void setShoreline(std::vector<QPolygonF> lines) { shoreline_ = std::move(lines); }
   const std::vector<QPolygonF>& shoreline() const { return shoreline_; }
   void setShorelineVisible(bool on) { shorelineVisible_ = on; }
-  // No-go areas (--no-go): each its outer ring and holes in lon/lat, hatched in red.
-  void setNoGo(std::vector<std::vector<QPolygonF>> areas) { noGo_ = std::move(areas); }
-  const std::vector<std::vector<QPolygonF>>& noGo() const { return noGo_; }
+  // The mission's obstacles beyond the model's land (sim/ObstacleMap, as outlines): land by
+  // the real shoreline filled like land, the clearance band in orange, shallow water in blue,
+  // the no-go areas hatched in red; nullptr: none. View > Obstacles shows or hides them.
+  void setObstacles(std::shared_ptr<const ObstacleOutlines> o) { obstacles_ = std::move(o); }
+  const ObstacleOutlines* obstacles() const { return obstacles_.get(); }
+  void setObstaclesVisible(bool on) { obstaclesVisible_ = on; }
+  // What is drawn of them.
+  bool coastLandShown() const { return shown() && !obstacles_->coast.empty(); }
+  bool clearanceShown() const { return shown() && !obstacles_->clearance.empty(); }
+  bool shallowShown() const { return shown() && !obstacles_->shallow.empty(); }
+  int noGoShown() const { return shown() ? static_cast<int>(obstacles_->noGo.size()) : 0; }
   static QColor noGoColor() { return QColor(196, 32, 38); }
+  static QColor clearanceColor() { return QColor(236, 140, 30, 110); }
+  static QColor shallowColor() { return QColor(40, 120, 200, 90); }
+  static void paintNoGo(QPainter* p, const QPainterPath& area);
+  static void paintShallow(QPainter* p, const QPainterPath& area);
   bool shorelineShown() const { return shorelineVisible_ && !shoreline_.empty(); }
   double selectTest(const QPointF&, bool, QVariant*) const override { return -1; }
   // Paints into the screen buffer (not exports): the field layer's redraws.
@@ -58,11 +75,13 @@ class CoastItem : public QCPAbstractItem {
 
  private:
   QPainterPath toPixels(const std::vector<QPolygonF>& loops) const;
-  std::vector<QPolygonF> land_, noData_;      // in lon/lat
-  std::vector<QPolygonF> shoreline_;          // open polylines, lon/lat
-  std::vector<std::vector<QPolygonF>> noGo_;  // rings per area, lon/lat
-  bool shorelineVisible_ = false;             // View > GSHHG shoreline
-  QRectF bounds_;                             // lon/lat of the half-cell border
+  std::vector<QPolygonF> land_, noData_;  // in lon/lat
+  std::vector<QPolygonF> shoreline_;      // open polylines, lon/lat
+  bool shown() const { return obstaclesVisible_ && obstacles_; }
+  std::shared_ptr<const ObstacleOutlines> obstacles_;
+  bool obstaclesVisible_ = true;   // View > Obstacles
+  bool shorelineVisible_ = false;  // View > GSHHG shoreline
+  QRectF bounds_;                  // lon/lat of the half-cell border
   int screenPaints_ = 0;
 };
 

@@ -63,6 +63,12 @@ void addSymbol(QCPLegend* legend, const char* name, SymbolLegendItem::Icon icon)
   legend->addItem(
       new SymbolLegendItem(legend, QCoreApplication::translate("MapView", name), std::move(icon)));
 }
+// An entry whose name has one number: `name` with %1 for it.
+void addSymbol(QCPLegend* legend, const char* name, double number, SymbolLegendItem::Icon icon) {
+  legend->addItem(new SymbolLegendItem(
+      legend, QCoreApplication::translate("MapView", name).arg(number, 0, 'f', 0),
+      std::move(icon)));
+}
 }  // namespace
 
 void addEndPointEntries(QCPLegend* legend) {
@@ -72,25 +78,33 @@ void addEndPointEntries(QCPLegend* legend) {
             [](QCPPainter* p, const QRectF& r) { EndPointsItem::paintDot(p, r.center(), false); });
 }
 
-void addObstacleEntries(QCPLegend* legend, bool shoreline, bool noGo) {
-  if (shoreline)
+void addObstacleEntries(QCPLegend* legend, const CoastItem& coast) {
+  if (coast.shorelineShown())
     addSymbol(legend, "Shoreline (GSHHG)", [](QCPPainter* p, const QRectF& r) {
       p->setPen(QPen(CoastItem::shorelineColor(), 1.2));
       p->drawLine(QPointF(r.left() + 2, r.center().y()), QPointF(r.right() - 2, r.center().y()));
     });
-  if (noGo)
-    addSymbol(legend, "No-go area", [](QCPPainter* p, const QRectF& r) {
-      const QRectF box = r.adjusted(3, 2, -3, -2);
-      QColor fill = CoastItem::noGoColor();
-      fill.setAlpha(100);
-      p->setPen(Qt::NoPen);
-      p->setBrush(fill);
-      p->drawRect(box);
-      p->setBrush(QBrush(CoastItem::noGoColor(), Qt::BDiagPattern));
-      p->drawRect(box);
-      p->setPen(QPen(CoastItem::noGoColor(), 1.6));
-      p->setBrush(Qt::NoBrush);
-      p->drawRect(box);
+  const ObstacleOutlines* o = coast.obstacles();
+  auto box = [](const QRectF& r) { return r.adjusted(3, 2, -3, -2); };
+  if (coast.clearanceShown())
+    addSymbol(legend, "Clearance (%1 m)", o->clearanceMetres,
+              [box](QCPPainter* p, const QRectF& r) {
+                p->setPen(Qt::NoPen);
+                p->setBrush(CoastItem::clearanceColor());
+                p->drawRect(box(r));
+              });
+  if (coast.shallowShown())
+    addSymbol(legend, "Shallower than %1 m", o->shallowLimitMetres,
+              [box](QCPPainter* p, const QRectF& r) {
+                QPainterPath area;
+                area.addRect(box(r));
+                CoastItem::paintShallow(p, area);
+              });
+  if (coast.noGoShown() > 0)
+    addSymbol(legend, "No-go area", [box](QCPPainter* p, const QRectF& r) {
+      QPainterPath area;
+      area.addRect(box(r));
+      CoastItem::paintNoGo(p, area);
     });
 }
 

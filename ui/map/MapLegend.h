@@ -37,8 +37,10 @@ Qt::Alignment emptiestCorner(const QRect& area, const QSize& size, int margin,
 // (arrows, and the dots where the greedy action is to hold still).
 void addEndPointEntries(QCPLegend* legend);
 void addGreedyActionEntries(QCPLegend* legend);
-// The obstacles drawn besides the model's land: the real shoreline and the no-go areas.
-void addObstacleEntries(QCPLegend* legend, bool shoreline, bool noGo);
+class CoastItem;
+// The obstacles drawn besides the model's land: the real shoreline, the clearance band,
+// shallow water and the no-go areas, those that `coast` shows.
+void addObstacleEntries(QCPLegend* legend, const CoastItem& coast);
 
 // How much data a box at `r` (pixels) would cover on `plot`: 1 per water sample of an 8x6
 // grid (land and no data count nothing) and 4 per point of the visible `curves`.
