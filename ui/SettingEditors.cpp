@@ -6,9 +6,12 @@
 #include <QComboBox>
 #include <QCoreApplication>
 #include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QHBoxLayout>
 #include <QScrollBar>
 #include <QSpinBox>
+#include <QToolButton>
 #include <QValidator>
 #include <QWheelEvent>
 #include <climits>
@@ -213,12 +216,45 @@ class SeedEditor : public SettingEditor {
   SeedEdit* edit_;
 };
 
+// Text; with the usual values in an editable list, or with a file dialog ("…") beside it.
 class StringEditor : public SettingEditor {
  public:
   StringEditor(const SettingDescriptor& d, QWidget* parent) : SettingEditor(d, parent) {
-    edit_ = new QLineEdit;
-    row(this)->addWidget(edit_);
+    QHBoxLayout* l = row(this);
+    if (!d.choices.empty()) {
+      combo_ = new QComboBox;
+      combo_->setEditable(true);
+      combo_->setInsertPolicy(QComboBox::NoInsert);
+      for (const std::string& c : d.choices) combo_->addItem(text(c));
+      l->addWidget(combo_);
+      guardWheel(combo_);
+      connect(combo_, &QComboBox::activated, this, &SettingEditor::edited);
+      edit_ = combo_->lineEdit();
+    } else {
+      edit_ = new QLineEdit;
+      l->addWidget(edit_);
+    }
+    edit_->setObjectName(text(d.path()));
     connect(edit_, &QLineEdit::editingFinished, this, &SettingEditor::edited);
+    if (d.files) {
+      auto* pick = new QToolButton;
+      pick->setText(QStringLiteral("…"));
+      pick->setObjectName(text(d.path() + ".pick"));
+      pick->setToolTip(d.severalFiles ? tr("Choose the files") : tr("Choose the file"));
+      l->addWidget(pick);
+      connect(pick, &QToolButton::clicked, this,
+              [this, filter = text(d.files), several = d.severalFiles] {
+                const QString dir = QFileInfo(edit_->text().section(',', 0, 0)).absolutePath();
+                QString chosen;
+                if (several)
+                  chosen = QFileDialog::getOpenFileNames(this, QString(), dir, filter).join(',');
+                else
+                  chosen = QFileDialog::getOpenFileName(this, QString(), dir, filter);
+                if (chosen.isEmpty()) return;  // cancelled: unchanged
+                edit_->setText(chosen);
+                emit edited();
+              });
+    }
   }
   SettingValue value() const override { return edit_->text().toStdString(); }
   void setValue(const SettingValue& v) override {
@@ -226,7 +262,8 @@ class StringEditor : public SettingEditor {
   }
 
  private:
-  QLineEdit* edit_;
+  QComboBox* combo_ = nullptr;
+  QLineEdit* edit_ = nullptr;
 };
 
 // First and last model time, or "all" when off.

@@ -78,6 +78,10 @@ struct S {
     return d.names = std::move(n), d.labels = std::move(l), *this;
   }
   S& omitUnset() { return d.omitUnset = true, *this; }
+  S& choices(std::vector<std::string> c) { return d.choices = std::move(c), *this; }
+  S& files(const char* filter, bool several = false) {
+    return d.files = filter, d.severalFiles = several, *this;
+  }
   S& when(bool (*p)(const RunSettings&)) { return d.applies = p, *this; }
   operator SettingDescriptor() const { return d; }  // NOLINT: the list below reads as data
 };
@@ -218,9 +222,9 @@ const std::vector<SettingDescriptor>& settingsSchema() {
       field<&VS::headingMode>("heading_mode", "--heading-mode M", "heading mode", "Heading mode", "goal-relative: turns relative to the goal bearing (paper Eq. 2); incremental: to the current heading; route-relative: to the bearing of the next corner of the shortest way through water (the goal where it is in sight)").names({"goal-relative", "incremental", "route-relative"}),
       field<&ES::maxSteps>("max_steps", "--max-steps N", "max steps", "Step limit", "episode step limit").in(1, L::kMaxSteps),
       field<&ES::obstacleRule>("obstacle_rule", "--obstacle R", "obstacle rule", "Obstacle", "what a step into land or out of the region does").names({"stay", "end"}, {"stay in place", "end the episode"}),
-      field<&ES::coast>("coast", "--coast C", "coast", "Real coast", "the real shoreline as an obstacle: gshhg (GSHHG at the resolution the cells need, where installed), gshhg:f|h|i|l|c, or none"),
-      field<&ES::noGo>("no_go", "--no-go FILES", "no-go areas", "No-go areas", "polygons the vehicle must not enter, read by GDAL/OGR (GeoJSON, KML, GeoPackage, Shapefile); A,B for several files"),
-      field<&ES::bathymetry>("bathymetry", "--bathymetry FILE.nc", "bathymetry", "Bathymetry", "a bathymetry grid on lon/lat (a GEBCO subset: elevation, or depth positive down): water shallower than the vehicle's depth plus the bottom clearance is an obstacle"),
+      field<&ES::coast>("coast", "--coast C", "coast", "Real coast", "the real shoreline as an obstacle: gshhg (GSHHG at the resolution the cells need, where installed), gshhg:f|h|i|l|c, or none").choices({"gshhg", "gshhg:f", "gshhg:h", "gshhg:i", "gshhg:l", "gshhg:c", "none"}),
+      field<&ES::noGo>("no_go", "--no-go FILES", "no-go areas", "No-go areas", "polygons the vehicle must not enter, read by GDAL/OGR (GeoJSON, KML, GeoPackage, Shapefile); A,B for several files").files("No-go areas (*.geojson *.json *.kml *.gpkg *.shp);;All files (*)", true),
+      field<&ES::bathymetry>("bathymetry", "--bathymetry FILE.nc", "bathymetry", "Bathymetry", "a bathymetry grid on lon/lat (a GEBCO subset: elevation, or depth positive down): water shallower than the vehicle's depth plus the bottom clearance is an obstacle").files("Bathymetry (*.nc *.nc4 *.grd);;All files (*)"),
       field<&ES::bottomClearanceMetres>("bottom_clearance_m", "--bottom-clearance M", "bottom clearance", "Bottom clearance", "water kept under the vehicle where --bathymetry gives the depth").unit("m").in(0, 11000).ui(1, 1),
       field<&ES::clearanceMetres>("clearance_m", "--clearance M", "clearance", "Clearance", "distance kept from the coast, the model's land and every other obstacle").unit("m").in(0, 100000).ui(0, 50),
       field<&DS::timeVarying>("time_varying", "--time-varying", "time varying", "Currents change with time", "currents change with time, linear between model steps").group(G::Episode),

@@ -72,6 +72,12 @@ struct SettingDescriptor {
   int decimals = 3;                 // the panel's precision and step
   double step = 1.0;
   bool omitUnset = false;  // config.json leaves it out when unset (empty string, no range)
+  // String: what the panel offers besides typing. `choices`: the usual values; `files`: a
+  // file dialog with this filter ("NetCDF (*.nc)"), several files joined by ',' when
+  // `severalFiles`.
+  std::vector<std::string> choices;
+  const char* files = nullptr;
+  bool severalFiles = false;
   // Checked by validate() only when this holds (depth: not at the surface); nullptr: always.
   bool (*applies)(const RunSettings&) = nullptr;
   SettingValue (*get)(const RunSettings&) = nullptr;

@@ -6,12 +6,14 @@
 #include <gtest/gtest.h>
 
 #include <QAction>
+#include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QSpinBox>
 #include <QTemporaryDir>
+#include <QToolButton>
 
 #include "MainWindow.h"
 #include "MapView.h"
@@ -359,6 +361,37 @@ TEST_F(AppBaselineTest, TheClearanceBandIsDrawnWhereTheSetHasItAndFollowsAnEdit)
   ASSERT_TRUE(window->baseline()->reachable);
   EXPECT_NE(window->baseline()->travelTime, travel200);
   EXPECT_NEAR(window->baseline()->travelTime, travel200, 0.01 * travel200);
+}
+
+// The obstacle settings are picked, not only typed: the coast from its usual values (none
+// takes the real coast out of the set and off the map at once), the no-go areas and the
+// bathymetry with a file button beside each.
+TEST_F(AppBaselineTest, TheObstacleSettingsHaveTheirChoicesAndFileButtons) {
+  TrainingPanel* panel = window->panel();
+  auto* coast = panel->editor("environment.coast")->findChild<QComboBox*>();
+  ASSERT_TRUE(coast);
+  QStringList offered;
+  for (int i = 0; i < coast->count(); ++i) offered << coast->itemText(i);
+  EXPECT_EQ(offered,
+            QStringList({"gshhg", "gshhg:f", "gshhg:h", "gshhg:i", "gshhg:l", "gshhg:c", "none"}));
+  EXPECT_EQ(coast->currentText(), "gshhg");
+  for (const char* path : {"environment.no_go", "environment.bathymetry"}) {
+    auto* pick = panel->editor(path)->findChild<QToolButton*>();
+    ASSERT_TRUE(pick) << path;
+    EXPECT_TRUE(pick->isVisibleTo(panel)) << path;
+  }
+  EXPECT_FALSE(panel->editor("environment.clearance_m")->findChild<QToolButton*>());
+
+  ASSERT_TRUE(window->map()->coastLayer().coastLandShown());
+  coast->setCurrentIndex(coast->findText("none"));
+  emit coast->activated(coast->currentIndex());
+  EXPECT_EQ(panel->settings().environment.coast, "none");
+  ASSERT_TRUE(test::waitFor([&] {
+    return !window->baselinePending() && window->baseline() &&
+           window->baseline()->settings.environment.coast == "none";
+  }));
+  EXPECT_FALSE(window->map()->coastLayer().coastLandShown());
+  EXPECT_TRUE(window->map()->coastLayer().clearanceShown());  // round the model's land
 }
 
 // File > Check a path: a route another tool drew straight across Catalina is reported with
