@@ -113,9 +113,26 @@ FolderClaim::FolderClaim(const fs::path& folder) {
   const fs::path parent = folder.parent_path().empty() ? fs::path(".") : folder.parent_path();
   const fs::path lock = parent / ("." + folder.filename().string() + ".lock");
   for (int attempt = 0; attempt < 100; ++attempt) {
-    const int fd = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-    if (fd < 0)
-      throw SettingsError("cannot write into " + parent.string() + ": " + std::strerror(errno));
+    // Listed before it can exist by our hand, so that an end on a signal between its making
+    // and its locking removes it too; a lock file another run made is listed once it is ours.
+    liveOutputs::addFile(lock);
+    int fd = ::open(lock.c_str(), O_RDWR | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+    const bool created = fd >= 0;
+    if (!created) {
+      const int e = errno;
+      liveOutputs::dropFile(lock);
+      if (e != EEXIST)
+        throw SettingsError("cannot write into " + parent.string() + ": " + std::strerror(e));
+      fd = ::open(lock.c_str(), O_RDWR | O_CLOEXEC);
+      if (fd < 0) {
+        if (errno == ENOENT) continue;  // its holder has just removed it
+        throw SettingsError("cannot write into " + parent.string() + ": " + std::strerror(errno));
+      }
+    }
+    auto giveUp = [&] {
+      if (created) liveOutputs::dropFile(lock);
+      ::close(fd);
+    };
     if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
       const int e = errno;
       if (e == EWOULDBLOCK) {
@@ -127,12 +144,13 @@ FolderClaim::FolderClaim(const fs::path& folder) {
           if (n > 0) pid = std::strtol(buf, nullptr, 10);
           if (pid <= 0) ::usleep(5000);
         }
-        ::close(fd);
+        giveUp();
         throw SettingsError(folder.string() + " is being written by another oceanrl run" +
                             (pid > 0 ? " (pid " + std::to_string(pid) + ")" : std::string()) +
                             "; wait for it to finish or choose another --out");
       }
-      ::close(fd);
+      if (created) ::unlink(lock.c_str());
+      giveUp();
       if (e == ENOLCK || e == EOPNOTSUPP) return;  // a file system without locks: no claim
       throw SettingsError("cannot lock " + lock.string() + ": " + std::strerror(e));
     }
@@ -142,16 +160,16 @@ FolderClaim::FolderClaim(const fs::path& folder) {
     }, named{};
     if (::fstat(fd, &held) != 0 || ::stat(lock.c_str(), &named) != 0 ||
         held.st_ino != named.st_ino || held.st_dev != named.st_dev) {
-      ::close(fd);
+      giveUp();
       continue;
     }
+    if (!created) liveOutputs::addFile(lock);
     const std::string pid = std::to_string(::getpid()) + "\n";
     if (::ftruncate(fd, 0) != 0 || ::pwrite(fd, pid.data(), pid.size(), 0) < 0) {
       // The claim holds without the PID; the message of a second run just lacks it.
     }
     lockFile_ = lock;
     fd_ = fd;
-    liveOutputs::addFile(lockFile_);
     return;
   }
   throw SettingsError("cannot claim " + folder.string() + ": its lock file keeps changing");
