@@ -13,7 +13,4 @@ target_include_directories(oceanrl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(oceanrl PRIVATE oceanrl_core $<$<BOOL:${OCEANRL_GUI}>:oceanrl_ui>)
 target_compile_definitions(oceanrl PRIVATE OCEANRL_VERSION="${PROJECT_VERSION}"
   OCEANRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# Where an install keeps its data and presets (only these files: a new prefix recompiles two).
-set_source_files_properties(CommonOptions.cpp cmd_sweep.cpp PROPERTIES
-  COMPILE_DEFINITIONS OCEANRL_INSTALL_DATADIR="${OCEANRL_INSTALL_DATADIR}")
 install(TARGETS oceanrl RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

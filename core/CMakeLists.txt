@@ -10,9 +10,10 @@ target_link_libraries(oceanrl_core
   PRIVATE PkgConfig::NETCDF_CXX4 PkgConfig::OCEANRL_HDF5 PkgConfig::LIBCRYPTO GDAL::GDAL)
 # The version in the marker of the folders oceanrl writes and in policy files.
 target_compile_definitions(oceanrl_core PRIVATE OCEANRL_VERSION="${PROJECT_VERSION}")
-# Where the bundled files are (ocean/DataFiles.cpp alone: a new prefix recompiles one file).
-set_source_files_properties(ocean/DataFiles.cpp PROPERTIES COMPILE_DEFINITIONS
-  "OCEANRL_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\";OCEANRL_INSTALL_DATADIR=\"${OCEANRL_INSTALL_DATADIR}\"")
+# Where the bundled files are: a configured source, so that a new prefix compiles that one
+# file again (a per-file definition would change the target's flags and rebuild them all).
+configure_file(ocean/BuildPlaces.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/BuildPlaces.cpp @ONLY)
+target_sources(oceanrl_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/BuildPlaces.cpp)
 if(NOT OCEANRL_VECTOR_CLONES)
   set_property(SOURCE rl/Trainer.cpp APPEND PROPERTY COMPILE_DEFINITIONS OCEANRL_NO_VECTOR_CLONES)
 endif()

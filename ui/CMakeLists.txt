@@ -12,9 +12,6 @@ target_link_libraries(oceanrl_ui PUBLIC oceanrl_core Qt6::Core Qt6::Gui Qt6::Wid
   Qt6::PrintSupport Qt6::Svg QCustomPlotQt6::QCustomPlotQt6)
 # Where to look for the bundled data when running from a build tree.
 target_compile_definitions(oceanrl_ui PRIVATE OCEANRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# ... and in an install (on DataPaths.cpp alone: a new prefix recompiles one file).
-set_source_files_properties(DataPaths.cpp PROPERTIES
-  COMPILE_DEFINITIONS OCEANRL_INSTALL_DATADIR="${OCEANRL_INSTALL_DATADIR}")
 
 # App throughput harness: training speed in the app vs headless, update rate, event-loop stall.
 add_executable(oceanrl_app_throughput ${CMAKE_CURRENT_SOURCE_DIR}/bench/app_throughput.cpp)

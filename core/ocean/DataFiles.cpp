@@ -6,6 +6,8 @@
 #include <set>
 #include <system_error>
 
+#include "ocean/BuildPlaces.h"
+
 namespace oceanrl {
 namespace fs = std::filesystem;
 
@@ -76,17 +78,8 @@ namespace {
 std::vector<std::string> programDirectories() {
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-#ifdef OCEANRL_SOURCE_DIR
-  const std::string source = OCEANRL_SOURCE_DIR;
-#else
-  const std::string source;
-#endif
-#ifdef OCEANRL_INSTALL_DATADIR
-  const std::string install = OCEANRL_INSTALL_DATADIR;
-#else
-  const std::string install;
-#endif
-  return installDirectories(ec ? std::string() : exe.parent_path().string(), source, install);
+  return installDirectories(ec ? std::string() : exe.parent_path().string(), buildSourceDir(),
+                            buildInstallDataDir());
 }
 
 // The first of `dirs` holding the regular file `name`, canonical; "" if none.
