@@ -32,35 +32,56 @@ void FieldSession::setTimeIndex(int t) {
   timeIndex_ = field_ ? std::clamp(t, 0, field_->nt() - 1) : std::max(0, t);
 }
 
-QString FieldSession::landCheck(LonLat p) const {
+QString FieldSession::pointProblem(LonLat p, const EnvironmentSettings& env,
+                                   const char* what) const {
   if (!field_) return tr("no current field is loaded");
-  const Vec2 xy = field_->projection().toXY(p);
-  if (!field_->inside(xy.x, xy.y)) return tr("%1 is outside the data region").arg(lonLatText(p));
-  if (!field_->isWater(p)) return tr("%1 is on land").arg(lonLatText(p));
-  return QString();
+  try {
+    return QString::fromStdString(
+        missionPointProblem(*ObstacleMap::forMission(field_, env), p, what));
+  } catch (const std::exception& e) {
+    return QString::fromStdString(e.what());  // an obstacle setting that cannot be used
+  }
 }
 
-bool FieldSession::accepts(const MissionSettings& m, const QString& what, QString* message) const {
-  for (const auto& [name, p] : {std::pair{tr("Start"), m.start}, std::pair{tr("Goal"), m.goal}}) {
-    if (const QString why = landCheck(p); !why.isEmpty()) {
+bool FieldSession::accepts(const MissionSettings& m, const EnvironmentSettings& env,
+                           const QString& what, QString* message) const {
+  for (const auto& [name, p, word] :
+       {std::tuple{tr("Start"), m.start, "start"}, std::tuple{tr("Goal"), m.goal, "goal"}}) {
+    if (const QString why = pointProblem(p, env, word); !why.isEmpty()) {
       *message = tr("%1 refused: %2").arg(what.isEmpty() ? name : what, why);
       return false;
     }
   }
-  const QString problem = missionProblem(m);
+  const QString problem = missionProblem(m, env);
+  // A goal the start cannot reach is refused where it is clicked; a start moved into other
+  // water is kept, so that both points can be moved there one after the other.
+  if (!problem.isEmpty() && what == tr("Goal")) {
+    *message = tr("%1 refused: %2").arg(what, problem);
+    return false;
+  }
   *message = what.isEmpty()
                  ? problem
                  : tr("%1 set").arg(what) + (problem.isEmpty() ? QString() : "; " + problem);
   return true;
 }
 
-QString FieldSession::missionProblem(const MissionSettings& m) const {
-  for (const auto& [what, p] : {std::pair{tr("start"), m.start}, std::pair{tr("goal"), m.goal}}) {
-    const QString why = landCheck(p);
-    if (!why.isEmpty()) return tr("the %1 %2").arg(what, why);
+QString FieldSession::missionProblem(const MissionSettings& m,
+                                     const EnvironmentSettings& env) const {
+  if (!field_) return tr("no current field is loaded");
+  for (const auto& [what, p] : {std::pair{"start", m.start}, std::pair{"goal", m.goal}}) {
+    const QString why = pointProblem(p, env, what);
+    if (!why.isEmpty()) return why;
   }
-  if (!field_->connectedThroughWater(m.start, m.goal))
-    return tr("start and goal are not connected through water");
+  try {
+    const auto set = ObstacleMap::forMission(field_, env);
+    const LocalProjection& projection = field_->projection();
+    if (!set->connected(projection.toXY(m.start), projection.toXY(m.goal)))
+      return tr(
+          "start and goal are not connected through water clear of the obstacles (the "
+          "model's land, the real coast, the clearance, shallow water, no-go areas)");
+  } catch (const std::exception& e) {
+    return QString::fromStdString(e.what());
+  }
   return QString();
 }
 
@@ -69,9 +90,10 @@ QString FieldSession::runProblem(const RunSettings& s) const {
   QStringList all;
   for (const auto& p : s.validate()) all << QString::fromStdString(p);
   if (!all.isEmpty()) return all.join('\n');
-  QString problem = missionProblem(s.mission);
+  QString problem = missionProblem(s.mission, s.environment);
   try {
-    if (problem.isEmpty()) resolveMission(*field_, s.mission);
+    if (problem.isEmpty())
+      resolveMission(*ObstacleMap::forMission(field_, s.environment), s.mission);
   } catch (const std::exception& e) {
     problem = QString::fromStdString(e.what());
   }
@@ -85,11 +107,11 @@ double FieldSession::goalRadiusMetres(const MissionSettings& m) const {
   return m.goalRadiusFraction * std::hypot(b.x - a.x, b.y - a.y);
 }
 
-bool FieldSession::placeMission(const MissionSettings& wanted) {
+bool FieldSession::placeMission(const MissionSettings& wanted, const EnvironmentSettings& env) {
   mission_ = wanted;
-  if (!field_ || missionProblem(wanted).isEmpty()) return false;
+  if (!field_ || missionProblem(wanted, env).isEmpty()) return false;
   const MissionSettings defaults;
-  if (missionProblem(defaults).isEmpty()) {
+  if (missionProblem(defaults, env).isEmpty()) {
     mission_.start = defaults.start;
     mission_.goal = defaults.goal;
     return false;

@@ -42,21 +42,26 @@ class FieldSession : public QObject {
 
   const MissionSettings& mission() const { return mission_; }
   void setMission(const MissionSettings& m) { mission_ = m; }
-  // Empty when p is open water of the field, else why not ("… is on land").
-  QString landCheck(LonLat p) const;
-  // Whether the proposed mission `m` may replace the current one: false when a point is on
-  // land or outside. *message says so ("Goal refused: …"; `what` names the point proposed,
-  // empty = either), or what was set and whether start and goal are connected.
-  bool accepts(const MissionSettings& m, const QString& what, QString* message) const;
-  // Empty when the mission can be flown here: start and goal in water and connected.
-  QString missionProblem(const MissionSettings& m) const;
+  // Empty when p can be the mission's `what` ("start", "goal") on this field with the
+  // obstacle settings `env` (the mission's obstacle set, sim/ObstacleMap), else why not, as
+  // the command line says it ("goal -118.58,33.46 is on land by the GSHHG shoreline …").
+  QString pointProblem(LonLat p, const EnvironmentSettings& env, const char* what) const;
+  // Whether the proposed mission `m` may replace the current one: false when a point is
+  // outside, on land, in the obstacle set, or when a goal is proposed (`what` = "Goal") in
+  // water the start cannot reach. *message says so ("Goal refused: …"; `what` names the point
+  // proposed, empty = either), or what was set and whether start and goal are connected.
+  bool accepts(const MissionSettings& m, const EnvironmentSettings& env, const QString& what,
+               QString* message) const;
+  // Empty when the mission can be flown here: start and goal clear and connected through
+  // the clear water of the obstacle set.
+  QString missionProblem(const MissionSettings& m, const EnvironmentSettings& env) const;
   double goalRadiusMetres(const MissionSettings& m) const;
   // Empty when a run with `s` can start here, else every problem, one a line.
   QString runProblem(const RunSettings& s) const;
   // Sets the mission for the field: `wanted` if it fits, else the default mission if that
   // fits, else start and goal at the water nearest to the west and east thirds of the
   // middle row, connected through water. Returns true when the points were auto-placed.
-  bool placeMission(const MissionSettings& wanted);
+  bool placeMission(const MissionSettings& wanted, const EnvironmentSettings& env);
 
   // `s` with this session's data (file, slice, hour) and mission.
   RunSettings withData(RunSettings s) const;

@@ -245,7 +245,7 @@ void MainWindow::showSlice() {
     shore->setEnabled(map_->hasShoreline());
     shore->setStatusTip(map_->shorelineSource());
   }
-  if (session_->placeMission(session_->mission()))
+  if (session_->placeMission(session_->mission(), currentRunSettings().environment))
     showStatus(
         tr("The saved mission is not in open water here: start and goal were placed "
            "automatically; click the map to change them"));
@@ -272,7 +272,10 @@ void MainWindow::requestBaseline() {
 
 void MainWindow::updateResultText() {
   const MissionSettings& m = mission();
-  const bool connected = !field() || field()->connectedThroughWater(m.start, m.goal);
+  // Through the water clear of the obstacle set (a run that trains was checked at Start).
+  const bool connected =
+      !field() || isTraining() ||
+      !session_->missionProblem(m, currentRunSettings().environment).contains(tr("not connected"));
   resultText_ = view_->showResults(connected);
   missions_->refresh();
 }
@@ -287,7 +290,8 @@ void MainWindow::onMissionEdited() { proposeMission(panel_->mission(), QString()
 
 bool MainWindow::proposeMission(const MissionSettings& m, const QString& what) {
   QString message = tr("Stop training to change the mission");
-  const bool ok = !isTraining() && session_->accepts(m, what, &message);
+  const bool ok =
+      !isTraining() && session_->accepts(m, currentRunSettings().environment, what, &message);
   if (!ok) lastError_ = message;
   applyMission(ok ? m : mission());
   if (!message.isEmpty()) showStatus(message);

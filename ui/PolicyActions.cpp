@@ -137,9 +137,9 @@ std::optional<PolicyActions::Loaded> PolicyActions::finishLoad(const QString& pa
     out.settings = policy->settings;
     const RunSettings data = session_->withData(out.settings);
     out.settings.data = data.data;
-    for (const auto& [what, p] : {std::pair{tr("start"), out.settings.mission.start},
-                                  std::pair{tr("goal"), out.settings.mission.goal}}) {
-      const QString why = session_->landCheck(p);
+    for (const auto& [what, p] : {std::pair{"start", out.settings.mission.start},
+                                  std::pair{"goal", out.settings.mission.goal}}) {
+      const QString why = session_->pointProblem(p, out.settings.environment, what);
       if (!why.isEmpty())
         throw SettingsError(
             tr("the policy's %1 does not fit this field: %2").arg(what, why).toStdString());

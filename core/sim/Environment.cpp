@@ -13,26 +13,38 @@ std::string formatLonLat(LonLat p) {
   return s.str();
 }
 
-void requireOpenWater(const FlowField& field, LonLat where, Vec2 xy, const char* what) {
+std::string openWaterProblem(const FlowField& field, LonLat where, Vec2 xy, const char* what) {
+  std::ostringstream s;
+  s.precision(6);
+  s << what << " " << formatLonLat(where);
   if (!field.inside(xy.x, xy.y)) {
     const LonLat lo = field.projection().toLonLat({field.xMin(), field.yMin()});
     const LonLat hi = field.projection().toLonLat({field.xMax(), field.yMax()});
-    std::ostringstream s;
-    s.precision(6);
-    s << what << " " << formatLonLat(where) << " is outside the region of the data (lon " << lo.lon
-      << " to " << hi.lon << ", lat " << lo.lat << " to " << hi.lat << ")";
-    throw SettingsError(s.str());
+    s << " is outside the region of the data (lon " << lo.lon << " to " << hi.lon << ", lat "
+      << lo.lat << " to " << hi.lat << ")";
+    return s.str();
   }
-  if (!field.isWater(xy.x, xy.y))
-    throw SettingsError(
-        std::string(what) + " " + formatLonLat(where) +
-        " is on land or where the data has no current; choose a point in open water");
+  if (field.isWater(xy.x, xy.y)) return std::string();
+  if (field.kindAt(xy.x, xy.y) == FlowField::NodeKind::NoData)
+    s << " is where the data has no current (no data); choose a point in open water";
+  else
+    s << " is on land (the model's land mask); choose a point in open water";
+  return s.str();
 }
 
-void requireClear(const ObstacleMap& obstacles, LonLat where, Vec2 xy, const char* what) {
-  requireOpenWater(obstacles.field(), where, xy, what);
+void requireOpenWater(const FlowField& field, LonLat where, Vec2 xy, const char* what) {
+  if (std::string problem = openWaterProblem(field, where, xy, what); !problem.empty())
+    throw SettingsError(problem);
+}
+
+}  // namespace
+
+std::string missionPointProblem(const ObstacleMap& obstacles, LonLat where, const char* what) {
+  const Vec2 xy = obstacles.field().projection().toXY(where);
+  if (std::string problem = openWaterProblem(obstacles.field(), where, xy, what); !problem.empty())
+    return problem;
   const ObstacleKind kind = obstacles.kindAt(xy.x, xy.y);
-  if (kind == ObstacleKind::Clear) return;
+  if (kind == ObstacleKind::Clear) return std::string();
   std::ostringstream s;
   s.precision(6);
   s << what << " " << formatLonLat(where);
@@ -69,7 +81,14 @@ void requireClear(const ObstacleMap& obstacles, LonLat where, Vec2 xy, const cha
     s << " (about " << std::lround(d) << " m away); choose a point farther out or a smaller "
       << "--clearance";
   }
-  throw SettingsError(s.str());
+  return s.str();
+}
+
+namespace {
+
+void requireClear(const ObstacleMap& obstacles, LonLat where, const char* what) {
+  if (std::string problem = missionPointProblem(obstacles, where, what); !problem.empty())
+    throw SettingsError(problem);
 }
 
 MissionXY finishMission(MissionXY m, const MissionSettings& mission) {
@@ -99,8 +118,8 @@ MissionXY resolveMission(const ObstacleMap& obstacles, const MissionSettings& mi
   MissionXY m;
   m.start = obstacles.field().projection().toXY(mission.start);
   m.goal = obstacles.field().projection().toXY(mission.goal);
-  requireClear(obstacles, mission.start, m.start, "start");
-  requireClear(obstacles, mission.goal, m.goal, "goal");
+  requireClear(obstacles, mission.start, "start");
+  requireClear(obstacles, mission.goal, "goal");
   return finishMission(m, mission);
 }
 

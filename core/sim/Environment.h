@@ -30,6 +30,11 @@ MissionXY resolveMission(const FlowField& field, const MissionSettings& mission)
 // The same against a mission's obstacle set: a start or goal in it is refused naming the
 // part (the model's land, the coast, the clearance and the obstacle it keeps from).
 MissionXY resolveMission(const ObstacleMap& obstacles, const MissionSettings& mission);
+// Why `where` cannot be a mission's `what` ("start", "goal") in `obstacles`, as
+// resolveMission says it: outside the region, on the model's land, where the data has no
+// current, or in the part of the set it lies in (the GSHHG coast, the clearance and what it
+// keeps from, shallow water, the no-go area and its file); empty when it can.
+std::string missionPointProblem(const ObstacleMap& obstacles, LonLat where, const char* what);
 
 // Refuses, before any planning or training, a mission whose start and goal lie in different
 // bodies of water (FlowField::connectedThroughWater): `optimal`, `train`, `train --seeds` and

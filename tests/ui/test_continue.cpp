@@ -198,7 +198,7 @@ TEST_F(ContinueTest, AutoPlacedStartAndGoalAreConnectedThroughWater) {
   EXPECT_TRUE(window->field()->connectedThroughWater(m.start, m.goal));
 }
 
-TEST_F(ContinueTest, AGoalInWaterNotConnectedToTheStartSaysSo) {
+TEST_F(ContinueTest, AGoalInWaterNotConnectedToTheStartIsRefusedAtTheClick) {
   // The first bundled file with water that the mission's start cannot reach.
   std::optional<LonLat> cut;
   for (const char* name : {"caroms_scb_san_pedro_bay_surface_20220101.nc",
@@ -215,7 +215,17 @@ TEST_F(ContinueTest, AGoalInWaterNotConnectedToTheStartSaysSo) {
     if (cut) break;
   }
   if (!cut) GTEST_SKIP() << "all water of the bundled files is connected";
-  ASSERT_TRUE(window->setGoal(*cut));
+  // Refused where it is clicked, the mission kept.
+  const MissionSettings before = window->mission();
+  EXPECT_FALSE(window->setGoal(*cut));
+  const QString said = window->statusBar()->currentMessage();
+  EXPECT_TRUE(said.contains("Goal refused") && said.contains("not connected"))
+      << said.toStdString();
+  EXPECT_DOUBLE_EQ(window->mission().goal.lon, before.goal.lon);
+  EXPECT_DOUBLE_EQ(window->mission().goal.lat, before.goal.lat);
+  // A start moved there is kept (so that both can be moved, one after the other), and Start
+  // says why it cannot train.
+  ASSERT_TRUE(window->setStart(*cut));
   EXPECT_TRUE(window->statusBar()->currentMessage().contains("not connected"))
       << window->statusBar()->currentMessage().toStdString();
   EXPECT_TRUE(window->resultText().contains("not connected")) << window->resultText().toStdString();

@@ -23,6 +23,7 @@
 #include "TrainingPlots.h"
 #include "UiTestSupport.h"
 #include "WindowTest.h"
+#include "sim/ObstacleMap.h"
 
 namespace oceanrl::ui {
 namespace {
@@ -177,6 +178,47 @@ TEST_F(MainWindowTest, AClickOnLandIsRefused) {
   QTest::mouseClick(window->map(), Qt::RightButton, {}, pixelOf(land));
   EXPECT_DOUBLE_EQ(window->mission().goal.lon, before.goal.lon);
   EXPECT_TRUE(window->statusBar()->currentMessage().contains("Goal refused"));
+}
+
+// The obstacle set refuses at the click what the run would refuse at Start, naming its part:
+// the real island where the model has water (Santa Catalina's west end), a point off the
+// coast inside the clearance, and a node without data, which says "no data", not "land".
+TEST_F(MainWindowTest, AClickInTheObstacleSetIsRefusedNamingItsPart) {
+  const MissionSettings before = window->mission();
+  ASSERT_TRUE(window->field()->isWater(LonLat{-118.58, 33.46}));  // water in the model
+  QTest::mouseClick(window->map(), Qt::RightButton, {}, pixelOf({-118.58, 33.46}));
+  QString said = window->statusBar()->currentMessage();
+  EXPECT_TRUE(said.contains("Goal refused") && said.contains("GSHHG shoreline"))
+      << said.toStdString();
+  EXPECT_DOUBLE_EQ(window->mission().goal.lon, before.goal.lon);
+
+  // A point of the clearance band in the model's water.
+  const RunSettings s = window->currentRunSettings();
+  const auto set = ObstacleMap::forMission(window->field(), s.environment);
+  const RasterGrid& g = set->grid();
+  std::optional<LonLat> band;
+  for (size_t k = 0; k < g.size() && !band; ++k) {
+    if (set->kinds()[k] != static_cast<std::uint8_t>(ObstacleKind::Clearance)) continue;
+    const Vec2 xy{g.x0 + (static_cast<double>(k % g.nx) + 0.5) * g.cell,
+                  g.y0 + (static_cast<double>(k / g.nx) + 0.5) * g.cell};
+    if (window->field()->isWater(xy.x, xy.y)) band = window->field()->projection().toLonLat(xy);
+  }
+  ASSERT_TRUE(band);
+  EXPECT_FALSE(window->setStart(*band));
+  said = window->statusBar()->currentMessage();
+  EXPECT_TRUE(said.contains("Start refused") && said.contains("within the clearance of 200 m"))
+      << said.toStdString();
+  EXPECT_DOUBLE_EQ(window->mission().start.lon, before.start.lon);
+
+  // DOPPIO's rotated grid: its bounding box's corner holds no data.
+  ASSERT_TRUE(window->openFile(
+      QStringLiteral(OCEANRL_SOURCE_DIR "/data/roms_doppio_gulf_of_maine_his_20171101.nc")));
+  const FlowField& f = *window->field();
+  ASSERT_EQ(f.nodeKind(0, 0), FlowField::NodeKind::NoData);
+  EXPECT_FALSE(window->setGoal(f.projection().toLonLat({f.x0(), f.y0()})));
+  said = window->statusBar()->currentMessage();
+  EXPECT_TRUE(said.contains("no data")) << said.toStdString();
+  EXPECT_FALSE(said.contains("land")) << said.toStdString();
 }
 
 TEST_F(MainWindowTest, ABrokenFileIsReportedAndTheFieldKept) {
