@@ -40,7 +40,7 @@ QString resultSummary(const std::optional<RolloutResult>& greedy, int greedyHour
   QStringList lines;
   const int planHour = plan ? plan->settings.data.timeIndex : greedyHour;
   const QString hour =
-      planHour != greedyHour ? QObject::tr(" (hour %1)").arg(greedyHour + 1) : QString();
+      planHour != greedyHour ? QObject::tr(" (hour %1)").arg(greedyHour) : QString();
   if (greedy) {
     lines << (greedy->reachedGoal
                   ? QObject::tr("Greedy policy%1 reaches the goal in %2 steps (%3 h of travel).")
@@ -68,7 +68,7 @@ QString resultSummary(const std::optional<RolloutResult>& greedy, int greedyHour
     lines << QObject::tr("No time-optimal path: the goal cannot be reached at full speed.");
   else if (plan)
     lines << QObject::tr("Time-optimal path%1: %2 steps (%3 h).")
-                 .arg(hour.isEmpty() ? hour : QObject::tr(" (hour %1)").arg(planHour + 1))
+                 .arg(hour.isEmpty() ? hour : QObject::tr(" (hour %1)").arg(planHour))
                  .arg(plan->steps)
                  .arg(plan->travelTime / 3600.0, 0, 'f', 1);
   else if (planPending)
@@ -83,8 +83,8 @@ QString resultSummary(const std::optional<RolloutResult>& greedy, int greedyHour
       lines << QObject::tr(
                    "Optimality gap: n/a (the greedy path is of hour %1, the time-optimal "
                    "path of hour %2: train in this hour to compare).")
-                   .arg(greedyHour + 1)
-                   .arg(planHour + 1);
+                   .arg(greedyHour)
+                   .arg(planHour);
     else
       lines << QObject::tr("Optimality gap: n/a (the greedy path does not reach the goal).");
   }

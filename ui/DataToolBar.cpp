@@ -147,4 +147,6 @@ void DataToolBar::showTime(const FieldSession& session) {
   timeLabel_->setText(session.timeText(session.timeIndex()));
 }
 
+QString DataToolBar::timeLabelText() const { return timeLabel_->text(); }
+
 }  // namespace oceanrl::ui

@@ -26,6 +26,7 @@ class DataToolBar : public QToolBar {
 
  public:
   explicit DataToolBar(QWidget* parent = nullptr);
+  QString timeLabelText() const;  // the hour shown beside the slider
 
   // Depth choices, hour range and hour of `session` (no signals are sent).
   void showSession(const FieldSession& session);

@@ -170,11 +170,15 @@ QString FieldSession::timeText(int t) const {
   if (!field_ || field_->times().empty()) return QString();
   t = std::clamp(t, 0, static_cast<int>(field_->times().size()) - 1);
   const double hours = (field_->times()[t] - field_->times().front()) / 3600.0;
-  return tr(" %1  (+%2 h, %3 of %4)")
+  // Hours numbered as everywhere else (--time-index, config.json, the caption, the result
+  // text): the file's time index, from 0.
+  const int first = field_->firstTimeIndex();
+  return tr(" %1  (+%2 h, hour %3 of %4–%5)")
       .arg(QString::fromStdString(isoUtc(field_->times()[t])))
       .arg(hours, 0, 'f', 1)
-      .arg(t + 1)
-      .arg(field_->nt());
+      .arg(first + t)
+      .arg(first)
+      .arg(first + field_->nt() - 1);
 }
 
 int FieldSession::hourAt(int startHour, double elapsed, bool loop) const {

@@ -153,6 +153,7 @@ class MainWindow : public QMainWindow {
   const QString& currentFile() const { return session_->path(); }
   QComboBox* depthBox() const { return data_->depthBox(); }
   QSlider* timeSlider() const { return data_->timeSlider(); }
+  QString timeLabelText() const { return data_->timeLabelText(); }
   const QString& lastError() const { return lastError_; }
   int snapshotsReceived() const { return training_->snapshotsReceived(); }
   int refreshes() const { return refreshes_; }

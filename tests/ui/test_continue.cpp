@@ -25,6 +25,7 @@
 #include "TrainingPanel.h"
 #include "UiTestSupport.h"
 #include "io/ConfigJson.h"
+#include "map/MapCaption.h"
 #include "sim/Presets.h"
 
 namespace oceanrl::ui {
@@ -263,7 +264,12 @@ TEST_F(ContinueTest, AnotherHourNeverMixesTheGreedyPathOfOneHourWithThePlanOfAno
   ASSERT_TRUE(waitForBaseline());
   EXPECT_EQ(window->baseline()->settings.data.timeIndex, 5);
   EXPECT_FALSE(window->optimalityGap());
-  EXPECT_TRUE(window->resultText().contains("hour 1")) << window->resultText().toStdString();
+  // One numbering: the hour's time index, as the toolbar, the caption and --time-index say.
+  EXPECT_TRUE(window->resultText().contains("hour 0")) << window->resultText().toStdString();
+  EXPECT_TRUE(window->resultText().contains("hour 5")) << window->resultText().toStdString();
+  EXPECT_TRUE(window->timeLabelText().contains("hour 5 of 0–24"))
+      << window->timeLabelText().toStdString();
+  EXPECT_TRUE(mapCaption(window->field().get(), 5, std::nullopt, QString()).contains("hour 5 ("));
   EXPECT_FALSE(window->resultText().contains("Optimality gap: 0"));
   window->setTimeIndex(0);  // back in the hour it was trained in: the gap again
   ASSERT_TRUE(waitForBaseline());
