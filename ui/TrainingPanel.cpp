@@ -4,6 +4,7 @@
 #include <QApplication>
 #include <QComboBox>
 #include <QDir>
+#include <QElapsedTimer>
 #include <QFileInfo>
 #include <QFormLayout>
 #include <QGridLayout>
@@ -376,18 +377,46 @@ void TrainingPanel::setRunState(RunState s) {
                      static_cast<QWidget*>(savePreset_)})
     w->setEnabled(idle);
   if (s == RunState::Paused) rate_->setText(tr("Paused"));
-  if (idle) rate_->clear();  // no rate or time left once a run has ended
+  if (idle) {  // no rate or time left once a run has ended
+    rate_->clear();
+    recent_.clear();
+  }
+  if (s == RunState::Paused) recent_.clear();  // the pause is not a slow rate
 }
 
 void TrainingPanel::setProgress(int done, int total, double episodesPerSecond,
-                                double stepsPerSecond) {
+                                double stepsPerSecond, qint64 nowMs) {
   progress_->setRange(0, std::max(1, total));
   progress_->setValue(std::min(done, std::max(1, total)));
-  const double left = episodesPerSecond > 0.0 ? (total - done) / episodesPerSecond : -1.0;
+  if (done <= 0 || episodesPerSecond <= 0.0) {  // nothing measured yet: no rate to give
+    recent_.clear();
+    rate_->clear();
+    return;
+  }
+  static const QElapsedTimer clock = [] {
+    QElapsedTimer t;
+    t.start();
+    return t;
+  }();
+  const qint64 now = nowMs >= 0 ? nowMs : clock.elapsed();
+  if (!recent_.empty() && (done < recent_.back().done || now < recent_.back().ms))
+    recent_.clear();  // another run
+  recent_.push_back({now, done});
+  constexpr qint64 kWindowMs = 5000;
+  while (recent_.size() > 2 && now - recent_[1].ms >= kWindowMs) recent_.pop_front();
+  // The recent rate once the window spans a second; the run's average before.
+  double rate = episodesPerSecond;
+  const Sample& first = recent_.front();
+  if (now - first.ms >= 1000 && done > first.done) {
+    rate = (done - first.done) * 1000.0 / static_cast<double>(now - first.ms);
+  }
+  const double left = (total - done) / rate;
   rate_->setText(tr("%1 episodes/s · %2 steps/s · %3 left")
-                     .arg(compact(episodesPerSecond), compact(stepsPerSecond),
+                     .arg(compact(rate), compact(stepsPerSecond),
                           done >= total ? QStringLiteral("0 s") : duration(left)));
 }
+
+QString TrainingPanel::rateText() const { return rate_->text(); }
 
 void TrainingPanel::setResultText(const QString& text) { result_->setText(text); }
 

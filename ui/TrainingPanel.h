@@ -3,6 +3,7 @@
 
 #include <QMap>
 #include <QWidget>
+#include <deque>
 #include <string>
 
 #include "SettingEditors.h"  // SeedEdit: seedBox()
@@ -41,7 +42,12 @@ class TrainingPanel : public QWidget {
   void setRunState(RunState s);
   RunState runState() const { return state_; }
   // Progress of the current run.
-  void setProgress(int done, int total, double episodesPerSecond, double stepsPerSecond);
+  // The run's progress and its average rates since it started. The time left comes from
+  // the episode rate of the last few seconds (`nowMs`, a monotonic clock; -1: the panel's
+  // own), which it shows, as episodes get shorter while a policy learns; steps/s is the run's.
+  void setProgress(int done, int total, double episodesPerSecond, double stepsPerSecond,
+                   qint64 nowMs = -1);
+  QString rateText() const;
   void setResultText(const QString& text);
 
   // Applies a preset by name: "paper", "best" (any case) or one the user saved. Every
@@ -100,6 +106,12 @@ class TrainingPanel : public QWidget {
   QPushButton* defaults_;
   QProgressBar* progress_;
   QLabel* rate_;
+  // (time in ms, episodes done) of the last few seconds' progress reports.
+  struct Sample {
+    qint64 ms;
+    int done;
+  };
+  std::deque<Sample> recent_;
   QLabel* result_;
   QScrollArea* scroll_;
   QWidget* settingsBox_;

@@ -171,6 +171,28 @@ INSTANTIATE_TEST_SUITE_P(EverySetting, PanelEditor, ::testing::ValuesIn(panelSet
                            return std::string(info.param.section) + "_" + info.param.key;
                          });
 
+// The time left follows the last seconds' rate, not the run's average: early episodes are
+// long, so the average says minutes when seconds remain. Before a rate is measured, and
+// once the run has ended, the panel says nothing rather than "0 episodes/s · – left".
+TEST(Panel, TheTimeLeftFollowsTheRecentRateAndIdleSaysNothing) {
+  TrainingPanel panel;
+  panel.setProgress(0, 30000, 0.0, 0.0, 0);
+  EXPECT_TRUE(panel.rateText().isEmpty()) << panel.rateText().toStdString();
+  // 10,000 episodes in 100 s (100/s on average), then 2,000 per second for 3 s.
+  panel.setProgress(10000, 30000, 100.0, 2e6, 100000);
+  EXPECT_TRUE(panel.rateText().contains("100 episodes/s"));
+  EXPECT_TRUE(panel.rateText().contains("3 min 20 s left")) << panel.rateText().toStdString();
+  for (int k = 1; k <= 3; ++k)
+    panel.setProgress(10000 + 2000 * k, 30000, (10000 + 2000 * k) / (100.0 + k), 2e6,
+                      100000 + 1000 * k);
+  // 14,000 left at 2,000/s: 7 s (the average of ~155/s would say 1 min 30 s).
+  EXPECT_TRUE(panel.rateText().contains("2000 episodes/s")) << panel.rateText().toStdString();
+  EXPECT_TRUE(panel.rateText().contains(" 7 s left")) << panel.rateText().toStdString();
+  EXPECT_TRUE(panel.rateText().contains("2.00 M steps/s")) << panel.rateText().toStdString();
+  panel.setRunState(TrainingPanel::RunState::Idle);
+  EXPECT_TRUE(panel.rateText().isEmpty());
+}
+
 TEST(Panel, HasAnEditorForEverySettingButTheWindowsDataSettings) {
   TrainingPanel panel;
   for (const SettingDescriptor& d : settingsSchema()) {
