@@ -13,7 +13,9 @@ cmake -S . -B build-nogui -DCMAKE_BUILD_TYPE=Release -DOCEANRL_GUI=OFF \
   -DOCEANRL_BUILD_BENCH=OFF -DOCEANRL_INSTALL_DATA=OFF >/dev/null
 # The core tests link no Qt whatever OCEANRL_GUI says, so packaging/test.sh has run them
 # already; this build checks what OCEANRL_GUI=OFF changes: the app.
-cmake --build build-nogui -j"$jobs" --target oceanrl
+targets=(oceanrl)
+if grep -q '^HELP2MAN_EXECUTABLE:FILEPATH=/' build-nogui/CMakeCache.txt; then targets+=(oceanrl_manpage); fi
+cmake --build build-nogui -j"$jobs" --target "${targets[@]}"
 (cd build-nogui && ctest --output-on-failure --timeout 600 -R '^nogui\.')
 fail() { echo "nogui.sh: FAIL: $*" >&2; exit 1; }
 if readelf -d build-nogui/app/oceanrl | grep -E 'NEEDED.*libQt6'; then
