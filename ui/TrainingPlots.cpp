@@ -107,6 +107,7 @@ void LearningCurve::clear() {
   any_ = false;
   lo_ = hi_ = last_ = 0.0;
   count_ = 0;
+  expected_ = 0;  // a Reset's plot starts again from the empty range
   autoRange = true;
 }
 

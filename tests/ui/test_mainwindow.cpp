@@ -82,6 +82,22 @@ TEST_F(MainWindowTest, StartFromThePanelPlotsTheTrainersValues) {
                    steps->data()->at(0)->value);
 }
 
+// Reset empties the learning plots and their x range goes back to the empty plot's: it
+// kept the last run's 0..episodes, so the next run's first episodes sat squeezed on the left.
+TEST_F(MainWindowTest, ResetEmptiesThePlotsAndTheirRange) {
+  QCPAxis* x = window->plots()->stepsPlot()->xAxis;
+  const QCPRange empty = x->range();
+  setSmallRun(300);
+  QSignalSpy done(window.get(), &MainWindow::trainingFinished);
+  ASSERT_TRUE(window->startTraining());
+  ASSERT_TRUE(done.wait(30000) || done.count() == 1);
+  EXPECT_GT(x->range().upper, 300.0);
+  QTest::mouseClick(window->panel()->resetButton(), Qt::LeftButton);
+  EXPECT_EQ(episodesShown(), 0);
+  EXPECT_DOUBLE_EQ(x->range().upper, empty.upper);
+  EXPECT_DOUBLE_EQ(window->plots()->returnPlot()->xAxis->range().upper, empty.upper);
+}
+
 TEST_F(MainWindowTest, PauseStopsTheCountResumeContinuesStopEndsTheThread) {
   setSmallRun(10000000, 100);
   ASSERT_TRUE(window->startTraining());
