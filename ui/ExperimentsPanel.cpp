@@ -241,9 +241,6 @@ bool ExperimentsPanel::loadStudy(const QString& path) {
   folder_->setText(QDir(docs.isEmpty() ? QDir::homePath() : docs)
                        .filePath(QStringLiteral("oceanrl-studies/%1").arg(name)));
   setState(State::Idle);
-  setStatus(tr("Study %1: %2 runs. Choose the output folder and press Run study.")
-                .arg(name)
-                .arg(plan_->runs().size()));
   fillTable();
   fillPanels();
   showFolderResults();
@@ -370,6 +367,16 @@ void ExperimentsPanel::showFolderResults() {
       setStatus(
           tr("The folder's results cannot be read: %1").arg(QString::fromStdString(e.what())));
     }
+  }
+  if (done == 0) {
+    // Nothing of this study in the folder: no rows or status of another folder's results.
+    if (std::any_of(runs_.begin(), runs_.end(),
+                    [](const RunView& r) { return r.state == RunState::Done; }))
+      fillTable();
+    setStatus(tr("Study %1: %2 runs, to be written to %3. Press Run study.")
+                  .arg(text(plan_->name()))
+                  .arg(runs_.size())
+                  .arg(dir));
   }
   run_->setText(done > 0 && done < static_cast<int>(runs_.size()) ? tr("Resume study")
                                                                   : tr("Run study"));

@@ -280,6 +280,14 @@ TEST(ExperimentsPanel, ReopeningShowsTheResultsOfTheLastStudy) {
   }
   EXPECT_EQ(reopened.curvesPlot()->graphCount(), 2);
   EXPECT_EQ(reopened.curvesPlot()->graph(0)->dataCount(), 20);
+  EXPECT_TRUE(reopened.statusText().contains(out)) << reopened.statusText().toStdString();
+  // Another, empty folder: its status and rows, not the last folder's.
+  const QString elsewhere = dir.filePath("elsewhere");
+  reopened.setOutputFolder(elsewhere);
+  EXPECT_TRUE(reopened.statusText().contains(elsewhere)) << reopened.statusText().toStdString();
+  EXPECT_FALSE(reopened.statusText().contains(out)) << reopened.statusText().toStdString();
+  for (int r = 0; r < 4; ++r) EXPECT_NE(reopened.runState(r), RunState::Done);
+  EXPECT_EQ(reopened.runButton()->text(), "Run study");
   QSettings().remove("experiments");  // the other tests start from the bundled study
 }
 
