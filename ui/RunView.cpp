@@ -150,6 +150,7 @@ bool RunView::replayGreedy(int msPerStep) {
 
 void RunView::endReplay() {
   replaying_ = false;
+  agent_->stop();  // the marker leaves the map with the replay
   if (!session_ || !bar_) return;
   // Back to the hour the user chose (the one every result is labelled with).
   if (map_->timeIndex() != session_->timeIndex()) map_->setTimeIndex(session_->timeIndex());
@@ -271,7 +272,13 @@ bool RunView::exportMap(const QString& path, QString* error) const {
   const auto gap =
       optimalityGapOf(training_->greedy(), training_->greedyTimeIndex(), planner_->latest());
   map_->setCaptionNote(gap ? tr("optimality gap %1").arg(*gap, 0, 'f', 3) : QString());
-  return savePlot(map_, path, error, 0, 0, 2.0);
+  // A replay or Watch marker is a moment of the animation, not part of the map.
+  const bool marker = agent_->visible();
+  agent_->setShown(false);
+  const bool saved = savePlot(map_, path, error, 0, 0, 2.0);
+  agent_->setShown(marker);
+  if (marker) map_->replot(QCustomPlot::rpQueuedReplot);
+  return saved;
 }
 
 bool RunView::exportStepsPlot(const QString& path, QString* error) const {

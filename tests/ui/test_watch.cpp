@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <QCheckBox>
+#include <QImage>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QSpinBox>
@@ -219,6 +220,30 @@ void expectReplayFollowsTheClock(MainWindow& window, RunView& view, AgentMarker&
   EXPECT_EQ(window.map()->timeIndex(), startHour);
   EXPECT_EQ(window.timeSlider()->value(), startHour);
   EXPECT_EQ(window.resultText().toStdString(), result.toStdString());
+}
+
+// The Replay marker leaves the map when the replay ends, and an exported map never has
+// it: an export in the middle of a replay is the same picture as one after it.
+TEST_F(WatchTest, TheReplayMarkerLeavesTheMapAndStaysOutOfExports) {
+  setSmallRun(30, 300);
+  ASSERT_TRUE(runToEnd());
+  ASSERT_TRUE(window->lastGreedy());
+  ASSERT_TRUE(waitForBaseline());
+  QTemporaryDir dir;
+  ASSERT_TRUE(view->replayGreedy(20));
+  ASSERT_TRUE(test::waitFor([&] { return agent->index() > 2; }));
+  agent->pause();
+  ASSERT_TRUE(agent->visible());
+  const QString during = dir.filePath("during.png"), after = dir.filePath("after.png");
+  ASSERT_TRUE(window->exportMap(during));
+  EXPECT_TRUE(agent->visible());  // still on the screen's map
+  agent->resume();
+  ASSERT_TRUE(test::waitFor([&] { return !view->replaying(); }));
+  EXPECT_FALSE(agent->visible());
+  ASSERT_TRUE(window->exportMap(after));
+  const QImage a(during), b(after);
+  ASSERT_FALSE(a.isNull());
+  EXPECT_EQ(a, b);
 }
 
 TEST_F(WatchTest, TimeVaryingReplayShowsTheHourOfTheVehiclesClock) {

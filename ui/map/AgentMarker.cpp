@@ -24,6 +24,8 @@ AgentMarker::AgentMarker(QCustomPlot* map) : QObject(map), map_(map) {
 
 bool AgentMarker::visible() const { return item_->visible(); }
 
+void AgentMarker::setShown(bool on) { item_->setVisible(on); }
+
 void AgentMarker::play(std::vector<PathPoint> path, int durationMs, int episode) {
   path_ = std::move(path);
   durationMs_ = std::max(1, durationMs);

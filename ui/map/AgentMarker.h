@@ -37,6 +37,8 @@ class AgentMarker : public QObject {
   bool playing() const { return timer_.isActive(); }
   bool paused() const { return paused_; }
   bool visible() const;
+  // Shows or hides the marker without changing the animation (an export leaves it out).
+  void setShown(bool on);
   int episode() const { return episode_; }
   const std::vector<PathPoint>& path() const { return path_; }
   // The point of path() the marker has reached, and where it is (between two points).
