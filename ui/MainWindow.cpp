@@ -85,6 +85,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(panel_, &TrainingPanel::stopRequested, this, &MainWindow::stopTraining);
   connect(panel_, &TrainingPanel::resetRequested, this, &MainWindow::resetResults);
   connect(panel_, &TrainingPanel::missionEdited, this, &MainWindow::onMissionEdited);
+  connect(policies_, &PolicyActions::continuesChanged, this,
+          [this] { panel_->showLoadedPolicy(policies_->continuesText()); });
+  connect(panel_, &TrainingPanel::dropPolicyRequested, this, [this] {
+    if (isTraining()) return;
+    policies_->forget();
+    showStatus(tr("The loaded policy is dropped: Start trains a fresh learner"));
+  });
   connect(panel_, &TrainingPanel::planSettingEdited, this, [this] {
     if (!isTraining()) requestBaseline();
   });
@@ -310,7 +317,10 @@ bool MainWindow::startTraining() {
     return launch(TrainingRequest{field(), s, {}, 0}, tr("Training %1 episodes…"));
   QString error;
   auto request = policies_->continueRequest(s, &error);
-  if (!request) showError(tr("Cannot start from the loaded policy"), error);
+  if (!request)
+    showError(tr("Cannot start from the loaded policy"),
+              error + tr("\n\nOr press Drop beside the policy in the panel to train a fresh "
+                         "learner."));
   return launch(std::move(request), tr("Training %1 episodes from the policy %2…")
                                         .arg("%1", QFileInfo(policies_->path()).fileName()));
 }

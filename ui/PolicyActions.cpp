@@ -54,9 +54,18 @@ void PolicyActions::addActions(QMenu* menu, QWidget* parent) {
   continue_->setEnabled(false);
   continue_->setToolTip(
       tr("Start training from the loaded policy's weights instead of a fresh learner"));
+  connect(continue_, &QAction::toggled, this, [this] { emit continuesChanged(continues()); });
 }
 
 bool PolicyActions::continues() const { return policy_ && continue_ && continue_->isChecked(); }
+
+QString PolicyActions::continuesText() const {
+  if (!continues()) return QString();
+  return tr("Start continues from the policy %1 (%2 episodes): it fixes the tiles, tilings, tile "
+            "region, heading mode and turn angle.")
+      .arg(QFileInfo(path_).fileName())
+      .arg(policy_->episodesTrained);
+}
 
 void PolicyActions::setContinues(bool on) {
   if (continue_) continue_->setChecked(on);
@@ -174,6 +183,7 @@ std::optional<PolicyActions::Loaded> PolicyActions::finishLoad(const QString& pa
     continue_->setEnabled(out.layoutFits);
     continue_->setChecked(out.layoutFits);
   }
+  emit continuesChanged(continues());
   return out;
 }
 
@@ -182,6 +192,7 @@ void PolicyActions::forget() {
   settings_.reset();
   path_.clear();
   if (continue_) continue_->setEnabled(false);
+  emit continuesChanged(false);
 }
 
 std::optional<TrainingRequest> PolicyActions::continueRequest(const RunSettings& shown,

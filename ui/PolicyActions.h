@@ -41,6 +41,8 @@ class PolicyActions : public QObject {
   static QString defaultPath();
   // A policy is loaded and the toggle is on: Start continues from it.
   bool continues() const;
+  // What the panel says while continues(): the file and what the policy fixes.
+  QString continuesText() const;
   void setContinues(bool on);
 
   // Save policy: the training controller's learned policy.
@@ -77,6 +79,7 @@ class PolicyActions : public QObject {
 
  signals:
   void saveChosen(const QString& path);
+  void continuesChanged(bool on);  // continues() changed (a load, the toggle, forget())
   void loadChosen(const QString& path);
 
  private:

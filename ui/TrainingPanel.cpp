@@ -135,7 +135,30 @@ QWidget* TrainingPanel::buildRunBox() {
   rl->addWidget(progress_, 2, 0, 1, 3);
   rl->addWidget(rate_, 3, 0, 1, 3);
   rl->addWidget(result_, 4, 0, 1, 3);
+  // A loaded policy that Start continues from, and the one click that drops it.
+  policyRow_ = new QWidget;
+  auto* pl = new QHBoxLayout(policyRow_);
+  pl->setContentsMargins(0, 0, 0, 0);
+  policy_ = new QLabel;
+  policy_->setWordWrap(true);
+  policy_->setObjectName(QStringLiteral("loadedPolicy"));
+  dropPolicy_ = new QPushButton(tr("Drop"));
+  dropPolicy_->setToolTip(tr("Train a fresh learner with the panel's settings instead"));
+  pl->addWidget(policy_, 1);
+  pl->addWidget(dropPolicy_, 0, Qt::AlignTop);
+  policyRow_->setVisible(false);
+  rl->addWidget(policyRow_, 5, 0, 1, 3);
+  connect(dropPolicy_, &QPushButton::clicked, this, &TrainingPanel::dropPolicyRequested);
   return run;
+}
+
+void TrainingPanel::showLoadedPolicy(const QString& text) {
+  policy_->setText(text);
+  policyRow_->setVisible(!text.isEmpty());
+}
+
+QString TrainingPanel::loadedPolicyText() const {
+  return policyRow_->isVisibleTo(this) ? policy_->text() : QString();
 }
 
 QWidget* TrainingPanel::buildPresetRow() {
@@ -374,7 +397,7 @@ void TrainingPanel::setRunState(RunState s) {
   stop_->setEnabled(!idle);
   reset_->setEnabled(idle);
   for (QWidget* w : {settingsBox_, static_cast<QWidget*>(defaults_), static_cast<QWidget*>(preset_),
-                     static_cast<QWidget*>(savePreset_)})
+                     static_cast<QWidget*>(savePreset_), static_cast<QWidget*>(dropPolicy_)})
     w->setEnabled(idle);
   if (s == RunState::Paused) rate_->setText(tr("Paused"));
   if (idle) {  // no rate or time left once a run has ended

@@ -48,6 +48,11 @@ class TrainingPanel : public QWidget {
   void setProgress(int done, int total, double episodesPerSecond, double stepsPerSecond,
                    qint64 nowMs = -1);
   QString rateText() const;
+  // The policy Start continues from (its file and what it fixes), with a Drop button;
+  // empty: none, the row hidden.
+  void showLoadedPolicy(const QString& text);
+  QString loadedPolicyText() const;  // empty while the row is hidden
+  QPushButton* dropPolicyButton() const { return dropPolicy_; }
   void setResultText(const QString& text);
 
   // Applies a preset by name: "paper", "best" (any case) or one the user saved. Every
@@ -83,6 +88,7 @@ class TrainingPanel : public QWidget {
   // A setting the time-optimal plan depends on besides the mission (the vehicle's speed and
   // step, the obstacle settings) was edited by hand.
   void planSettingEdited();
+  void dropPolicyRequested();  // the loaded policy's Drop
   void presetFailed(const QString& message);
 
  private:
@@ -106,6 +112,9 @@ class TrainingPanel : public QWidget {
   QPushButton* defaults_;
   QProgressBar* progress_;
   QLabel* rate_;
+  QWidget* policyRow_ = nullptr;
+  QLabel* policy_ = nullptr;
+  QPushButton* dropPolicy_ = nullptr;
   // (time in ms, episodes done) of the last few seconds' progress reports.
   struct Sample {
     qint64 ms;

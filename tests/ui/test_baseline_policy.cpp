@@ -9,10 +9,12 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QLabel>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QSpinBox>
 #include <QTemporaryDir>
+#include <QTest>
 #include <QToolButton>
 
 #include "MainWindow.h"
@@ -228,6 +230,33 @@ TEST_F(AppBaselineTest, ADamagedPolicyIsRefusedAndChangesNothing) {
   QString error;
   EXPECT_FALSE(fresh.savePolicy(dir.filePath("none.nc"), &error));
   EXPECT_TRUE(error.contains("train")) << error.toStdString();
+}
+
+// A loaded policy that Start continues from is said in the panel, with what it fixes, and
+// one click on Drop goes back to a fresh learner: Start then numbers episodes from 1.
+TEST_F(AppBaselineTest, TheLoadedPolicyIsShownInThePanelAndDropGoesBackToAFreshLearner) {
+  ASSERT_TRUE(train(30));
+  QTemporaryDir dir;
+  const QString file = dir.filePath("mine.nc");
+  QString error;
+  ASSERT_TRUE(window->savePolicy(file, &error)) << error.toStdString();
+  EXPECT_TRUE(window->panel()->loadedPolicyText().isEmpty());
+  ASSERT_TRUE(window->loadPolicy(file)) << window->lastError().toStdString();
+  ASSERT_TRUE(window->continuesFromPolicy());
+  const QString said = window->panel()->loadedPolicyText();
+  EXPECT_TRUE(said.contains("mine.nc") && said.contains("30 episodes") && said.contains("tiles"))
+      << said.toStdString();
+  auto* label = window->panel()->findChild<QLabel*>("loadedPolicy");
+  ASSERT_TRUE(label);
+  EXPECT_TRUE(label->isVisibleTo(window.get()));
+  QTest::mouseClick(window->panel()->dropPolicyButton(), Qt::LeftButton);
+  EXPECT_FALSE(window->continuesFromPolicy());
+  EXPECT_TRUE(window->panel()->loadedPolicyText().isEmpty());
+  EXPECT_FALSE(label->isVisibleTo(window.get()));
+  ASSERT_TRUE(train(20));
+  ASSERT_FALSE(window->history().empty());
+  EXPECT_EQ(window->history().front().episode, 1);
+  EXPECT_EQ(window->history().size(), 20u);
 }
 
 // The no-go areas of the settings (environment.no_go) are drawn on the map when a run
