@@ -33,6 +33,7 @@
 
 #include "DataPaths.h"
 #include "HandOver.h"
+#include "SettingEditors.h"
 #include "TrainingPlots.h"
 #include "WorkerThread.h"
 #include "io/ConfigJson.h"
@@ -64,6 +65,7 @@ ExperimentsPanel::ExperimentsPanel(QWidget* parent) : QWidget(parent) {
   (void)registered;
   buildTable();
   panelBox_ = new QComboBox;
+  SettingEditor::guardWheel(panelBox_);
   panelBox_->setToolTip(tr("Which condition and parameter the plot shows"));
   curves_ = new QCustomPlot;
   styleLearningPlot(curves_, tr("Mean steps over seeds, per value"), tr("Steps (decisions)"));

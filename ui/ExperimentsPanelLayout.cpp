@@ -19,6 +19,7 @@
 
 #include "DataPaths.h"
 #include "ExperimentsPanel.h"
+#include "SettingEditors.h"
 
 namespace oceanrl::ui {
 namespace {
@@ -104,6 +105,10 @@ QWidget* ExperimentsPanel::buildControls() {
   threads_->setRange(1, 256);
   threads_->setValue(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
   threads_->setToolTip(tr("Runs trained at the same time"));
+  // As in the training panel: the wheel changes a box only once it has focus.
+  for (QWidget* w : {static_cast<QWidget*>(episodes_), static_cast<QWidget*>(seeds_),
+                     static_cast<QWidget*>(threads_), static_cast<QWidget*>(preset_)})
+    SettingEditor::guardWheel(w);
   overwrite_ = new QCheckBox(tr("Train finished runs again"));
   overwrite_->setToolTip(
       tr("Otherwise runs whose folders already hold results are kept and only the missing runs "

@@ -309,6 +309,25 @@ TEST(ExperimentsPanel, ClosingDuringAStudyWritesTheSummaryOfTheFinishedRuns) {
   QSettings().remove("experiments");
 }
 
+// The wheel over a box without focus leaves its value alone (it changed the study's episodes
+// or seeds while the user scrolled past), as in the training panel.
+TEST(ExperimentsPanel, TheWheelOverAnUnfocusedBoxChangesNothing) {
+  ExperimentsPanel panel;
+  panel.resize(900, 600);
+  panel.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&panel));
+  const QList<QSpinBox*> boxes = panel.findChildren<QSpinBox*>();
+  ASSERT_GE(boxes.size(), 3);
+  for (QSpinBox* box : boxes) {
+    ASSERT_FALSE(box->hasFocus());
+    const int before = box->value();
+    QWheelEvent wheel(QPointF(5, 5), box->mapToGlobal(QPointF(5, 5)), QPoint(), QPoint(0, 120),
+                      Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(box, &wheel);
+    EXPECT_EQ(box->value(), before) << box->toolTip().toStdString();
+  }
+}
+
 TEST(ExperimentsPanel, ALongStatusDoesNotMoveTheButtons) {
   ExperimentsPanel panel;
   panel.setQuietErrors(true);
