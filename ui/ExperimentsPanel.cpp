@@ -341,6 +341,20 @@ void ExperimentsPanel::showRecord(const SweepRecord& r) {
   v.greedySteps = r.greedySteps;
   v.gap = r.optimalityGap() > 0 ? r.optimalityGap() : std::nan("");
   setRow(r.run);
+  // Its curve among the live ones (a resumed study draws the kept runs too): the mean steps of
+  // the last 100 episodes, at about 200 episodes along the run, as the progress reports give.
+  if (static_cast<size_t>(r.run) < samples_.size()) {
+    std::vector<LiveSample>& out = samples_[r.run];
+    out.clear();
+    const int n = static_cast<int>(r.steps.size());
+    const int every = std::max(1, n / 200);
+    double sum = 0.0;
+    for (int k = 0; k < n; ++k) {
+      sum += r.steps[k];
+      if (k >= 100) sum -= r.steps[k - 100];
+      if ((k + 1) % every == 0 || k + 1 == n) out.push_back({k + 1, sum / std::min(k + 1, 100)});
+    }
+  }
 }
 
 void ExperimentsPanel::showFolderResults() {

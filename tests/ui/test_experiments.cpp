@@ -236,6 +236,11 @@ TEST(ExperimentsPanel, ACancelledStudyResumesWithoutTrainingItsFinishedRunsAgain
       if (panel.runState(r) == RunState::Training) trained.insert(r);
   });
   QTest::mouseClick(panel.runButton(), Qt::LeftButton);
+  // The kept runs' curves stay on the plot from the first moment of the resumed study.
+  int drawn = 0;
+  for (int g = 0; g < panel.curvesPlot()->graphCount(); ++g)
+    drawn += panel.curvesPlot()->graph(g)->dataCount();
+  EXPECT_GT(drawn, 0) << "the kept runs' curves vanished";
   ASSERT_TRUE(finished.count() == 1 || finished.wait(60000));
   ASSERT_EQ(panel.state(), ExperimentsPanel::State::Finished) << panel.lastError().toStdString();
   for (const int r : kept) {
