@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <string>
 
 #include "Interrupts.h"
@@ -34,6 +35,8 @@ void printUsage(std::FILE* out) {
   std::fprintf(out, "oceanrl " OCEANRL_VERSION
                     ": learn to navigate an AUV on real ocean currents\n\n"
                     "usage: oceanrl                 open the desktop app\n"
+                    "       oceanrl FILE...         open it on a current field and/or load a\n"
+                    "                               policy (policy.nc) on it\n"
                     "       oceanrl --clean-start   open it with the defaults (also --reset);\n"
                     "                               the saved state is kept in a backup file\n"
                     "       oceanrl COMMAND [OPTIONS]\n\ncommands:\n");
@@ -58,7 +61,10 @@ int dispatch(int argc, char** argv) {
       return c.run(argc, argv);
     }
   if (name.rfind("-", 0) == 0) return runDesktop(argc, argv);  // Qt options such as -platform
-  std::fprintf(stderr, "oceanrl: unknown command '%s'\n\n", name.c_str());
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(name, ec))
+    return runDesktop(argc, argv);  // `oceanrl FILE…`: the app on a field or a policy
+  std::fprintf(stderr, "oceanrl: '%s' is neither a command nor a file\n\n", name.c_str());
   printUsage(stderr);
   return 2;
 }

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // `oceanrl` with no arguments: the desktop window on the bundled Southern California Bight
-// field (or the last file opened). `oceanrl --clean-start` (or --reset) opens it with the
-// defaults, the saved state moved aside to a backup file.
+// field (or the last file opened); `oceanrl FILE…` opens a current field and/or a policy. `oceanrl
+// --clean-start` (or --reset) opens it with the defaults, the saved state moved aside to a backup
+// file.
 #include <sys/socket.h>
 #include <sys/un.h>
 #include <unistd.h>
@@ -11,6 +12,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <memory>
 #include <set>
 #include <string>
@@ -104,11 +106,22 @@ std::string missingDisplay(const std::string& platformOption) {
 int runDesktop(int argc, char** argv) {
   std::string platformOption;
   bool clean = false;
+  std::vector<std::string> files;
   std::vector<char*> qtArgs{argv[0]};  // what QApplication sees: the Qt options alone
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--clean-start" || a == "--reset") {
       clean = true;
+      continue;
+    }
+    if (a.rfind("-", 0) != 0) {  // a file to open: a current field or a policy
+      std::error_code ec;
+      if (!std::filesystem::is_regular_file(a, ec)) {
+        std::fprintf(stderr, "oceanrl: %s: no such file (nor a command)\n\n", a.c_str());
+        printUsage(stderr);
+        return 2;
+      }
+      files.push_back(a);
       continue;
     }
     qtArgs.push_back(argv[i]);
@@ -147,7 +160,12 @@ int runDesktop(int argc, char** argv) {
   QApplication::setApplicationDisplayName("oceanrl");
   QApplication::setApplicationVersion(OCEANRL_VERSION);
   QApplication::setWindowIcon(QIcon(":/icons/oceanrl.svg"));
-  std::unique_ptr<oceanrl::ui::MainWindow> window = oceanrl::ui::openAppWindow({clean});
+  QApplication::setDesktopFileName(QStringLiteral("io.github.oceanrl.OceanRL"));
+  oceanrl::ui::AppStartOptions start;
+  start.clean = clean;
+  for (const std::string& f : files)
+    start.files << QString::fromStdString(std::filesystem::absolute(f).string());
+  std::unique_ptr<oceanrl::ui::MainWindow> window = oceanrl::ui::openAppWindow(start);
   const int rc = app.exec();
   oceanrl::ui::StartupGuard::finish();  // a clean exit, even while the last file still loads
   window.reset();

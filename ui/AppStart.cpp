@@ -28,9 +28,11 @@ std::unique_ptr<MainWindow> openAppWindow(const AppStartOptions& options) {
     note =
         QObject::tr("Started clean with the defaults: the saved state is kept in %1").arg(backup);
   MainWindow* w = window.get();
-  auto finished = [w, note] {
+  const QStringList files = options.files;
+  auto finished = [w, note, files] {
     StartupGuard::finish();
     if (!note.isEmpty()) w->showMessage(note, 60000);
+    if (!files.isEmpty()) w->openPaths(files);  // after the last state, which it replaces
   };
   if (!window->restoring())
     finished();

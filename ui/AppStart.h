@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <QStringList>
 #include <memory>
 
 namespace oceanrl::ui {
@@ -11,6 +12,8 @@ class MainWindow;
 struct AppStartOptions {
   // Start with the defaults; the saved state is moved aside to a backup file first.
   bool clean = false;
+  // Files to open once the window is up (`oceanrl FILE…`): MainWindow::openPaths.
+  QStringList files;
 };
 
 // Opens the app's window as a user starts it: when the previous start did not finish

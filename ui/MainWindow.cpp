@@ -463,7 +463,7 @@ void MainWindow::dropEvent(QDropEvent* event) {
   const QString file = droppedFile(event->mimeData());
   if (file.isEmpty()) return;
   event->acceptProposedAction();
-  requestOpen(file);
+  openPaths({file});  // a field, or a policy to load on the field shown
 }
 
 }  // namespace oceanrl::ui

@@ -68,6 +68,10 @@ class MainWindow : public QMainWindow {
   // For tests and scripts: requestOpen / requestDepth, then waits (events are processed)
   // until that load has ended. Returns whether it was read and shown.
   bool openFile(const QString& path);
+  // Files given to the app (`oceanrl FILE…`, a file manager's Open with, a drop): the first
+  // current field is opened, then the first policy file (io/looksLikePolicyFile) loaded on it
+  // (a policy alone: on the field shown). Errors get the usual message.
+  void openPaths(const QStringList& paths);
   bool setDepth(bool surface, double depthMetres);
   // Waits until load `number` has ended (read, failed or cancelled); true when it was read.
   bool waitForLoad(int number);

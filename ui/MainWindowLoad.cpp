@@ -11,6 +11,7 @@
 #include "MainWindow.h"
 #include "MapView.h"
 #include "StartupGuard.h"
+#include "io/PolicyFile.h"
 
 namespace oceanrl::ui {
 
@@ -50,6 +51,32 @@ int MainWindow::requestDepth(bool surface, double depthMetres) {
 }
 
 bool MainWindow::openFile(const QString& path) { return waitForLoad(requestOpen(path)); }
+
+void MainWindow::openPaths(const QStringList& paths) {
+  QString field, policy;
+  for (const QString& p : paths) {
+    const bool isPolicy = looksLikePolicyFile(p.toStdString());
+    QString& slot = isPolicy ? policy : field;
+    if (slot.isEmpty()) slot = p;
+  }
+  auto loadThePolicy = [this, policy] {
+    if (!policy.isEmpty()) startPolicyLoad(policy, {});
+  };
+  if (field.isEmpty()) {
+    loadThePolicy();
+    return;
+  }
+  const int number = requestOpen(field);
+  if (policy.isEmpty() || number <= 0) return;
+  // The policy once its field is shown (not on a field that failed to open).
+  auto* context = new QObject(this);
+  connect(this, &MainWindow::loadEnded, context,
+          [this, number, context, loadThePolicy](int n, bool ok) {
+            if (n < number) return;
+            context->deleteLater();
+            if (ok && n == number) loadThePolicy();
+          });
+}
 
 bool MainWindow::setDepth(bool surface, double depthMetres) {
   const int number = requestDepth(surface, depthMetres);

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <limits>
 #include <netcdf>
 
@@ -253,6 +254,15 @@ RolloutResult greedyRolloutOfPolicy(const PolicyData& policy,
                                     const RunSettings& settings) {
   const GreedyPolicy greedy = greedyPolicyOf(policy, settings, field->projection());
   return greedy.rollout(Environment(field, settings), settings.environment.maxSteps);
+}
+
+bool looksLikePolicyFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  std::string head(1 << 20, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<size_t>(in.gcount()));
+  return head.find("oceanrl_policy_version") != std::string::npos;
 }
 
 }  // namespace oceanrl

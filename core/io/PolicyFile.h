@@ -50,6 +50,10 @@ void writePolicyFile(const std::filesystem::path& file, const Trainer& trainer,
 // decoded in a child process (ocean/IsolatedRead.h, io/PolicyFileRead.cpp), so a hostile
 // file that crashes or hangs netCDF-C/HDF5 is one DataError too.
 PolicyData readPolicyFile(const std::string& path);
+// Whether `path` looks like a policy file oceanrl wrote (its first MiB holds the attribute
+// name oceanrl_policy_version, as the headers of the files it writes do), without any
+// library reading it: for telling a policy from a current field (`oceanrl FILE`, a drop).
+bool looksLikePolicyFile(const std::string& path);
 // The same read in this process (what the child runs).
 PolicyData readPolicyFileHere(const std::string& path);
 

@@ -199,7 +199,7 @@ TEST(CliInfo, BadInputs) {
 TEST(Cli, UnknownCommandPrintsUsage) {
   const auto r = runCli("fly");
   EXPECT_EQ(r.exitCode, 2);
-  EXPECT_NE(r.output.find("unknown command 'fly'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("'fly' is neither a command nor a file"), std::string::npos) << r.output;
 }
 
 }  // namespace

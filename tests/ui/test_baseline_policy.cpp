@@ -259,6 +259,27 @@ TEST_F(AppBaselineTest, TheLoadedPolicyIsShownInThePanelAndDropGoesBackToAFreshL
   EXPECT_EQ(window->history().size(), 20u);
 }
 
+// Files given to the app (`oceanrl FIELD.nc POLICY.nc`, Open with, a drop) are told apart
+// by their header: the field is opened, then the policy loaded on it.
+TEST_F(AppBaselineTest, FilesGivenToTheAppOpenTheFieldAndLoadThePolicyOnIt) {
+  ASSERT_TRUE(train(30));
+  QTemporaryDir dir;
+  const QString policy = dir.filePath("saved.nc");
+  QString error;
+  ASSERT_TRUE(window->savePolicy(policy, &error)) << error.toStdString();
+  const QString scb = window->currentFile();
+  EXPECT_TRUE(looksLikePolicyFile(policy.toStdString()));
+  EXPECT_FALSE(looksLikePolicyFile(scb.toStdString()));
+  ASSERT_TRUE(window->openFile(
+      QStringLiteral(OCEANRL_SOURCE_DIR "/data/roms_doppio_gulf_of_maine_his_20171101.nc")));
+  ASSERT_EQ(window->loadedPolicy(), nullptr);
+  window->openPaths({policy, scb});  // in any order
+  ASSERT_TRUE(test::waitFor([&] { return window->loadedPolicy() != nullptr; }))
+      << window->lastError().toStdString();
+  EXPECT_EQ(QFileInfo(window->currentFile()).fileName(), QFileInfo(scb).fileName());
+  EXPECT_TRUE(window->panel()->loadedPolicyText().contains("saved.nc"));
+}
+
 // The no-go areas of the settings (environment.no_go) are drawn on the map when a run
 // starts: a shipping lane south of Catalina shows as a red hatched area where a person
 // looks, and the run keeps out of it.
