@@ -59,6 +59,8 @@ void requireConnected(const Environment& environment) {
     << "the model's land";
   if (map.coastOn()) s << ", the coast";
   if (map.clearance() > 0) s << ", the clearance of " << map.clearance() << " m";
+  if (!map.noGoAreas().empty()) s << ", the no-go areas";
+  if (map.bathymetry()) s << ", water shallower than " << map.shallowLimit() << " m";
   s << "); move the start or the goal";
   if (map.clearance() > 0) s << ", or lower --clearance";
   throw SettingsError(s.str());
