@@ -2,6 +2,7 @@
 #include "AppStart.h"
 
 #include <QObject>
+#include <QTimer>
 
 #include "MainWindow.h"
 #include "StartupGuard.h"
@@ -20,6 +21,9 @@ std::unique_ptr<MainWindow> openAppWindow(const AppStartOptions& options) {
   auto window = std::make_unique<MainWindow>();
   window->loadSettings();
   window->show();
+  // The frame is known once the window manager has framed the window: fit it then.
+  for (const int ms : {150, 600})
+    QTimer::singleShot(ms, window.get(), [w = window.get()] { w->fitFrameToScreen(); });
   // Said once the restore has finished, so the file's "Opened …" does not hide it.
   QString note;
   if (!moveError.isEmpty())

@@ -104,6 +104,18 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     resizeDocks({bottom}, {std::min(290, height() * 3 / 10)}, Qt::Vertical);
 }
 
+void MainWindow::fitFrameToScreen() {
+  if (!screen() || isMaximized() || isFullScreen()) return;
+  const QRect free = screen()->availableGeometry();
+  const QRect frame = frameGeometry();
+  if (free.contains(frame)) return;
+  const int frameW = frame.width() - width(), frameH = frame.height() - height();
+  resize(std::min(width(), free.width() - frameW), std::min(height(), free.height() - frameH));
+  const QRect now = frameGeometry();
+  move(std::clamp(now.left(), free.left(), std::max(free.left(), free.right() - now.width() + 1)),
+       std::clamp(now.top(), free.top(), std::max(free.top(), free.bottom() - now.height() + 1)));
+}
+
 MainWindow::~MainWindow() {
   training_->shutdown();
   experiments_->shutdown();

@@ -72,6 +72,11 @@ class MainWindow : public QMainWindow {
   // current field is opened, then the first policy file (io/looksLikePolicyFile) loaded on it
   // (a policy alone: on the field shown). Errors get the usual message.
   void openPaths(const QStringList& paths);
+  // Shrinks and moves the window so that its frame (title bar and borders, known once the
+  // window manager has framed it) lies within the screen's free area: sized to that area
+  // without its frame, the status bar, where refusals appear, was below a 700 px screen.
+  // Nothing when it fits.
+  void fitFrameToScreen();
   bool setDepth(bool surface, double depthMetres);
   // Waits until load `number` has ended (read, failed or cancelled); true when it was read.
   bool waitForLoad(int number);

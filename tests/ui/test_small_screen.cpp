@@ -4,11 +4,13 @@
 // opens the window within the screen.
 #include <gtest/gtest.h>
 
+#include <QApplication>
 #include <QPushButton>
 #include <QScreen>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QSignalSpy>
+#include <QTest>
 #include <algorithm>
 
 #include "MainWindow.h"
@@ -69,6 +71,31 @@ TEST(FirstStart, TheWindowOpensWithinTheScreen) {
   EXPECT_LE(window.height(), std::max({free.height(), window.minimumSizeHint().height(), 0}));
   EXPECT_LE(window.width(), 1500);
   EXPECT_LE(window.height(), 950);
+}
+
+// A window whose frame reaches past the screen's free area (sized to the area without its
+// title bar, or restored from a larger screen) is shrunk and moved into it, so the status bar
+// at its foot stays on the screen; one that fits is left alone.
+TEST(FirstStart, AWindowWhoseFramePassesTheScreenIsFittedIntoIt) {
+  MainWindow window;
+  window.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  const QRect free = window.screen()->availableGeometry();
+  const QSize least = window.minimumSizeHint();
+  window.resize(free.width() + 300, free.height() + 200);
+  window.move(free.left() + 50, free.top() + 40);
+  QApplication::processEvents();
+  ASSERT_FALSE(free.contains(window.frameGeometry()));
+  window.fitFrameToScreen();
+  QApplication::processEvents();
+  const QRect frame = window.frameGeometry();
+  if (least.width() <= free.width() && least.height() <= free.height())
+    EXPECT_TRUE(free.contains(frame))
+        << frame.x() << "," << frame.y() << " " << frame.width() << "x" << frame.height();
+  EXPECT_LE(window.height(), std::max(free.height(), least.height()));
+  const QRect fitted = window.geometry();
+  window.fitFrameToScreen();  // fits already: unchanged
+  EXPECT_EQ(window.geometry(), fitted);
 }
 
 }  // namespace
