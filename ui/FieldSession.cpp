@@ -8,6 +8,7 @@
 
 #include "ocean/CfTime.h"
 #include "sim/Environment.h"
+#include "sim/ObstacleReport.h"
 
 namespace oceanrl::ui {
 
@@ -68,21 +69,28 @@ bool FieldSession::accepts(const MissionSettings& m, const EnvironmentSettings& 
 QString FieldSession::missionProblem(const MissionSettings& m,
                                      const EnvironmentSettings& env) const {
   if (!field_) return tr("no current field is loaded");
-  for (const auto& [what, p] : {std::pair{"start", m.start}, std::pair{"goal", m.goal}}) {
-    const QString why = pointProblem(p, env, what);
-    if (!why.isEmpty()) return why;
-  }
   try {
     const auto set = ObstacleMap::forMission(field_, env);
+    for (const auto& [what, p] : {std::pair{"start", m.start}, std::pair{"goal", m.goal}})
+      if (std::string why = missionPointProblem(*set, p, what); !why.empty())
+        return QString::fromStdString(why);
     const LocalProjection& projection = field_->projection();
-    if (!set->connected(projection.toXY(m.start), projection.toXY(m.goal)))
-      return tr(
-          "start and goal are not connected through water clear of the obstacles (the "
-          "model's land, the real coast, the clearance, shallow water, no-go areas)");
+    return QString::fromStdString(
+        connectionProblem(*set, projection.toXY(m.start), projection.toXY(m.goal)));
   } catch (const std::exception& e) {
-    return QString::fromStdString(e.what());
+    return QString::fromStdString(e.what());  // an obstacle setting that cannot be used
   }
-  return QString();
+}
+
+bool FieldSession::connected(const MissionSettings& m, const EnvironmentSettings& env) const {
+  if (!field_) return true;
+  try {
+    const LocalProjection& projection = field_->projection();
+    return ObstacleMap::forMission(field_, env)
+        ->connected(projection.toXY(m.start), projection.toXY(m.goal));
+  } catch (const std::exception&) {
+    return true;  // the setting's own problem is said instead
+  }
 }
 
 QString FieldSession::runProblem(const RunSettings& s) const {

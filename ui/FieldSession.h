@@ -55,6 +55,8 @@ class FieldSession : public QObject {
   // Empty when the mission can be flown here: start and goal clear and connected through
   // the clear water of the obstacle set.
   QString missionProblem(const MissionSettings& m, const EnvironmentSettings& env) const;
+  // Start and goal are joined through the clear water of the obstacle set.
+  bool connected(const MissionSettings& m, const EnvironmentSettings& env) const;
   double goalRadiusMetres(const MissionSettings& m) const;
   // Empty when a run with `s` can start here, else every problem, one a line.
   QString runProblem(const RunSettings& s) const;

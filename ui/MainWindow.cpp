@@ -292,9 +292,7 @@ void MainWindow::requestBaseline() {
 void MainWindow::updateResultText() {
   const MissionSettings& m = mission();
   // Through the water clear of the obstacle set (a run that trains was checked at Start).
-  const bool connected =
-      !field() || isTraining() ||
-      !session_->missionProblem(m, currentRunSettings().environment).contains(tr("not connected"));
+  const bool connected = isTraining() || session_->connected(m, currentRunSettings().environment);
   resultText_ = view_->showResults(connected);
   missions_->refresh();
 }

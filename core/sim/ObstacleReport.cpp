@@ -50,10 +50,8 @@ std::string obstacleDescription(const ObstacleMap& map, const std::vector<Vec2>&
   return s.str();
 }
 
-void requireConnected(const Environment& environment) {
-  const MissionXY& m = environment.mission();
-  const ObstacleMap& map = environment.obstacles();
-  if (map.connected(m.start, m.goal)) return;
+std::string connectionProblem(const ObstacleMap& map, Vec2 start, Vec2 goal) {
+  if (map.connected(start, goal)) return std::string();
   std::ostringstream s;
   s << "start and goal are not connected: the goal can be reached only through an obstacle ("
     << "the model's land";
@@ -63,7 +61,14 @@ void requireConnected(const Environment& environment) {
   if (map.bathymetry()) s << ", water shallower than " << map.shallowLimit() << " m";
   s << "); move the start or the goal";
   if (map.clearance() > 0) s << ", or lower --clearance";
-  throw SettingsError(s.str());
+  return s.str();
+}
+
+void requireConnected(const Environment& environment) {
+  const MissionXY& m = environment.mission();
+  if (std::string problem = connectionProblem(environment.obstacles(), m.start, m.goal);
+      !problem.empty())
+    throw SettingsError(problem);
 }
 
 }  // namespace oceanrl

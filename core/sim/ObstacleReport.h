@@ -25,5 +25,8 @@ std::string obstacleDescription(const ObstacleMap& map, const std::vector<Vec2>&
 // SettingsError when the goal can be reached from the start only through an obstacle (the
 // mission's start and goal are each clear): "not connected", naming the obstacles.
 void requireConnected(const Environment& environment);
+// Its message for `start` and `goal` (in the plane of the map's field), or "" when they are
+// connected through clear cells.
+std::string connectionProblem(const ObstacleMap& map, Vec2 start, Vec2 goal);
 
 }  // namespace oceanrl
