@@ -65,6 +65,9 @@ std::mutex& limitsMutex() {
   static std::mutex m;
   return m;
 }
+// The limits a reading child was started with. The child reads these without a lock: the
+// lock is the parent's, and another thread may have held it at the fork.
+ReadLimits childLimits;
 std::optional<ReadLimits>& limitsOverride() {
   static std::optional<ReadLimits> limits;
   return limits;
@@ -209,6 +212,7 @@ std::size_t counterBytes() {
 [[noreturn]] void childMain(pid_t parent, const std::string& file, int fd, Control* control,
                             std::uint8_t* counters, const ReadLimits& limits,
                             const std::function<void(ResultWriter&)>& work) {
+  childLimits = limits;
   inChild = true;
   // The child ends with the thread that started it: a parent that dies (a test that timed
   // out, a killed app) leaves no reader behind holding its pipes.
@@ -289,6 +293,7 @@ ReadCancellation::ReadCancellation(const std::atomic<bool>& cancelled) : previou
 ReadCancellation::~ReadCancellation() { readCancelled = previous_; }
 
 ReadLimits readLimits() {
+  if (inChild.load()) return childLimits;
   {
     const std::lock_guard<std::mutex> lock(limitsMutex());
     if (limitsOverride()) return *limitsOverride();
@@ -415,11 +420,12 @@ void runIsolated(const std::string& file, const std::function<void(ResultWriter&
   std::uint8_t* childCounters = static_cast<std::uint8_t*>(control.get()) + controlBytes;
 
   // No other thread may be inside netCDF-C or HDF5 while the process is copied: the child
-  // must find their state whole. The lock is taken like any other netCDF use.
+  // must find their state whole. The lock is taken like any other netCDF use, with the
+  // other lock the child's reading takes (lockNetcdfForFork; the child makes them anew).
   const std::uint64_t parentResident = residentBytes("/proc/self/statm");
   pid_t pid = -1;
   {
-    const auto netcdfLock = lockNetcdf();
+    const auto locks = lockNetcdfForFork();
     const pid_t parent = ::getpid();
     pid = ::fork();
     if (pid == 0) childMain(parent, file, memfd.get(), block, childCounters, limits, work);

@@ -122,6 +122,14 @@ void resetNetcdfLockAfterFork() {
   // The copy of the mutex is held by the thread that forked, which in the child has another
   // id: make it new (an unlocked mutex of this one thread).
   new (&netcdfMutex()) std::recursive_mutex();
+  new (&memoryFilesMutex()) std::mutex();
+}
+
+NetcdfForkLocks lockNetcdfForFork() {
+  // The order of every other use: the netCDF lock, then the table (openNetcdf).
+  NetcdfForkLocks locks{lockNetcdf(), {}};
+  locks.memoryFiles = std::unique_lock<std::mutex>(memoryFilesMutex());
+  return locks;
 }
 
 std::unique_lock<std::recursive_mutex> lockNetcdf() {

@@ -40,8 +40,16 @@ class InMemoryNetcdfFile {
 // file closes under it. It also turns off HDF5's automatic error printing in the calling
 // thread (once per thread).
 std::unique_lock<std::recursive_mutex> lockNetcdf();
-// In a child process made by fork() (ocean/IsolatedRead): the lock made anew, since the
-// copy is held by the thread that forked, which has another id in the child.
+// Held across fork() by ocean/IsolatedRead: the netCDF lock and the lock of the table of
+// files in memory, which the child's open takes. A lock another thread held at the fork
+// would stay held in the child for ever.
+struct NetcdfForkLocks {
+  std::unique_lock<std::recursive_mutex> netcdf;
+  std::unique_lock<std::mutex> memoryFiles;
+};
+NetcdfForkLocks lockNetcdfForFork();
+// In a child process made by fork() (ocean/IsolatedRead): those locks made anew, since the
+// copies are held by the thread that forked, which has another id in the child.
 void resetNetcdfLockAfterFork();
 
 // The variable with the first matching name, else the first whose standard_name matches.

@@ -248,6 +248,36 @@ class HostileFile : public ::testing::Test {
 
 // The recursion ends in whichever limit it meets first: the stack (a crash), the time or the
 // memory, depending on the build.
+
+// A child is a copy of the process at the fork: a lock another thread held then stays held
+// in the child for ever. The reading child takes none of the locks other threads take
+// outside the netCDF lock: the read limits (every read's start, setReadLimits) and the
+// table of files in memory. Before, a child that met one held hung to the time limit.
+TEST(IsolatedRead, ReadsFinishWhileOtherThreadsTakeTheLimitsAndMemoryFileLocks) {
+  const Limits limits(10.0, 2048);
+  std::atomic<bool> stop{false};
+  std::thread limitsUser([&] {
+    while (!stop) setReadLimits(ReadLimits{10.0, 2048ull << 20, true});
+  });
+  std::thread memoryUser([&] {
+    const std::string bytes = "not a file";
+    for (int k = 0; !stop; ++k)
+      const InMemoryNetcdfFile memory("other-" + std::to_string(k), bytes);
+  });
+  const auto start = std::chrono::steady_clock::now();
+  int fields = 0;
+  std::string refusal;
+  for (int k = 0; k < 40 && refusal.empty(); ++k) try {
+      if (loadFlowField(kScbPath, SliceRequest{}).nx() > 1) ++fields;
+    } catch (const DataError& e) {
+      refusal = e.what();
+    }
+  stop = true;
+  limitsUser.join();
+  memoryUser.join();
+  EXPECT_EQ(fields, 40) << refusal;
+  EXPECT_LT(secondsSince(start), 9.0) << "a child hung on a lock held at the fork";
+}
 TEST_F(HostileFile, AnExternalLinkToItselfIsRefused) {
   const std::string path = file("self-link.nc");
   writeExternalLinkToSelf(path);

@@ -154,7 +154,8 @@ TEST(ExperimentsPanel, CancelStopsAStudyMidWay) {
           !panel.table()->item(r, ExperimentsPanel::kEpisodes)->text().isEmpty())
         training = r;
     return training >= 0;
-  }));
+  })) << panel.statusText().toStdString()
+      << " " << panel.lastError().toStdString();
   EXPECT_TRUE(
       panel.table()->item(training, ExperimentsPanel::kEpisodes)->text().endsWith("/ 1000000"));
   EXPECT_FALSE(panel.table()->item(training, ExperimentsPanel::kFinalSteps)->text().isEmpty());
@@ -269,7 +270,7 @@ TEST(ExperimentsPanel, ReopeningShowsTheResultsOfTheLastStudy) {
     QSignalSpy finished(&panel, &ExperimentsPanel::finished);
     ASSERT_TRUE(panel.start());
     ASSERT_TRUE(finished.count() == 1 || finished.wait(60000));
-    ASSERT_EQ(panel.state(), ExperimentsPanel::State::Finished);
+    ASSERT_EQ(panel.state(), ExperimentsPanel::State::Finished) << panel.lastError().toStdString();
     for (int r = 0; r < 4; ++r)
       greedy << panel.table()->item(r, ExperimentsPanel::kGreedySteps)->text();
   }
@@ -305,7 +306,8 @@ TEST(ExperimentsPanel, ClosingDuringAStudyWritesTheSummaryOfTheFinishedRuns) {
   panel.setOutputFolder(out);
   panel.setThreads(1);
   ASSERT_TRUE(panel.start());
-  ASSERT_TRUE(test::waitFor([&] { return panel.runState(0) == RunState::Done; }, 60000));
+  ASSERT_TRUE(test::waitFor([&] { return panel.runState(0) == RunState::Done; }, 60000))
+      << panel.statusText().toStdString() << " " << panel.lastError().toStdString();
   EXPECT_TRUE(panel.confirmClose());
   const QStringList lines = readLines(out + "/summary.csv");
   ASSERT_GE(lines.size(), 2);
