@@ -68,8 +68,22 @@ ExperimentsPanel::ExperimentsPanel(QWidget* parent) : QWidget(parent) {
   SettingEditor::guardWheel(panelBox_);
   panelBox_->setToolTip(tr("Which condition and parameter the plot shows"));
   curves_ = new QCustomPlot;
-  styleLearningPlot(curves_, tr("Mean steps over seeds, per value"), tr("Steps (decisions)"));
+  styleLearningPlot(curves_, QString(), tr("Mean steps over seeds"));
   curves_->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
+  // The legend beside the axes, not over them: a study's curves fill the whole plot. The
+  // title goes: the Plot box above says what is drawn, and the axes keep its height.
+  curves_->plotLayout()->removeAt(0);
+  curves_->plotLayout()->simplify();
+  curves_->axisRect()->insetLayout()->take(curves_->legend);
+  auto* side = new QCPLayoutGrid;  // the legend at the top of a column beside the axes
+  curves_->plotLayout()->addElement(0, 1, side);
+  curves_->plotLayout()->setColumnStretchFactor(1, 0.001);
+  side->addElement(0, 0, curves_->legend);
+  side->addElement(1, 0, new QCPLayoutElement(curves_));
+  side->setRowStretchFactor(0, 0.001);
+  curves_->legend->setMargins(QMargins(6, 4, 6, 4));
+  curves_->setMinimumSize(200, 80);
+  curves_->xAxis->ticker()->setTickCount(4);  // beside the table: labels that do not touch
   auto* right = new QWidget;
   auto* rightLayout = new QVBoxLayout(right);
   rightLayout->setContentsMargins(0, 0, 0, 0);
@@ -79,13 +93,16 @@ ExperimentsPanel::ExperimentsPanel(QWidget* parent) : QWidget(parent) {
   rightLayout->addLayout(panelRow);
   rightLayout->addWidget(curves_, 1);
 
-  // Two columns: the study and its controls; the table of runs above the curves, so the
-  // table has the width for all its columns.
-  auto* results = new QSplitter(Qt::Vertical);
+  // Two columns: the study and its controls; the table of runs beside the curves where the
+  // dock is wide, above them where it is narrow, so the table has the width for all its
+  // columns and the curves the dock's height (resizeEvent).
+  auto* results = results_ = new QSplitter(Qt::Vertical);
   results->addWidget(table_);
   results->addWidget(right);
   results->setStretchFactor(0, 3);
   results->setStretchFactor(1, 2);
+  table_->setMinimumHeight(60);
+  results->installEventFilter(this);
   auto* split = new QSplitter(Qt::Horizontal);
   // The controls scroll when the dock is short (a 700-pixel screen), instead of setting the
   // window's least height.
@@ -125,6 +142,26 @@ ExperimentsPanel::ExperimentsPanel(QWidget* parent) : QWidget(parent) {
       if (!isRunning()) rebuildPlan();
     });
   restoreChoices();
+}
+
+bool ExperimentsPanel::eventFilter(QObject* watched, QEvent* event) {
+  if (watched == results_ && event->type() == QEvent::Resize) orientResults();
+  return QWidget::eventFilter(watched, event);
+}
+
+void ExperimentsPanel::orientResults() {
+  // Side by side once the table's columns fit in about half the results' width.
+  int wanted = 170 + 30;  // the points' names, and the scroll bar
+  for (int c = 0; c < table_->columnCount(); ++c)
+    if (c != kPoint) wanted += table_->horizontalHeader()->sectionSize(c);
+  const int width = results_->width();
+  const Qt::Orientation o = width - wanted >= 420 ? Qt::Horizontal : Qt::Vertical;
+  if (o == results_->orientation()) return;
+  results_->setOrientation(o);
+  if (o == Qt::Horizontal)
+    results_->setSizes({wanted, width - wanted});
+  else
+    results_->setSizes({results_->height() * 3 / 5, results_->height() * 2 / 5});
 }
 
 ExperimentsPanel::~ExperimentsPanel() {

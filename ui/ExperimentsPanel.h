@@ -24,6 +24,8 @@ class QSpinBox;
 class QTableWidget;
 class QThread;
 
+class QSplitter;
+
 namespace oceanrl::ui {
 
 // The Experiments panel: a parameter study (core/experiments/Study, docs/EXPERIMENTS.md) run
@@ -89,7 +91,11 @@ class ExperimentsPanel : public QWidget {
   void finished(oceanrl::ui::ExperimentsPanel::State state);
   void statusChanged(const QString& text);
 
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
  private:
+  void orientResults();
   struct RunView {
     RunState state = RunState::Waiting;
     int episodesDone = 0;
@@ -138,6 +144,7 @@ class ExperimentsPanel : public QWidget {
   QTableWidget* table_;
   QComboBox* panelBox_;
   QCustomPlot* curves_;
+  QSplitter* results_;  // the table and the curves: side by side when wide, else stacked
   QTimer replotTimer_;  // coalesces redraws of the live curves
 
   QString studyPath_;

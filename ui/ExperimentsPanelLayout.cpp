@@ -138,16 +138,18 @@ QWidget* ExperimentsPanel::buildControls() {
   folderRow->addWidget(folder_, 1);
   folderRow->addWidget(browse_);
   form->addRow(tr("Output folder"), folderRow);
-  // Two rows of overrides, so a narrow panel does not clip the boxes.
+  // A row for each override, so a narrow panel does not clip the boxes.
   auto* overrides = new QGridLayout;
   overrides->addWidget(new QLabel(tr("Episodes")), 0, 0);
   overrides->addWidget(episodes_, 0, 1, 1, 3);
   overrides->addWidget(new QLabel(tr("Seeds")), 1, 0);
-  overrides->addWidget(seeds_, 1, 1);
-  overrides->addWidget(new QLabel(tr("Threads")), 1, 2);
-  overrides->addWidget(threads_, 1, 3);
-  overrides->setColumnStretch(1, 2);
-  overrides->setColumnStretch(3, 1);
+  overrides->addWidget(seeds_, 1, 1, 1, 3);
+  overrides->addWidget(new QLabel(tr("Threads")), 2, 0);
+  overrides->addWidget(threads_, 2, 1);
+  overrides->setColumnStretch(1, 1);
+  overrides->setColumnStretch(3, 2);
+  // "as the study" whole in the seeds box.
+  seeds_->setMinimumWidth(seeds_->sizeHint().width());
   form->addRow(tr("Overrides"), overrides);
   form->addRow(QString(), overwrite_);
   auto* buttons = new QHBoxLayout;

@@ -13,6 +13,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QResizeEvent>
 #include <QScreen>
 #include <QSettings>
 #include <QStatusBar>
@@ -98,10 +99,32 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   // 1500x950, or the screen's free area where that is smaller (a 1024x700 screen).
   const QRect free = screen() ? screen()->availableGeometry() : QRect(0, 0, 1500, 950);
   resize(std::min(1500, free.width()), std::min(950, free.height()));
+  sizeBottomDocks();
+}
+
+void MainWindow::sizeBottomDocks(bool onlyShrink) {
   // The curves and study docks: 290 px, less on a low screen so the map and the settings
   // keep room (30% of the height).
-  if (auto* bottom = findChild<QDockWidget*>("plotsDock"))
-    resizeDocks({bottom}, {std::min(290, height() * 3 / 10)}, Qt::Vertical);
+  auto* bottom = findChild<QDockWidget*>("plotsDock");
+  if (!bottom) return;
+  const int wanted = std::min(290, height() * 3 / 10);
+  if (onlyShrink && bottom->height() <= wanted) return;
+  resizeDocks({bottom}, {wanted}, Qt::Vertical);
+}
+
+void MainWindow::resizeEvent(QResizeEvent* event) {
+  QMainWindow::resizeEvent(event);
+  // A window made lower keeps the bottom docks within 30% of it (a larger one keeps the
+  // height the user gave them).
+  if (docksPlaced_ && event->size().height() < event->oldSize().height()) sizeBottomDocks(true);
+}
+
+void MainWindow::showEvent(QShowEvent* event) {
+  QMainWindow::showEvent(event);
+  // Once, at the size the window is shown at, unless the user's layout was restored.
+  if (docksPlaced_) return;
+  docksPlaced_ = true;
+  sizeBottomDocks();
 }
 
 void MainWindow::fitFrameToScreen() {
@@ -178,8 +201,14 @@ void MainWindow::buildActions() {
     data_->showTime(*session_);
     if (!isTraining()) requestBaseline();  // a run keeps the hour it started with
   });
-  QToolBar* bar = data_;
-  for (QAction* a : {fit, showCurrents_, showPolicy_, showValue_, showOptimal_}) bar->addAction(a);
+  // The map's layers on the second row, beside the pace: on the first they went behind the
+  // overflow button on a 1024-pixel screen.
+  auto* layersBar = new QToolBar(tr("Map layers"), this);
+  layersBar->setObjectName("layersToolBar");
+  layersBar->setMovable(false);
+  for (QAction* a : {fit, showCurrents_, showPolicy_, showValue_, showOptimal_})
+    layersBar->addAction(a);
+  addToolBar(layersBar);
 }
 
 void MainWindow::buildLayout() {

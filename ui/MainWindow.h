@@ -185,10 +185,14 @@ class MainWindow : public QMainWindow {
 
  protected:
   void closeEvent(QCloseEvent* event) override;
+  void showEvent(QShowEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
   void dragEnterEvent(QDragEnterEvent* event) override;
   void dropEvent(QDropEvent* event) override;
 
  private:
+  void sizeBottomDocks(bool onlyShrink = false);
+  bool docksPlaced_ = false;  // the bottom docks sized at the first show, or restored
   bool setMissionPoint(bool start, LonLat p);
   int startLoad(FieldLoadRequest request);
   void wireLoading();

@@ -166,7 +166,7 @@ void MainWindow::onLoadCancelled(const FieldLoadRequest& request, bool replaced)
 void MainWindow::loadSettings() {
   const SettingsStore::WindowState w = SettingsStore::loadWindow();
   restoreGeometry(w.geometry);
-  restoreState(w.dockState);
+  if (!w.dockState.isEmpty() && restoreState(w.dockState)) docksPlaced_ = true;
   recent_ = w.recent;
   rebuildRecentMenu();
   showCurrents_->setChecked(w.currents);

@@ -358,8 +358,8 @@ void drawStudyPanel(QCustomPlot* plot, const SweepPlan& plan, const QString& pan
     for (double v : y) yMin = std::min(yMin, v), yMax = std::max(yMax, v);
     xMax = std::max<double>(xMax, p.settings.learner.episodes);
   }
-  plot->yAxis->setLabel(finished.empty() ? QObject::tr("Mean steps, last 100 episodes")
-                                         : QObject::tr("Mean steps per episode (smoothed)"));
+  plot->yAxis->setLabel(finished.empty() ? QObject::tr("Mean steps (last 100)")
+                                         : QObject::tr("Mean steps (smoothed)"));
   plot->xAxis->setRange(0, xMax * 1.01);
   if (yMax >= yMin) {
     const double pad = std::max(1.0, 0.05 * (yMax - yMin));

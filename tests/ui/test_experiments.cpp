@@ -13,11 +13,14 @@
 #include <QDockWidget>
 #include <QFile>
 #include <QHeaderView>
+#include <QLabel>
 #include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
+#include <QSpinBox>
 #include <QTableWidget>
 #include <QTemporaryDir>
+#include <QTest>
 #include <map>
 #include <set>
 
@@ -365,6 +368,39 @@ TEST(ExperimentsPanel, TheTableShowsEveryColumnInAWindowOf1024x700) {
       << "header " << table->horizontalHeader()->length() << " px, view "
       << table->viewport()->width() << " px";
   EXPECT_GE(table->horizontalHeader()->sectionSize(ExperimentsPanel::kPoint), 80);
+}
+
+// At the usual 1500x950 the curves have the dock's height beside the table, their legend is
+// beside the axes instead of over them, and the seeds box shows "as the study" whole.
+TEST(ExperimentsPanel, AtTheUsualSizeTheCurvesHaveRoomAndTheirLegendCoversNoAxis) {
+  MainWindow window;
+  window.setQuietErrors(true);
+  window.resize(1500, 950);
+  window.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  ExperimentsPanel* panel = window.experiments();
+  for (QWidget* w = panel; w; w = w->parentWidget())
+    if (auto* dock = qobject_cast<QDockWidget*>(w)) dock->raise();
+  QTest::qWait(50);
+  QCustomPlot* plot = panel->curvesPlot();
+  ASSERT_TRUE(plot->isVisible());
+  plot->replot();
+  const QRect axes = plot->axisRect()->rect();
+  EXPECT_GE(axes.height(), 110) << "the curves' axes are " << axes.height() << " px tall";
+  ASSERT_TRUE(plot->legend->visible());
+  EXPECT_FALSE(plot->legend->outerRect().intersects(axes)) << "the legend covers the axes";
+  QTableWidget* table = panel->table();
+  EXPECT_LE(table->horizontalHeader()->length(), table->viewport()->width());
+  EXPECT_GE(table->viewport()->height(), 3 * table->verticalHeader()->defaultSectionSize());
+  for (QSpinBox* box : panel->findChildren<QSpinBox*>()) {
+    EXPECT_GE(box->width(), box->sizeHint().width())
+        << box->toolTip().toStdString() << ": " << box->text().toStdString() << " is clipped";
+    const QRect at(box->mapTo(panel, QPoint(0, 0)), box->size());
+    for (QLabel* label : panel->findChildren<QLabel*>())
+      if (label->isVisible())
+        EXPECT_FALSE(QRect(label->mapTo(panel, QPoint(0, 0)), label->size()).intersects(at))
+            << box->toolTip().toStdString() << " covers the label " << label->text().toStdString();
+  }
 }
 
 TEST(ExperimentsPanel, AFolderOfTheUsersFilesIsRefusedInTheAppsWords) {

@@ -11,6 +11,7 @@
 #include <QScrollBar>
 #include <QSignalSpy>
 #include <QTest>
+#include <QToolBar>
 #include <algorithm>
 
 #include "MainWindow.h"
@@ -58,6 +59,29 @@ TEST_F(SmallScreenTest, RunControlsAndMapFitAndStayInViewAfterARun) {
   EXPECT_TRUE(shownWhole(panel->startButton()));
   EXPECT_TRUE(panel->startButton()->hasFocus());                 // ready for the next run
   EXPECT_EQ(settingsScroll()->verticalScrollBar()->value(), 0);  // the settings did not move
+}
+
+// Every tool bar button and box is on the bar, none behind the overflow "»" (the map layer
+// toggles were), and the panel shows about five settings rows at once, not two.
+TEST_F(SmallScreenTest, EveryToolBarControlIsOnItsBarAndFiveSettingsRowsShow) {
+  window->show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(window.get()));
+  QTest::qWait(50);
+  for (QToolBar* bar : window->findChildren<QToolBar*>()) {
+    if (!bar->isVisible()) continue;
+    for (QAction* a : bar->actions()) {
+      if (a->isSeparator() || !a->isVisible()) continue;
+      const QWidget* w = bar->widgetForAction(a);
+      ASSERT_TRUE(w) << bar->objectName().toStdString();
+      EXPECT_TRUE(w->isVisible() && bar->rect().contains(QRect(w->pos(), w->size())))
+          << bar->objectName().toStdString() << ": " << a->text().toStdString()
+          << " is behind the overflow";
+    }
+  }
+  const int row = window->panel()->fontMetrics().height() + 10;
+  EXPECT_GE(settingsScroll()->viewport()->height(), 5 * row)
+      << settingsScroll()->viewport()->height() << " px for rows of " << row << " px";
+  EXPECT_GE(window->map()->height(), 250);
 }
 
 // A first start on a screen smaller than the usual 1500x950 opens the window at the screen's
