@@ -8,6 +8,7 @@
 #include <QStyle>
 #include <QTimer>
 #include <QToolButton>
+#include <cmath>
 
 #include "FieldSession.h"
 
@@ -123,9 +124,12 @@ void DataToolBar::showSession(const FieldSession& session) {
   }
   depth_->setEnabled(depth_->count() > 1);
   depth_->setToolTip(
-      session.info().depthInterpolation
-          ? tr("Depth of the slice")
-          : tr("Surface only: %1").arg(QString::fromStdString(session.info().depthNote)));
+      !session.info().depthInterpolation
+          ? tr("Surface only: %1").arg(QString::fromStdString(session.info().depthNote))
+      : std::isfinite(session.info().deepestMetres)
+          ? tr("Depth of the slice: the file has data down to %1 m")
+                .arg(session.info().deepestMetres, 0, 'f', 1)
+          : tr("Depth of the slice"));
   const int nt = session.field() ? session.field()->nt() : 1;
   {
     const QSignalBlocker block(time_);

@@ -148,15 +148,14 @@ RunSettings FieldSession::withData(RunSettings s) const {
 std::vector<double> FieldSession::depthChoices() const {
   std::vector<double> depths;
   if (!info_.depthInterpolation) return depths;
-  // Round depths a user thinks in, down to the deepest level of a z-level file.
-  double deepest = 1e9;
-  const bool zLevels =
-      QString::fromStdString(info_.verticalKind).contains("z", Qt::CaseInsensitive);
-  if (zLevels && !info_.levels.empty())
-    deepest = *std::max_element(info_.levels.begin(), info_.levels.end());
-  for (double d : {5.0, 10.0, 20.0, 30.0, 50.0, 75.0, 100.0, 150.0, 200.0, 300.0, 500.0, 1000.0,
-                   2000.0, 3000.0})
-    if (d <= deepest) depths.push_back(d);
+  // Round depths a user thinks in, down to the deepest the file serves anywhere: its deepest
+  // z-level, or its deepest s-level over the deepest water (a file of the top two s-levels
+  // serves a few metres). Where no round depth is that shallow, the deepest itself.
+  const double deepest = std::isfinite(info_.deepestMetres) ? info_.deepestMetres : 1e9;
+  for (double d : {1.0, 2.0, 5.0, 10.0, 20.0, 30.0, 50.0, 75.0, 100.0, 150.0, 200.0, 300.0, 500.0,
+                   1000.0, 2000.0, 3000.0})
+    if (d <= deepest && (d >= 5.0 || deepest < 10.0)) depths.push_back(d);
+  if (depths.empty() && deepest > 0.1) depths.push_back(std::floor(deepest * 10.0) / 10.0);
   if (!surface_ && std::find(depths.begin(), depths.end(), depthMetres_) == depths.end()) {
     depths.push_back(depthMetres_);
     std::sort(depths.begin(), depths.end());

@@ -217,6 +217,7 @@ GridReader::GridReader(const std::string& path) : path_(path) {
                 [&](int a, int b) { return levels[a] < levels[b]; });
       for (int k : depthOrder_) depths_.push_back(levels[k]);
       info_.levels = depths_;
+      if (!depths_.empty()) info_.deepestMetres = depths_.back();
       info_.verticalKind = "z-levels";
       info_.depthInterpolation = nz_ >= 1;
       info_.depthNote = "linear between levels; above the shallowest level its value is used";

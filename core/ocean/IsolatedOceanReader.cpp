@@ -80,6 +80,7 @@ void writeInfo(ResultWriter& out, const DatasetInfo& d) {
   for (const double v : {d.lonMin, d.lonMax, d.latMin, d.latMax}) out.value(v);
   out.array(d.levels);
   out.value(d.depthInterpolation);
+  out.value(d.deepestMetres);
   out.array(d.times);
   out.texts(d.notes);
 }
@@ -94,6 +95,7 @@ DatasetInfo readInfo(ResultReader& in) {
   for (double* v : {&d.lonMin, &d.lonMax, &d.latMin, &d.latMax}) *v = in.value<double>();
   d.levels = in.array<double>();
   d.depthInterpolation = in.value<bool>();
+  d.deepestMetres = in.value<double>();
   d.times = in.array<double>();
   d.notes = in.texts();
   return d;

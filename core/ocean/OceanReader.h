@@ -4,6 +4,7 @@
 #include <memory>
 #include <optional>
 #include <stdexcept>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -26,6 +27,10 @@ struct DatasetInfo {
   std::vector<double> levels;  // depths in m (positive down) for z-levels; s values for s-levels
   bool depthInterpolation = false;  // --depth M works for this file
   std::string depthNote;            // why not, when it does not
+  // The greatest depth below the surface (m) at which the file has data anywhere: the
+  // deepest z-level, or the deepest s-level held over the deepest water (free surface at 0).
+  // NaN when not known.
+  double deepestMetres = std::numeric_limits<double>::quiet_NaN();
   std::vector<double> times;        // seconds since 1970-01-01T00:00:00Z
   std::string timeUnits, calendar;
   std::vector<std::string> notes;  // quirks detected and handled

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "ocean/NcVariable.h"
@@ -247,9 +248,28 @@ RomsReader::RomsReader(const std::string& path, const std::string& gridPath)
         info_.depthNote = "z from Vtransform " + std::to_string(vtransform_) +
                           (zetaName_.empty() ? " (no zeta: free surface 0)" : " with zeta") +
                           ", linear between s-levels below the free surface";
-        if (!fullColumn_)
-          info_.depthNote += "; the file holds only the top " + std::to_string(ns_) +
-                             " s-levels, deeper is no data";
+        // The deepest level held, as a depth below a free surface at 0, over the deepest
+        // water: below it no point has data.
+        const int deepestLevel =
+            static_cast<int>(std::min_element(sRho_.begin(), sRho_.end()) - sRho_.begin());
+        double deepest = 0.0;
+        for (const double h : h_) {
+          if (!(h > 0) || !std::isfinite(h)) continue;
+          const double s = sRho_[deepestLevel], cs = csR_[deepestLevel];
+          const double z =
+              vtransform_ == 1 ? hc_ * s + (h - hc_) * cs : h * (hc_ * s + h * cs) / (hc_ + h);
+          if (std::isfinite(z)) deepest = std::max(deepest, -z);
+        }
+        if (deepest > 0) info_.deepestMetres = deepest;
+        if (!fullColumn_) {
+          info_.depthNote += "; the file holds only the top " + std::to_string(ns_) + " s-levels";
+          if (deepest > 0) {
+            char text[64];
+            std::snprintf(text, sizeof text, ": data down to %.1f m", deepest);
+            info_.depthNote += text;
+          }
+          info_.depthNote += ", deeper is no data";
+        }
       } else {
         std::string list;
         for (const auto& m : missing) list += (list.empty() ? "" : ", ") + m;

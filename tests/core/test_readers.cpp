@@ -280,6 +280,35 @@ TEST(RomsNordic, CutOutNegativeScalesAngleAndDepth) {
   EXPECT_THROW(reader.read(atDepth(20000.0)), DataError);
 }
 
+// The history file holds the top 2 of 40 s-levels: it serves the top 2.3 m over the deepest
+// water and nothing below, and says so.
+TEST(RomsWcofs, TheDeepestDepthServedIsThatOfTheDeepestLevelHeld) {
+  RomsReader his(dataFile("roms_wcofs_ncal_offshore_his_20220728.nc"));
+  const DatasetInfo info = his.info();
+  ASSERT_TRUE(std::isfinite(info.deepestMetres));
+  EXPECT_NEAR(info.deepestMetres, 2.3, 0.1);
+  EXPECT_NE(info.depthNote.find("data down to 2.3 m"), std::string::npos) << info.depthNote;
+  auto waterAt = [&](double metres) {
+    SliceRequest r;
+    r.surface = false;
+    r.depthMetres = metres;
+    r.timeIndex = 0;
+    try {
+      const FlowField f = his.read(r);
+      const std::size_t n = std::size_t(f.nx()) * f.ny();
+      return static_cast<long>(std::count(f.waterData(), f.waterData() + n, std::uint8_t(1)));
+    } catch (const DataError&) {
+      return 0L;
+    }
+  };
+  EXPECT_GT(waterAt(2.0), 0);
+  EXPECT_EQ(waterAt(info.deepestMetres + 0.5), 0);
+  // A z-level file: its deepest level.
+  EXPECT_NEAR(
+      openOceanFile(dataFile("glorys12_north_atlantic_zlevels_2012.nc"))->info().deepestMetres,
+      3867.57, 0.01);
+}
+
 TEST(RomsWcofs, HistoryAndSurfaceFilesAgreeAtTheSurface) {
   RomsReader his(dataFile("roms_wcofs_ncal_offshore_his_20220728.nc"));
   RomsReader sur(dataFile("roms_wcofs_ncal_offshore_surface_20220728.nc"));

@@ -19,8 +19,10 @@
 #include <QTemporaryDir>
 #include <QThread>
 #include <QUrl>
+#include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <filesystem>
 #include <memory>
 #include <mutex>
 #include <new>
@@ -224,6 +226,34 @@ TEST_F(FieldLoading, EveryLoadPathReadsOffTheGuiThread) {
   }
   const QString scb = QFileInfo(bundled()).fileName();
   EXPECT_EQ(names, (std::vector<QString>{"z.nc", scb, "z.nc", "z.nc", scb}));
+}
+
+// A file of the top two s-levels serves a few metres: the depth box offers only depths with
+// data (it offered 5 to 1000 m, every one of them no data), and each one loads with water.
+TEST_F(FieldLoading, TheDepthBoxOffersOnlyTheDepthsTheFileServes) {
+  auto window = test::firstStartWindow<MainWindow>();
+  window->setQuietErrors(true);
+  const QString his = QString::fromStdString((std::filesystem::path(OCEANRL_SOURCE_DIR) / "data" /
+                                              "roms_wcofs_ncal_offshore_his_20220728.nc")
+                                                 .string());
+  ASSERT_TRUE(window->openFile(his)) << window->lastError().toStdString();
+  QComboBox* depth = window->depthBox();
+  ASSERT_GT(depth->count(), 1) << "the file serves the top metres";
+  QSignalSpy ended(window.get(), &MainWindow::loadEnded);
+  for (int k = 1; k < depth->count(); ++k) {
+    const double metres = depth->itemData(k).toDouble();
+    EXPECT_LE(metres, 2.3 + 1e-9) << depth->itemText(k).toStdString();
+    depth->setCurrentIndex(k);
+    emit depth->activated(k);
+    ASSERT_TRUE(ended.wait(20000)) << depth->itemText(k).toStdString();
+    ASSERT_TRUE(window->field());
+    EXPECT_FALSE(window->field()->origin().surface);
+    const auto* water = window->field()->waterData();
+    const std::size_t nodes = std::size_t(window->field()->nx()) * window->field()->ny();
+    EXPECT_GT(std::count(water, water + nodes, std::uint8_t(1)), 0)
+        << depth->itemText(k).toStdString()
+        << " has no water: " << window->lastError().toStdString();
+  }
 }
 
 // A damaged netCDF-4 chunk: one message naming the file in the user's words, never
