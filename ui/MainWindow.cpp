@@ -481,7 +481,8 @@ void MainWindow::rebuildRecentMenu() {
 void MainWindow::saveSettings() const {
   SettingsStore::saveRun(currentRunSettings());
   SettingsStore::saveWindow({saveGeometry(), saveState(), recent_, showCurrents_->isChecked(),
-                             showPolicy_->isChecked(), showValue_->isChecked()});
+                             showPolicy_->isChecked(), showValue_->isChecked(),
+                             static_cast<int>(map_->flowStyle())});
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

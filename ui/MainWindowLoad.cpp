@@ -170,6 +170,7 @@ void MainWindow::loadSettings() {
   recent_ = w.recent;
   rebuildRecentMenu();
   showCurrents_->setChecked(w.currents);
+  view_->chooseFlow(static_cast<FlowStyle>(w.flow));
   showPolicy_->setChecked(w.policy);
   showValue_->setChecked(w.value);
   QString problem;

@@ -97,8 +97,11 @@ MapView::MapView(QWidget* parent) : QCustomPlot(parent) {
   // Rasters, coast and arrows on one buffered layer, paths and markers on another above it:
   // a training refresh redraws the paths layer alone.
   addLayer(QStringLiteral("field"), layer(QStringLiteral("main")), limAbove);
-  addLayer(QStringLiteral("paths"), layer(QStringLiteral("field")), limAbove);
+  // The moving particles between the field and the paths, on a layer a frame repaints alone.
+  addLayer(QStringLiteral("flow"), layer(QStringLiteral("field")), limAbove);
+  addLayer(QStringLiteral("paths"), layer(QStringLiteral("flow")), limAbove);
   layer(QStringLiteral("field"))->setMode(QCPLayer::lmBuffered);
+  layer(QStringLiteral("flow"))->setMode(QCPLayer::lmBuffered);
   layer(QStringLiteral("paths"))->setMode(QCPLayer::lmBuffered);
   setCurrentLayer(QStringLiteral("field"));
   auto* group = new QCPMarginGroup(this);
@@ -122,6 +125,11 @@ MapView::MapView(QWidget* parent) : QCustomPlot(parent) {
 
   coast_ = new CoastItem(this);
   currents_ = new VectorFieldItem(this);
+  streamlines_ = new StreamlinesItem(this);
+  streamlines_->setVisible(false);
+  particles_ = new ParticlesItem(this);
+  particles_->setLayer(QStringLiteral("flow"));
+  particles_->setVisible(false);
   policyArrows_ = new PolicyArrowsItem(this);
   policyArrows_->setVisible(false);
 
@@ -285,6 +293,8 @@ void MapView::rebuildSpeedMap() {
   if (!field_ || field_->nx() < 1 || field_->ny() < 1) {
     speedMap_->data()->clear();
     currents_->setField(nullptr, 0, 0.0);
+    streamlines_->setField(nullptr, 0, 0.0);
+    particles_->setField(nullptr, 0, 0.0);
     return;
   }
   const FlowField& f = *field_;
@@ -296,6 +306,9 @@ void MapView::rebuildSpeedMap() {
   speedMap_->setData(d, false);
   speedMap_->setDataRange(QCPRange(0.0, speedScaleMax_));
   currents_->setField(field_, timeIndex_, speedScaleMax_);
+  streamlines_->setField(field_, timeIndex_, speedScaleMax_);
+  particles_->setField(field_, timeIndex_, speedScaleMax_);
+  applyFlow();
 }
 
 QRect MapView::mapRect() const { return axisRect()->rect(); }
@@ -473,8 +486,34 @@ void MapView::setPolicyOverlay(const PolicyOverlay& o) {
 }
 
 void MapView::setCurrentArrowsVisible(bool on) {
-  currents_->setVisible(on);
+  currentsOn_ = on;
+  applyFlow();
   redrawField();
+}
+
+void MapView::setFlowStyle(FlowStyle style) {
+  flowStyle_ = style;
+  applyFlow();
+  redrawField();
+}
+
+void MapView::applyFlow() {
+  currents_->setVisible(currentsOn_ && flowStyle_ == FlowStyle::Arrows);
+  streamlines_->setVisible(currentsOn_ && flowStyle_ == FlowStyle::Streamlines);
+  const bool particles = currentsOn_ && flowStyle_ == FlowStyle::Particles;
+  particles_->setVisible(particles);
+  // Moving only while seen: the map shown and the style chosen.
+  particles_->setRunning(particles && isVisible());
+}
+
+void MapView::showEvent(QShowEvent* event) {
+  QCustomPlot::showEvent(event);
+  applyFlow();
+}
+
+void MapView::hideEvent(QHideEvent* event) {
+  QCustomPlot::hideEvent(event);
+  particles_->setRunning(false);
 }
 
 void MapView::setShorelineVisible(bool on) {

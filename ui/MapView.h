@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "TrainingWorker.h"
+#include "map/FlowItems.h"
 #include "map/ObstacleOutlines.h"
 #include "ocean/FlowField.h"
 #include "plan/OptimalPlanner.h"
@@ -72,7 +73,12 @@ class MapView : public QCustomPlot {
   // Episodes learned by the policy the overlays show; -1 while none is shown.
   int policyOverlayEpisode() const { return hasOverlay_ ? overlayEpisode_ : -1; }
 
+  // The current drawn or not, in the style View > Flow chooses (arrows by default).
   void setCurrentArrowsVisible(bool on);
+  void setFlowStyle(FlowStyle style);
+  FlowStyle flowStyle() const { return flowStyle_; }
+  StreamlinesItem* streamlines() const { return streamlines_; }
+  ParticlesItem* particles() const { return particles_; }
   // The GSHHG shoreline over the model's land (when one is installed); what was read, or why
   // nothing was, for the View menu.
   void setShorelineVisible(bool on);
@@ -131,6 +137,8 @@ class MapView : public QCustomPlot {
 
  protected:
   void resizeEvent(QResizeEvent* event) override;
+  void showEvent(QShowEvent* event) override;
+  void hideEvent(QHideEvent* event) override;
   void mousePressEvent(QMouseEvent* event) override;
   void mouseMoveEvent(QMouseEvent* event) override;
   void mouseReleaseEvent(QMouseEvent* event) override;
@@ -139,6 +147,7 @@ class MapView : public QCustomPlot {
  private:
   enum class Drag { None, Start, Goal };
   void rebuildSpeedMap();
+  void applyFlow();
   void enforceAspect();
   void updateMissionItems();
   double aspectRatio() const;
@@ -159,6 +168,10 @@ class MapView : public QCustomPlot {
   QCPColorMap* valueMap_ = nullptr;
   QCPColorScale* colorScale_ = nullptr;
   VectorFieldItem* currents_ = nullptr;
+  StreamlinesItem* streamlines_ = nullptr;
+  ParticlesItem* particles_ = nullptr;  // on its own layer ("flow"), replotted alone
+  FlowStyle flowStyle_ = FlowStyle::Arrows;
+  bool currentsOn_ = true;
   PolicyArrowsItem* policyArrows_ = nullptr;
   EndPointsItem* endPoints_ = nullptr;
   CoastItem* coast_ = nullptr;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "RunView.h"
 
+#include <QActionGroup>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QMenu>
@@ -158,6 +159,12 @@ void RunView::endReplay() {
   emit changed();
 }
 
+void RunView::chooseFlow(FlowStyle style) {
+  for (QAction* a : {layers_.arrows, layers_.streamlines, layers_.particles})
+    if (a && a->data().toInt() == static_cast<int>(style)) a->setChecked(true);
+  map_->setFlowStyle(style);
+}
+
 const RunView::Layers& RunView::addLayerActions(QMenu* menu) {
   auto toggle = [menu](const QString& text, bool on, const QString& tip) {
     QAction* a = menu->addAction(text);
@@ -166,8 +173,34 @@ const RunView::Layers& RunView::addLayerActions(QMenu* menu) {
     a->setToolTip(tip);
     return a;
   };
-  layers_.currents = toggle(tr("Current &arrows"), true, QString());
+  layers_.currents = toggle(tr("&Currents"), true,
+                            tr("The current at the hour shown, drawn as View > Flow chooses: "
+                               "arrows, streamlines or particles moving with it"));
   connect(layers_.currents, &QAction::toggled, map_, &MapView::setCurrentArrowsVisible);
+  // How the current is drawn: one of three.
+  QMenu* flow = menu->addMenu(tr("&Flow"));
+  auto* styles = new QActionGroup(flow);
+  styles->setExclusive(true);
+  auto style = [&](const QString& text, FlowStyle s, const QString& tip) {
+    QAction* a = flow->addAction(text);
+    a->setCheckable(true);
+    a->setChecked(s == FlowStyle::Arrows);
+    a->setToolTip(tip);
+    a->setData(static_cast<int>(s));
+    styles->addAction(a);
+    connect(a, &QAction::triggered, map_, [this, a, s] {
+      if (!layers_.currents->isChecked()) layers_.currents->setChecked(true);
+      map_->setFlowStyle(s);
+    });
+    return a;
+  };
+  layers_.arrows = style(tr("&Arrows"), FlowStyle::Arrows,
+                         tr("An arrow on a grid: direction, and length by speed"));
+  layers_.streamlines =
+      style(tr("&Streamlines"), FlowStyle::Streamlines,
+            tr("Lines along the current, thicker and brighter where it is faster"));
+  layers_.particles = style(tr("&Particles"), FlowStyle::Particles,
+                            tr("Particles carried by the current, with fading trails"));
   layers_.shoreline =
       toggle(tr("GSHHG &shoreline"), true,
              tr("The real shoreline (GSHHG, Debian's gmt-gshhg packages) over the model's land "

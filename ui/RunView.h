@@ -7,6 +7,7 @@
 
 #include "BaselinePlanner.h"
 #include "TrainingController.h"
+#include "map/FlowItems.h"
 
 class QAction;
 class QMenu;
@@ -39,6 +40,9 @@ class RunView : public QObject {
 
   struct Layers {
     QAction* currents = nullptr;
+    QAction* arrows = nullptr;  // View > Flow: how the current is drawn (one of three)
+    QAction* streamlines = nullptr;
+    QAction* particles = nullptr;
     QAction* policy = nullptr;  // greedy-action arrows (the run samples overlays for them)
     QAction* value = nullptr;
     QAction* optimal = nullptr;
@@ -47,6 +51,8 @@ class RunView : public QObject {
   };
   // The map's layer toggles, added to `menu`.
   const Layers& addLayerActions(QMenu* menu);
+  // View > Flow's choice, as the user's click makes it (a restored setting).
+  void chooseFlow(FlowStyle style);
   const Layers& layers() const { return layers_; }
 
   // After a plan was asked for: no optimal path shown while it is planned.

@@ -3,6 +3,7 @@
 
 #include <QFileInfo>
 #include <QSettings>
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 
@@ -73,6 +74,7 @@ SettingsStore::WindowState SettingsStore::loadWindow() {
   w.currents = q.value("view/currents", true).toBool();
   w.policy = q.value("view/policy", false).toBool();
   w.value = q.value("view/value", false).toBool();
+  w.flow = std::clamp(q.value("view/flow", 0).toInt(), 0, 2);  // a hostile value: arrows
   return w;
 }
 
@@ -84,6 +86,7 @@ void SettingsStore::saveWindow(const WindowState& w) {
   q.setValue("view/currents", w.currents);
   q.setValue("view/policy", w.policy);
   q.setValue("view/value", w.value);
+  q.setValue("view/flow", w.flow);
 }
 
 QStringList SettingsStore::withRecent(QStringList recent, const QString& path) {

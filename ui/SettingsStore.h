@@ -28,6 +28,7 @@ class SettingsStore {
     QByteArray geometry, dockState;
     QStringList recent;
     bool currents = true, policy = false, value = false;
+    int flow = 0;  // View > Flow: 0 arrows, 1 streamlines, 2 particles
   };
 
   // The saved run settings; nullopt on a first start. A saved value that cannot be read

@@ -396,10 +396,11 @@ TEST(ExperimentsPanel, AtTheUsualSizeTheCurvesHaveRoomAndTheirLegendCoversNoAxis
     EXPECT_GE(box->width(), box->sizeHint().width())
         << box->toolTip().toStdString() << ": " << box->text().toStdString() << " is clipped";
     const QRect at(box->mapTo(panel, QPoint(0, 0)), box->size());
-    for (QLabel* label : panel->findChildren<QLabel*>())
-      if (label->isVisible())
-        EXPECT_FALSE(QRect(label->mapTo(panel, QPoint(0, 0)), label->size()).intersects(at))
-            << box->toolTip().toStdString() << " covers the label " << label->text().toStdString();
+    for (QLabel* label : panel->findChildren<QLabel*>()) {
+      if (!label->isVisible()) continue;
+      EXPECT_FALSE(QRect(label->mapTo(panel, QPoint(0, 0)), label->size()).intersects(at))
+          << box->toolTip().toStdString() << " covers the label " << label->text().toStdString();
+    }
   }
 }
 
