@@ -37,6 +37,7 @@
 #include "TrainingPlots.h"
 #include "WorkerThread.h"
 #include "io/ConfigJson.h"
+#include "ocean/IsolatedRead.h"
 
 namespace oceanrl::ui {
 namespace fs = std::filesystem;
@@ -63,6 +64,8 @@ QString stateText(RunState s) {
 ExperimentsPanel::ExperimentsPanel(QWidget* parent) : QWidget(parent) {
   static const int registered = qRegisterMetaType<ExperimentsPanel::State>();
   (void)registered;
+  // As the window: a study's reads fork while this GUI thread allocates (ocean/IsolatedRead.h).
+  readInProcessUnderAddressSanitizer();
   buildTable();
   panelBox_ = new QComboBox;
   SettingEditor::guardWheel(panelBox_);

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <optional>
 #include <stdexcept>
-#include <limits>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -31,7 +31,7 @@ struct DatasetInfo {
   // deepest z-level, or the deepest s-level held over the deepest water (free surface at 0).
   // NaN when not known.
   double deepestMetres = std::numeric_limits<double>::quiet_NaN();
-  std::vector<double> times;        // seconds since 1970-01-01T00:00:00Z
+  std::vector<double> times;  // seconds since 1970-01-01T00:00:00Z
   std::string timeUnits, calendar;
   std::vector<std::string> notes;  // quirks detected and handled
 };
