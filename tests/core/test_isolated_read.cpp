@@ -254,6 +254,11 @@ class HostileFile : public ::testing::Test {
 // outside the netCDF lock: the read limits (every read's start, setReadLimits) and the
 // table of files in memory. Before, a child that met one held hung to the time limit.
 TEST(IsolatedRead, ReadsFinishWhileOtherThreadsTakeTheLimitsAndMemoryFileLocks) {
+#if defined(__SANITIZE_ADDRESS__)
+  // That sanitizer's allocator is not fork-safe, and these threads allocate all the time.
+  GTEST_SKIP() << "AddressSanitizer's allocator is not fork-safe (ocean/IsolatedRead.h)";
+#endif
+  if (!readsInChildProcess()) GTEST_SKIP() << "reads run in-process in this build";
   const Limits limits(10.0, 2048);
   std::atomic<bool> stop{false};
   std::thread limitsUser([&] {
