@@ -151,14 +151,16 @@ TEST(ExperimentsPanel, CancelStopsAStudyMidWay) {
   ASSERT_TRUE(panel.start());
   // Live rows: some run reports episodes while it trains.
   int training = -1;
-  ASSERT_TRUE(test::waitFor([&] {
-    for (int r = 0; r < panel.table()->rowCount(); ++r)
-      if (panel.table()->item(r, ExperimentsPanel::kStatus)->text() == "training" &&
-          !panel.table()->item(r, ExperimentsPanel::kEpisodes)->text().isEmpty())
-        training = r;
-    return training >= 0;
-  })) << panel.statusText().toStdString()
-      << " " << panel.lastError().toStdString();
+  ASSERT_TRUE(test::waitFor(
+      [&] {
+        for (int r = 0; r < panel.table()->rowCount(); ++r)
+          if (panel.table()->item(r, ExperimentsPanel::kStatus)->text() == "training" &&
+              !panel.table()->item(r, ExperimentsPanel::kEpisodes)->text().isEmpty())
+            training = r;
+        return training >= 0;
+      },
+      60000))  // a progress report comes every few hundred episodes: slow under a sanitizer
+      << panel.statusText().toStdString() << " " << panel.lastError().toStdString();
   EXPECT_TRUE(
       panel.table()->item(training, ExperimentsPanel::kEpisodes)->text().endsWith("/ 1000000"));
   EXPECT_FALSE(panel.table()->item(training, ExperimentsPanel::kFinalSteps)->text().isEmpty());
